@@ -1,0 +1,4 @@
+string phrase
+string action
+float32 confidence
+Slot[] slots

@@ -1,0 +1,3 @@
+string name
+string value
+string referent

@@ -1,0 +1,37 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>robot_nlu</name>
+  <version>0.1.0</version>
+  <description>
+    Natural language understanding for service robots: splits a spoken instruction into commands,
+    detects each command's action (rejecting out-of-domain requests) and fills its slots, following
+    Martins, Custodio and Ventura's deep learning approach. Exposed as a ROS service and a SMACH
+    executive for GPSR (RoboCup@Home) and FBM3 (RoCKIn/ERL).
+  </description>
+  <maintainer email="robot-nlu@example.org">robot_nlu developers</maintainer>
+  <license>Apache-2.0</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <build_depend>message_generation</build_depend>
+  <build_export_depend>message_runtime</build_export_depend>
+  <exec_depend>message_runtime</exec_depend>
+
+  <depend>rospy</depend>
+  <depend>std_msgs</depend>
+
+  <exec_depend>actionlib</exec_depend>
+  <exec_depend>smach</exec_depend>
+  <exec_depend>smach_ros</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-sklearn</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
+  <!-- torch, spaCy, gensim, seqeval and pytorch-crf have no rosdep keys on every platform:
+       requirements.txt pins them and `make setup` installs them into the package's venv. -->
+
+  <test_depend>rostest</test_depend>
+  <test_depend>rosservice</test_depend>
+  <test_depend>python3-pytest</test_depend>
+</package>

@@ -1,0 +1,1 @@
+"""The annotated command generator: grammar templates + arena vocabulary -> training instructions."""

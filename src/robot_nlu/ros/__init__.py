@@ -1,0 +1,1 @@
+"""The ROS shell over the library: the only package that imports rospy or smach."""

@@ -1,0 +1,71 @@
+"""Domains and arenas are data; a broken file names its file, line and problem."""
+import pytest
+
+from robot_nlu.arena import load_arena
+from robot_nlu.domain import load_domain
+from robot_nlu.yamlfile import ConfigError
+
+DATA = __import__("pathlib").Path(__file__).parent / "data"
+
+
+def test_gpsr_domain_is_the_annotation_table():
+    d = load_domain("gpsr")
+    assert len(d.actions) == 10 and len(d.slots) == 5
+    assert d.allowed_slots["take"] == ("object", "source", "destination", "person")
+    assert d.labels[-1] == "other" and d.span_style == "keyword"
+    assert d.iob_tags()[:3] == ("O", "B-object", "I-object")
+
+
+def test_fbm3_domain_has_frames_and_spans():
+    d = load_domain("fbm3")
+    assert d.actions == ("MOTION", "SEARCHING", "TAKING", "PLACING", "BRINGING")
+    assert d.span_style == "span" and d.other_action == "OTHER"
+
+
+def test_malformed_domain_names_file_line_and_problem(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: x\nspan_style: keyword\nslots: [object]\nactions:\n  grasp: [object, colour]\n")
+    with pytest.raises(ConfigError) as err:
+        load_domain(bad)
+    assert err.value.line == 5 and str(bad) in str(err.value) and "colour" in str(err.value)
+
+    broken = tmp_path / "broken.yaml"
+    broken.write_text("name: x\nslots: [object\n")
+    with pytest.raises(ConfigError, match=r"broken.yaml:\d+: invalid YAML"):
+        load_domain(broken)
+
+
+def test_default_arena_is_broad():
+    a = load_arena("default")
+    assert len(a.names) >= 200 and len(a.objects) >= 200 and len(a.placements) + len(a.locations) >= 100
+    assert "living room" in a.rooms
+
+
+def test_arena_split_gives_disjoint_vocabulary():
+    train, test = load_arena("default").split(0.2, seed=1)
+    assert not set(train.names) & set(test.names)
+    assert not set(train.objects) & set(test.objects)
+    assert not set(train.placements) & set(test.placements)
+
+
+def test_malformed_arena_names_file_line_and_problem(tmp_path):
+    bad = tmp_path / "arena.yaml"
+    bad.write_text("names: [ann]\nrooms: [kitchen]\nplacements: [table]\nobjects:\n"
+                   "  drinks: {singular: drink, items: [coke, 7]}\n")
+    with pytest.raises(ConfigError) as err:
+        load_arena(bad)
+    assert err.value.line == 5 and "items" in err.value.problem
+
+
+def test_competition_template_folder():
+    a = load_arena(DATA / "competition_arena")
+    assert a.names == ("adel", "angel", "axel", "charlie")
+    assert a.placements == ("bed", "bedside table", "shelf", "dishwasher")
+    assert a.locations == ("trashbin", "potted plant")
+    assert [(c.name, c.singular, c.objects) for c in a.categories] == [
+        ("drinks", "drink", ("orange juice", "red wine", "milk")), ("fruits", "fruit", ("apple", "lemon"))]
+
+
+def test_competition_template_missing_file(tmp_path):
+    with pytest.raises(ConfigError, match="names/names.md"):
+        load_arena(tmp_path)

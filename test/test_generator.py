@@ -1,0 +1,130 @@
+"""The generator annotates what it generates; these check that the annotation is right."""
+import pytest
+
+from robot_nlu.arena import load_arena
+from robot_nlu.domain import load_domain
+from robot_nlu.generator.dataset import DatasetConfig, build_splits, generate, statistics
+from robot_nlu.generator.grammar import load_grammar
+from robot_nlu.generator.sampler import Sampler, SamplerConfig
+from robot_nlu.text import tokenize
+from robot_nlu.yamlfile import ConfigError
+
+
+@pytest.fixture(scope="module", params=["gpsr", "fbm3"])
+def sample(request):
+    domain = load_domain(request.param)
+    grammar = load_grammar(domain)
+    return domain, grammar, generate(grammar, load_arena("default"), 1500, seed=5)
+
+
+def _connective_tokens(grammar):
+    words = set()
+    for phrase in grammar.connectives + grammar.prefixes + grammar.fillers:
+        words.update(tokenize(phrase))
+    return words
+
+
+def test_tags_line_up_with_tokens_and_are_valid_iob(sample):
+    domain, _, data = sample
+    tagset = set(domain.iob_tags())
+    for ins in data:
+        assert len(ins.tokens) == len(ins.tags)
+        assert ins.tokens == tokenize(ins.text)
+        for prev, tag in zip(["O"] + ins.tags, ins.tags):
+            assert tag in tagset
+            if tag.startswith("I-"):
+                assert prev[2:] == tag[2:], (ins.text, ins.tags)
+
+
+def test_slot_tags_allowed_for_their_phrase_action_and_match_the_commands(sample):
+    domain, _, data = sample
+    for ins in data:
+        assert len(ins.spans) == len(ins.commands)
+        for (a, b), cmd in zip(ins.spans, ins.commands):
+            names = {t[2:] for t in ins.tags[a:b] if t != "O"}
+            assert names <= set(domain.allowed_slots.get(cmd.action, ())), (ins.text, cmd)
+            values = {}
+            for i in range(a, b):
+                tag = ins.tags[i]
+                if tag.startswith("B-"):
+                    values[tag[2:]] = [ins.tokens[i]]
+                elif tag.startswith("I-"):
+                    values[tag[2:]].append(ins.tokens[i])
+            assert {k: " ".join(v) for k, v in values.items()} == cmd.slot_values()
+
+
+def test_referents_point_at_an_earlier_phrase(sample):
+    _, _, data = sample
+    with_refs = 0
+    for ins in data:
+        for k, cmd in enumerate(ins.commands):
+            for slot in cmd.slots:
+                if slot.referent:
+                    with_refs += 1
+                    earlier = [s.value for c in ins.commands[:k] for s in c.slots]
+                    earlier += [" ".join(ins.tokens[a:b]) for a, b, _ in ins.mentions if b <= ins.spans[k][0]]
+                    earlier += [s.referent for c in ins.commands[:k] for s in c.slots]
+                    assert slot.referent in earlier, (ins.text, cmd)
+    assert with_refs > 100
+
+
+def test_phrases_concatenate_back_to_the_text_minus_connectives(sample):
+    _, grammar, data = sample
+    glue = _connective_tokens(grammar)
+    for ins in data:
+        inside = [i for a, b in ins.spans for i in range(a, b)]
+        assert inside == sorted(inside)
+        outside = [ins.tokens[i] for i in range(len(ins.tokens)) if i not in set(inside)]
+        assert set(outside) <= glue, (ins.text, outside)
+        assert all(ins.tags[i] == "O" for i in range(len(ins.tokens)) if i not in set(inside))
+
+
+def test_generation_is_reproducible_from_a_seed():
+    domain = load_domain("gpsr")
+    grammar, arena = load_grammar(domain), load_arena("default")
+    one = [i.to_json() for i in generate(grammar, arena, 50, seed=3)]
+    assert one == [i.to_json() for i in generate(grammar, arena, 50, seed=3)]
+    assert one != [i.to_json() for i in generate(grammar, arena, 50, seed=4)]
+
+
+def test_breadth_unique_texts_and_every_action_and_slot(sample):
+    domain, _, data = sample
+    stats = statistics(data)
+    assert stats["unique_share"] > 0.9
+    assert set(stats["actions"]) == set(domain.labels)
+    assert set(stats["slots"]) == set(domain.slots)
+    assert set(stats["commands_per_instruction"]) == {1, 2, 3, 4}
+
+
+def test_asr_noise_keeps_annotation_aligned():
+    domain = load_domain("gpsr")
+    sampler = Sampler(load_grammar(domain), load_arena("default"), seed=1,
+                      config=SamplerConfig(noise_rate=0.3))
+    for _ in range(300):
+        ins = sampler.instruction()
+        assert len(ins.tokens) == len(ins.tags)
+        for (a, b), cmd in zip(ins.spans, ins.commands):
+            tagged = {t[2:] for t in ins.tags[a:b] if t != "O"}
+            assert tagged == set(cmd.slot_values())
+
+
+def test_splits_hold_out_vocabulary_and_templates():
+    domain = load_domain("gpsr")
+    splits = build_splits(load_grammar(domain), load_arena("default"),
+                          DatasetConfig(train=400, dev=50, test=150, seed=2))
+    assert len(splits["test"]) == 150 and len(splits["train"]) == 400
+    train_persons = {s.value for i in splits["train"] for c in i.commands for s in c.slots if s.name == "person"}
+    vocab_persons = {s.value for i in splits["test_vocab"] for c in i.commands for s in c.slots if s.name == "person"}
+    arena_train, arena_held = load_arena("default").split(0.2, 2)
+    assert not (vocab_persons & set(arena_train.names))
+    assert vocab_persons & set(arena_held.names)
+    assert not (train_persons & set(arena_held.names))
+
+
+def test_grammar_errors_name_file_and_line(tmp_path):
+    bad = tmp_path / "g.yaml"
+    bad.write_text("domain: gpsr\nlexicon:\n  go: [go]\ncommands:\n  motion:\n"
+                   "    - $go to the {object $room}\nother: [dance]\n")
+    with pytest.raises(ConfigError) as err:
+        load_grammar(load_domain("gpsr"), bad)
+    assert err.value.line == 6 and "may not carry slot 'object'" in err.value.problem
