@@ -1,9 +1,7 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(robot_nlu)
 
-# Our messages use only built-in field types, so message_generation is the only
-# component needed at build time; std_msgs is a run-time dependency (topics).
-find_package(catkin REQUIRED COMPONENTS message_generation rospy)
+find_package(catkin REQUIRED COMPONENTS actionlib_msgs message_generation rospy std_msgs)
 
 catkin_python_setup()
 
@@ -14,12 +12,21 @@ add_message_files(FILES
 
 add_service_files(FILES
   Parse.srv
+  Split.srv
+  Classify.srv
+  CheckOther.srv
+  FillSlots.srv
+  Execute.srv
 )
 
-generate_messages()
+add_action_files(FILES
+  Execute.action
+)
+
+generate_messages(DEPENDENCIES actionlib_msgs std_msgs)
 
 catkin_package(
-  CATKIN_DEPENDS message_runtime rospy std_msgs
+  CATKIN_DEPENDS actionlib_msgs message_runtime rospy std_msgs
 )
 
 file(GLOB ROBOT_NLU_SCRIPTS ${PROJECT_SOURCE_DIR}/scripts/*)

@@ -14,7 +14,8 @@ SETUPTOOLS_VERSION := 80.9.0
 ROS_DEBS := python3-venv python3-rospy python3-rosmaster python3-roslaunch python3-rosservice \
   python3-rostopic python3-rosnode python3-rosparam python3-rosmsg python3-rostest \
   python3-std-msgs python3-std-srvs ros-std-msgs rosbash catkin ros-message-generation \
-  python3-actionlib python3-catkin-pkg
+  python3-actionlib python3-actionlib-msgs python3-catkin-pkg ros-actionlib-msgs libactionlib-msgs-dev \
+  ros-message-runtime libstd-msgs-dev
 
 # Runs a command with the venv first on PATH and the catkin workspace sourced.
 ROS_ENV = source $(VENV)/bin/activate && set +u && source $(WS)/devel/setup.bash && set -u && \
@@ -45,7 +46,7 @@ $(VENV)/.installed: $(PY) requirements.txt requirements-smach.txt setup.py
 	$(PY) -m pip install -q --no-deps --no-build-isolation -e .
 	touch $@
 
-$(WS)/devel/setup.bash: $(VENV)/.installed package.xml CMakeLists.txt $(wildcard msg/*.msg srv/*.srv)
+$(WS)/devel/setup.bash: $(VENV)/.installed package.xml CMakeLists.txt $(wildcard msg/*.msg srv/*.srv action/*.action scripts/*)
 	mkdir -p $(WS)/src
 	ln -sfn ../../.. $(WS)/src/robot_nlu
 	source $(VENV)/bin/activate

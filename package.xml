@@ -19,6 +19,7 @@
 
   <depend>rospy</depend>
   <depend>std_msgs</depend>
+  <depend>actionlib_msgs</depend>
 
   <exec_depend>actionlib</exec_depend>
   <exec_depend>smach</exec_depend>

@@ -81,6 +81,22 @@ objects:
     paper bag, plastic bag, shopping bag, storage box, bin]}
   decorations: {singular: decoration, items: [vase, candle, picture frame, flower pot,
     flowers, figurine, photo, lamp shade, pillow, cushion, blanket]}
+  clothes: {singular: piece of clothing, items: [shirt, t shirt, trousers, pants, jeans, shorts,
+    skirt, dress, socks, sweater, jumper, hoodie, coat, raincoat, belt, tie, pyjamas, underwear,
+    sneakers, boots, sandals, bathrobe, apron, uniform, vest]}
+  electronics: {singular: device, items: [mouse, keyboard, monitor, speaker, radio, router,
+    game controller, joystick, usb stick, hard drive, power bank, cable, extension cord, alarm
+    clock, calculator, smartwatch, e reader, printer, webcam, microphone]}
+  kitchenware: {singular: kitchen item, items: [napkins, napkin, tablecloth, placemat, oven mitt,
+    dish towel, colander, grater, peeler, rolling pin, can opener, bottle opener, corkscrew,
+    salad bowl, serving dish, pitcher, jug, carafe, coffee pot, toaster, blender, mixer, kettle
+    lid, aluminium foil, cling film, baking paper, sieve, tongs]}
+  stationery: {singular: office item, items: [stapler, paper clips, envelope, marker, highlighter,
+    eraser, sharpener, folder, binder, sticky notes, notepad, letter, documents, post, calendar,
+    diary, map, ticket, keychain, key lanyard]}
+  bathroom items: {singular: bathroom item, items: [towel rack, bath towel, hand towel, razor,
+    shaving cream, deodorant, hair dryer, lotion, sunscreen, cotton swabs, nail clipper, bath
+    mat, shower gel, conditioner, mouthwash, dental floss, soap dispenser, toilet brush]}
 gestures: [waving, raising their left arm, raising their right arm, raising their arms,
   pointing to the left, pointing to the right, pointing at the door, clapping, nodding,
   calling, shaking their head, holding a cup, holding a phone, drinking, eating, reading,

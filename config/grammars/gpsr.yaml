@@ -12,14 +12,14 @@ lexicon:
   det: [the, the, a, an, some, that, this]
   the: [the]
   go: [go, navigate, move, walk, drive, head, proceed, get, travel, run, come, roll]
-  find_v: [find, locate, look for, search for, spot, seek, look for and find, search, detect,
+  find_v: [find, locate, look for, search for, spot, seek, search, detect,
            identify, recognize]
   grasp_v: [grasp, pick up, take, grab, get, fetch, collect, pick, lift, take hold of, seize]
   place_v: [put, place, leave, set, drop, put down, set down, deposit, lay, position]
   bring_v: [bring, give, deliver, hand, pass, take, carry, fetch, get]
   deliver_v: [deliver, give, hand, pass, bring, take, carry, hand over]
   meet_v: [meet, get to know, introduce yourself to, greet, say hello to, talk to, contact,
-           find and meet, approach, salute]
+           approach, salute]
   guide_v: [guide, escort, lead, accompany, take, conduct, show the way to, walk, bring]
   follow_v: [follow, go after, come behind, track, follow after, stay behind, keep following]
   tell_v: [tell, say, say to, report, inform, let know, explain]
@@ -55,7 +55,6 @@ commands:
     - $ask $go (back|) (to|) {destination (here|home|there)}
     - $ask (enter|visit|reach|approach|go inside) the {destination $place}
     - $ask (get|come|go) (over|) to the {destination $room} (now|quickly|right now|)
-    - $ask leave the {source $room} and $go to the {destination $room}
     - $ask $go to the {destination $room} passing by the {source $placement}
     - $ask (exit|leave) the {source $room}
     - $ask (go|move|drive) (through|across) the {source $room} to the {destination $place}
@@ -66,7 +65,6 @@ commands:
     - $ask $meet_v {person $name} $at_loc the {destination $where}
     - $ask $meet_v the {person $person_desc} $at_loc the {destination $where}
     - $ask $meet_v {person $name} (who|that) is (waiting|standing|sitting) $at_loc the {destination $where}
-    - $ask $go to the {destination $where} and $meet_v {person $name}
     - $ask $meet_v {person $person_any} {destination (there|here)}
     - $ask $meet_v the {person person} {destination @place}
     - $ask (ask|) {person $name} (for|) (their|his|her) name $at_loc the {destination $where}

@@ -51,6 +51,140 @@ def cmd_dataset(args) -> int:
     return 0
 
 
+def _default_model(domain: str) -> str:
+    from .paths import models_dir
+    return str(models_dir() / domain)
+
+
+def cmd_train(args) -> int:
+    from .paths import config_dir
+    from .training import TrainConfig, train
+    from .types import read_jsonl
+    config = args.config or str(config_dir() / "train" / f"{args.domain or 'gpsr'}.yaml")
+    cfg = TrainConfig.load(config, domain=args.domain, arena=args.arena, seed=args.seed)
+    if args.train_size:
+        cfg.data = {**cfg.data, "train": args.train_size}
+    if args.epochs:
+        cfg.training = {**cfg.training, "epochs": args.epochs}
+    gold = {Path(f).stem: read_jsonl(f) for f in args.eval or []}
+    command = "python -m robot_nlu " + " ".join(sys.argv[1:]) if args.record_command is None else args.record_command
+    metrics = train(cfg, args.out, progress=not args.quiet, command=command, evaluate_on=gold)
+    print(f"trained {cfg.domain} in {metrics['train_seconds']} s -> {args.out}")
+    print(_score_table(metrics["sets"]))
+    return 0
+
+
+def _score_table(sets: dict) -> str:
+    cols = [("instruction_exact_match", "instr EM"), ("action_accuracy", "action"),
+            ("command_exact_match", "cmd EM"), ("slot_f1", "slot F1"), ("ood_rejection", "OOD rej"),
+            ("referent_accuracy", "referent"), ("split_accuracy", "split")]
+    width = max([len(n) for n in sets] + [4])
+    lines = [f"{'set':<{width}} {'n':>5} " + " ".join(f"{c[1]:>9}" for c in cols)]
+    for name, m in sets.items():
+        vals = " ".join(f"{m[k]:>9.3f}" if isinstance(m[k], float) else f"{'n/a':>9}" for k, _ in cols)
+        lines.append(f"{name:<{width}} {m['instructions']:>5} {vals}")
+    return "\n".join(lines)
+
+
+def cmd_evaluate(args) -> int:
+    from .pipeline import Parser
+    from .training import evaluate_parser
+    from .types import read_jsonl
+    parser = Parser.load(args.model)
+    results = {}
+    for gold_file in args.gold:
+        results[Path(gold_file).stem] = evaluate_parser(parser, read_jsonl(gold_file), strict=args.strict)
+    print(_score_table(results))
+    for name, m in results.items():
+        print(f"\n== {name}: per slot")
+        for slot, s in m["per_slot"].items():
+            print(f"  {slot:<14} precision {s['precision']:.3f} recall {s['recall']:.3f} support {s['support']}")
+        print(f"== {name}: action confusion (gold -> predicted)")
+        for pair, count in m["confusion"].items():
+            gold_a, pred_a = pair.split(" -> ")
+            if gold_a != pred_a:
+                print(f"  {pair}: {count}")
+        print(f"== {name}: {len(m['failures'])} failing instructions" + (" (first 25)" if len(m['failures']) > 25 else ""))
+        for f in m["failures"][:25]:
+            print(f"  {f['id']}: {f['text']}\n    gold: {_cfr(f['gold'])}\n    pred: {_cfr(f['predicted'])}")
+    if args.json:
+        Path(args.json).write_text(json.dumps(results, indent=2))
+    return 0
+
+
+def _cfr(commands: list) -> str:
+    """The RoCKIn command frame representation: ACTION(arg:"value",...)#ACTION(...)."""
+    parts = []
+    for c in commands:
+        slots = c["slots"] if isinstance(c["slots"], dict) else {s["name"]: s["value"] for s in c["slots"]}
+        parts.append(c["action"] + "(" + ",".join(f'{k}:"{v}"' for k, v in slots.items()) + ")")
+    return "#".join(parts)
+
+
+def cmd_parse(args) -> int:
+    from .pipeline import Parser
+    parser = Parser.load(args.model or _default_model(args.domain))
+    source = open(args.input, encoding="utf-8", errors="replace") if args.input else sys.stdin
+    with source:
+        for line in source:
+            text = line.rstrip("\n")
+            try:
+                commands = [c.to_json() for c in parser.parse(text)]
+                out = {"text": text, "commands": commands}
+            except ValueError as exc:
+                commands, out = [], {"text": text, "commands": [], "error": str(exc)}
+            sys.stdout.write((_cfr(commands) if args.format == "cfr" else json.dumps(out, ensure_ascii=False)) + "\n")
+            sys.stdout.flush()
+    return 0
+
+
+def cmd_bench(args) -> int:
+    from . import bench
+    if args.what == "generator":
+        result = bench.bench_generator(args.count, args.domain)
+    elif args.what == "latency":
+        result = bench.bench_latency(args.model or _default_model(args.domain), args.repeats, args.threads)
+    elif args.what == "split":
+        result = bench.bench_split(args.model or _default_model(args.domain), args.gold or [])
+    else:
+        from .ros.bench import bench_ros
+        result = bench_ros(args.model or _default_model(args.domain), args.repeats)
+    bench.print_json(result, args.json)
+    return 0
+
+
+def cmd_embeddings(args) -> int:
+    from . import embedding_training as et
+    if args.action == "train":
+        t0 = time.perf_counter()
+        sentences = et.corpus(args.generated, args.seed)
+        print(f"corpus: {et.sentences_stats(sentences)} ({time.perf_counter() - t0:.1f} s)", file=sys.stderr)
+        t0 = time.perf_counter()
+        if args.method == "word2vec":
+            emb = et.train_word2vec(sentences, dim=args.dim or 100, epochs=args.epochs or 5, seed=args.seed)
+        else:
+            emb = et.train_glove(sentences, dim=args.dim or 300, epochs=args.epochs or 25, seed=args.seed,
+                                 progress=not args.quiet)
+        Path(args.out).mkdir(parents=True, exist_ok=True)
+        emb.save(args.out)
+        print(f"trained {args.method} ({len(emb.vocab) - 1} words x {emb.dim}) in "
+              f"{time.perf_counter() - t0:.1f} s -> {args.out}")
+        print(json.dumps(et.intrinsic(emb), indent=2))
+        return 0
+    rows = {}
+    for kind, path in [("onehot", None), ("glove", None)] + [("file", p) for p in args.paths or []]:
+        emb, seconds = et.timed_load(kind, path)
+        rows[path or kind] = {"load_seconds": round(seconds, 3), **et.intrinsic(emb)}
+    from .bench import print_json
+    print_json(rows, args.json)
+    return 0
+
+
+def cmd_demo(args) -> int:
+    from .demo import run_demo
+    return run_demo(args)
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m robot_nlu", description=__doc__)
     sub = p.add_subparsers(dest="command", required=True)
@@ -76,6 +210,61 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--noise", type=float, default=0.0)
     d.add_argument("--out", required=True, help="output folder")
     d.set_defaults(func=cmd_dataset)
+
+    t = sub.add_parser("train", help="train a model bundle (generates its data)")
+    t.add_argument("--config", help="training YAML (default: config/train/DOMAIN.yaml)")
+    t.add_argument("--domain", help="gpsr or fbm3 (overrides the config)")
+    t.add_argument("--arena", help="arena name, YAML or CompetitionTemplate folder (overrides the config)")
+    t.add_argument("--seed", type=int)
+    t.add_argument("--train-size", type=int, help="training instructions (overrides the config)")
+    t.add_argument("--epochs", type=int)
+    t.add_argument("--eval", nargs="*", help="gold JSONL files to score the bundle on (never trained on)")
+    t.add_argument("--out", required=True)
+    t.add_argument("--quiet", action="store_true", help="no progress bars")
+    t.add_argument("--record-command", help=argparse.SUPPRESS)
+    t.set_defaults(func=cmd_train)
+
+    e = sub.add_parser("evaluate", help="score a bundle on gold JSONL files")
+    e.add_argument("--model", required=True)
+    e.add_argument("--gold", nargs="+", required=True)
+    e.add_argument("--strict", action="store_true", help="compare spans as they are (no article/preposition dropping)")
+    e.add_argument("--json", help="also write the results as JSON here")
+    e.set_defaults(func=cmd_evaluate)
+
+    r = sub.add_parser("parse", help="one instruction per input line -> one JSON (or CFR) line each")
+    r.add_argument("--model", help="bundle folder (default: models/DOMAIN)")
+    r.add_argument("--domain", default="gpsr")
+    r.add_argument("--format", choices=("jsonl", "cfr"), default="jsonl")
+    r.add_argument("--input", help="input file (default: stdin)")
+    r.set_defaults(func=cmd_parse)
+
+    b = sub.add_parser("bench", help="benchmarks that print numbers (also as JSON with --json)")
+    b.add_argument("what", choices=("generator", "latency", "split", "ros"))
+    b.add_argument("--domain", default="gpsr")
+    b.add_argument("--model")
+    b.add_argument("--count", type=int, default=100000, help="generator: instructions to generate")
+    b.add_argument("--repeats", type=int, default=300)
+    b.add_argument("--threads", type=int, default=1, help="torch threads for in-process parsing")
+    b.add_argument("--gold", nargs="*", help="split: gold JSONL files to score on")
+    b.add_argument("--json", help="also write the result here")
+    b.set_defaults(func=cmd_bench)
+
+    w = sub.add_parser("embeddings", help="train word vectors offline, or compare them")
+    w.add_argument("action", choices=("train", "bench"))
+    w.add_argument("--method", choices=("word2vec", "glove"), default="word2vec")
+    w.add_argument("--dim", type=int)
+    w.add_argument("--epochs", type=int)
+    w.add_argument("--generated", type=int, default=20000, help="generated commands added to the corpus")
+    w.add_argument("--seed", type=int, default=1)
+    w.add_argument("--out", help="train: folder for the vectors (use in a training config as kind: file)")
+    w.add_argument("--paths", nargs="*", help="bench: folders of vectors we trained")
+    w.add_argument("--json")
+    w.add_argument("--quiet", action="store_true")
+    w.set_defaults(func=cmd_embeddings)
+
+    m = sub.add_parser("demo", help="parse a few spoken-style instructions through the ROS service")
+    m.add_argument("--model", help="bundle folder (default: models/gpsr)")
+    m.set_defaults(func=cmd_demo)
     return p
 
 

@@ -33,6 +33,7 @@ class SamplerConfig:
     filler_rate: float = 0.05       # hesitation between commands
     noise_rate: float = 0.0         # ASR-like drop/swap of short words outside slots
     comma_rate: float = 0.3         # written-style commas between commands
+    run_on_rate: float = 0.15       # ASR-style: no connective words nor commas at all
 
 
 class Sampler:
@@ -140,13 +141,14 @@ class Sampler:
                             weights=cfg.command_weights[:cfg.max_commands - cfg.min_commands + 1])[0]
         tokens, tags, spans, commands, text_parts, mentions = [], [], [], [], [], []
         antecedents: dict[str, str] = {}
+        run_on = rng.random() < cfg.run_on_rate
         if rng.random() < cfg.prefix_rate:
             prefix = rng.choice(self.grammar.prefixes)
             text_parts.append(prefix)
             tokens += tokenize(prefix)
             tags += ["O"] * (len(tokens) - len(tags))
         for i in range(count):
-            if i:
+            if i and not run_on:
                 joint = rng.choice(self.grammar.connectives)
                 if rng.random() < cfg.filler_rate:
                     joint = f"{joint} {rng.choice(self.grammar.fillers)}"

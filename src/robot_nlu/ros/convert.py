@@ -25,20 +25,26 @@ def msg_to_command(msg: CommandMsg) -> Command:
                    slots=[Slot(s.name, s.value, s.referent) for s in msg.slots])
 
 
-def parse_handler(parse: Callable[[str, str], Sequence[Command]]):
-    """Wraps ``parse(text, domain)`` so that every request gets a response.
+def safe_parse(parse: Callable[[str, str], Sequence[Command]], text: str, domain: str = ""
+               ) -> tuple[list[Command], bool, str]:
+    """``(commands, ok, error)`` for any input; never raises.
 
     A ValueError is the parser's way of saying the request is bad (empty, too long, unknown
-    domain): it becomes ``ok: false`` with its message. Anything else is a bug, logged with
-    its traceback, and still answered, so the service never dies on a request.
+    domain): ``ok`` is false with its message. Anything else is a bug, logged with its
+    traceback, and still answered, so the node never dies on a request.
     """
+    try:
+        return list(parse(text, domain)), True, ""
+    except ValueError as exc:
+        return [], False, str(exc)
+    except Exception as exc:  # noqa: BLE001 - every request gets an answer
+        rospy.logerr("parse failed on %r:\n%s", str(text)[:200], traceback.format_exc())
+        return [], False, f"internal error: {exc}"
+
+
+def parse_handler(parse: Callable[[str, str], Sequence[Command]]):
+    """A robot_nlu/Parse service handler over ``parse(text, domain)``."""
     def handle(req):
-        try:
-            commands = parse(req.text, req.domain)
-            return ParseResponse(commands=[command_to_msg(c) for c in commands], ok=True, error="")
-        except ValueError as exc:
-            return ParseResponse(commands=[], ok=False, error=str(exc))
-        except Exception as exc:  # noqa: BLE001 - the service must answer every request
-            rospy.logerr("parse failed on %r:\n%s", req.text[:200], traceback.format_exc())
-            return ParseResponse(commands=[], ok=False, error=f"internal error: {exc}")
+        commands, ok, error = safe_parse(parse, req.text, req.domain)
+        return ParseResponse(commands=[command_to_msg(c) for c in commands], ok=ok, error=error)
     return handle

@@ -1,0 +1,14 @@
+# Default FBM3 model: `python -m robot_nlu train --config config/train/fbm3.yaml --out models/fbm3`
+domain: fbm3
+arena: default
+seed: 1
+data: {train: 16000, dev: 1500, test: 3000, noise: 0.02}
+embeddings: {kind: glove, cap: 50000}
+approach: 1
+crf: false
+rejection: svm
+models:
+  splitter: {cell: lstm, layers: 1, hidden: 96, bidirectional: true}
+  detector: {cell: lstm, layers: 1, hidden: 128, bidirectional: true}
+  tagger: {cell: lstm, layers: 2, hidden: 128, bidirectional: true}
+training: {epochs: 6, batch_size: 64, lr: 0.002, patience: 2, word_dropout: 0.15, min_count: 2, threads: 2}

@@ -1,0 +1,14 @@
+# Default GPSR model: `python -m robot_nlu train --config config/train/gpsr.yaml --out models/gpsr`
+domain: gpsr
+arena: default
+seed: 1
+data: {train: 16000, dev: 1500, test: 3000, noise: 0.02}
+embeddings: {kind: glove, cap: 50000}
+approach: 1
+crf: false
+rejection: class
+models:
+  splitter: {cell: lstm, layers: 1, hidden: 96, bidirectional: true}
+  detector: {cell: lstm, layers: 1, hidden: 128, bidirectional: true}
+  tagger: {cell: lstm, layers: 2, hidden: 128, bidirectional: true}
+training: {epochs: 6, batch_size: 64, lr: 0.002, patience: 2, word_dropout: 0.15, min_count: 2, threads: 2}

@@ -1,0 +1,116 @@
+"""Benchmarks that print numbers (speed and accuracy targets are checked here, not in tests)."""
+from __future__ import annotations
+
+import json
+import os
+import resource
+import statistics
+import time
+from pathlib import Path
+
+INSTRUCTIONS = {
+    1: ["go to the kitchen", "bring me a coke from the fridge", "find alex in the office"],
+    2: ["go to the living room and find the remote", "meet sophia at the sofa and guide her to the exit",
+        "grab the banana and put it on the counter"],
+    3: ["go to the kitchen, find the milk and bring it to me",
+        "go to the hallway, meet noah and follow him",
+        "find the cereal in the pantry, take it and deliver it to ava at the table"],
+    4: ["go to the kitchen, find a coke, grasp it and bring it to mary",
+        "navigate to the bedroom, look for the book, pick it up and place it on the desk",
+        "go to the entrance, meet lucas, guide him to the kitchen and answer his question"],
+}
+
+
+def _pct(values, q):
+    values = sorted(values)
+    return values[min(len(values) - 1, int(round(q * (len(values) - 1))))]
+
+
+def _summary(ms: list[float]) -> dict:
+    return {"p50_ms": round(statistics.median(ms), 3), "p99_ms": round(_pct(ms, 0.99), 3),
+            "mean_ms": round(statistics.fmean(ms), 3), "n": len(ms)}
+
+
+def rss_mb() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
+def bench_generator(count: int = 100000, domain: str = "gpsr", seed: int = 0) -> dict:
+    from .arena import load_arena
+    from .domain import load_domain
+    from .generator.dataset import generate, statistics as stats
+    from .generator.grammar import load_grammar
+    grammar = load_grammar(load_domain(domain))
+    arena = load_arena("default")
+    t0 = time.perf_counter()
+    data = generate(grammar, arena, count, seed)
+    seconds = time.perf_counter() - t0
+    s = stats(data)
+    return {"domain": domain, "instructions": count, "seconds": round(seconds, 2),
+            "per_second": round(count / seconds), "unique_share": round(s["unique_share"], 4),
+            "actions": s["actions"], "slots": s["slots"]}
+
+
+def bench_latency(model: str, repeats: int = 200, threads: int = 1) -> dict:
+    import torch
+
+    from .pipeline import Parser
+    torch.set_num_threads(threads)
+    t0 = time.perf_counter()
+    parser = Parser.load(model)
+    load_s = time.perf_counter() - t0
+    out = {"model": model, "threads": threads, "load_seconds": round(load_s, 3)}
+    for n, texts in INSTRUCTIONS.items():
+        for t in texts:
+            parser.parse(t)  # warm-up
+        ms = []
+        for i in range(repeats):
+            t = texts[i % len(texts)]
+            s = time.perf_counter()
+            parser.parse(t)
+            ms.append((time.perf_counter() - s) * 1000)
+        out[f"{n}_commands"] = _summary(ms)
+    out["rss_mb"] = round(rss_mb(), 1)
+    return out
+
+
+def bench_split(model: str, gold_files: list[str], generated: int = 600, seed: int = 99) -> dict:
+    """Split accuracy and end-to-end scores of the learned and the dependency splitter."""
+    from .arena import load_arena
+    from .generator.dataset import generate
+    from .generator.grammar import load_grammar
+    from .pipeline import Parser
+    from .splitting import DependencySplitter
+    from .training import evaluate_parser
+    from .types import read_jsonl
+    parser = Parser.load(model)
+    sets = {"generated": generate(load_grammar(parser.domain), load_arena("default").split(0.2, 1)[1],
+                                  generated, seed, prefix="bench")}
+    for f in gold_files:
+        sets[Path(f).stem] = read_jsonl(f)
+    dependency = DependencySplitter()
+    out = {}
+    for name, splitter in (("learned", None), ("dependency", dependency)):
+        parser.use_splitter(splitter)
+        for set_name, gold in sets.items():
+            t0 = time.perf_counter()
+            m = evaluate_parser(parser, gold)
+            out[f"{name}/{set_name}"] = {
+                "split_accuracy": round(m["split_accuracy"], 4),
+                "instruction_exact_match": round(m["instruction_exact_match"], 4),
+                "referent_accuracy": None if m["referent_accuracy"] is None else round(m["referent_accuracy"], 4),
+                "ms_per_instruction": round((time.perf_counter() - t0) * 1000 / len(gold), 2)}
+    parser.use_splitter(None)
+    return out
+
+
+def print_json(result: dict, out: str | None = None) -> None:
+    text = json.dumps(result, indent=2)
+    print(text)
+    if out:
+        Path(out).parent.mkdir(parents=True, exist_ok=True)
+        Path(out).write_text(text + "\n")
+
+
+def cpu_info() -> str:
+    return f"{os.cpu_count()} CPUs"

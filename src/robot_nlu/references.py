@@ -1,0 +1,50 @@
+"""Resolving pronouns and "there" against earlier commands of the same instruction.
+
+An object pronoun resolves to an object, a person pronoun to a person, "there" to a place;
+the domain says which slots hold which kind. "me" is the speaker and gets no referent.
+"""
+from __future__ import annotations
+
+from typing import Sequence
+
+from .domain import Domain
+from .types import Command, Slot
+
+PRONOUNS = {"object": {"it", "them", "this", "that", "these", "those", "one"},
+            "person": {"him", "her", "them", "they"},
+            "place": {"there"}}
+SPEAKER = {"me", "us", "myself", "here"}
+
+
+def _bare(value: str) -> str:
+    # FBM3 spans carry prepositions: "to it", "for it" resolve like "it".
+    words = value.split()
+    return words[-1] if words else ""
+
+
+def resolve(commands: Sequence[Command], domain: Domain,
+            mentions: Sequence[Sequence[Slot]] = ()) -> list[Command]:
+    """Commands with referents filled in. ``mentions[i]`` are things named in phrase i that are
+    not slots of its command (e.g. the wallet of "i lost my wallet"), also possible antecedents."""
+    kind_of = {slot: kind for kind, slots in domain.antecedents.items() for slot in slots}
+    latest: dict[str, str] = {}
+    out = []
+    for i, cmd in enumerate(commands):
+        slots = []
+        for s in cmd.slots:
+            kind = kind_of.get(s.name)
+            ref = s.referent
+            word = _bare(s.value)
+            if kind and not ref and len(s.value.split()) <= 2 and word in PRONOUNS[kind]:
+                ref = latest.get(kind, "")
+            slots.append(Slot(s.name, s.value, ref))
+        for s in list(slots) + list(mentions[i] if i < len(mentions) else ()):
+            kind = kind_of.get(s.name)
+            if not kind:
+                continue
+            if s.referent:
+                latest[kind] = s.referent
+            elif _bare(s.value) not in PRONOUNS[kind] and s.value not in SPEAKER:
+                latest[kind] = s.value
+        out.append(Command(cmd.action, slots, cmd.phrase, cmd.confidence))
+    return out

@@ -1,0 +1,107 @@
+"""Introspection for smach_viewer: smach_ros' server where installed, else our own.
+
+Ours publishes the same topics with the same message types as smach_ros (the smach_msgs
+definitions, built at run time with genpy so that their md5sums are the real ones), so the
+real smach_viewer can attach to a running executive on a machine without smach_ros.
+"""
+from __future__ import annotations
+
+import base64
+import pickle
+import threading
+
+import genpy.dynamic
+import rospy
+from std_msgs.msg import Header
+
+_HEADER = "\n" + "=" * 80 + "\nMSG: std_msgs/Header\n" + Header._full_text
+DEFINITIONS = {
+    "SmachContainerStructure": "Header header\nstring path\nstring[] children\nstring[] internal_outcomes\n"
+                               "string[] outcomes_from\nstring[] outcomes_to\nstring[] container_outcomes\n" + _HEADER,
+    "SmachContainerStatus": "Header header\nstring path\nstring[] initial_states\nstring[] active_states\n"
+                            "string local_data\nstring info\n" + _HEADER,
+    "SmachContainerInitialStatusCmd": "string path\nstring[] initial_states\nstring local_data\n",
+}
+MD5 = {"SmachContainerStructure": "3d3d1e0d0f99779ee9e58101a5dcf7ea",
+       "SmachContainerStatus": "5ba2bb79ac19e3842d562a191f2a675b",
+       "SmachContainerInitialStatusCmd": "45f8cf31fc29b829db77f23001f788d6"}
+
+
+def smach_msgs_classes() -> dict:
+    """The smach_msgs message classes: the installed package's, or built from the definitions."""
+    try:
+        from smach_msgs import msg
+        return {name: getattr(msg, name) for name in DEFINITIONS}
+    except ImportError:
+        out = {}
+        for name, text in DEFINITIONS.items():
+            out[name] = genpy.dynamic.generate_dynamic(f"smach_msgs/{name}", text)[f"smach_msgs/{name}"]
+        return out
+
+
+def _structure(container, path):
+    children, frm, to, outcome = [], [], [], []
+    for label in container.get_children():
+        children.append(label)
+    for (o, f, t) in container.get_internal_edges():
+        outcome.append(o)
+        frm.append(f)
+        to.append(t if t is not None else "None")
+    return children, outcome, frm, to
+
+
+class IntrospectionServer:
+    """What smach_ros.IntrospectionServer does for a flat container: structure and status on
+    ``NAME/smach/...`` every ``period`` seconds and on every transition."""
+
+    def __init__(self, name: str, container, path: str, period: float = 2.0):
+        self.name, self.container, self.path, self.period = name.rstrip("/"), container, path, period
+        self.msgs = smach_msgs_classes()
+        self._lock = threading.Lock()
+        self._timer = None
+
+    def start(self):
+        base = f"{self.name}/smach"
+        self._structure_pub = rospy.Publisher(base + "/container_structure", self.msgs["SmachContainerStructure"],
+                                              queue_size=1, latch=True)
+        self._status_pub = rospy.Publisher(base + "/container_status", self.msgs["SmachContainerStatus"],
+                                           queue_size=10, latch=True)
+        self._init_sub = rospy.Subscriber(base + "/container_init", self.msgs["SmachContainerInitialStatusCmd"],
+                                          self._on_init)
+        self.container.register_transition_cb(lambda *a: self.publish())
+        self.container.register_start_cb(lambda *a: self.publish())
+        self.container.register_termination_cb(lambda *a: self.publish())
+        self._timer = rospy.Timer(rospy.Duration(self.period), lambda _: self.publish())
+        self.publish()
+
+    def stop(self):
+        if self._timer:
+            self._timer.shutdown()
+
+    def publish(self):
+        with self._lock:
+            children, outcome, frm, to = _structure(self.container, self.path)
+            self._structure_pub.publish(self.msgs["SmachContainerStructure"](
+                header=Header(stamp=rospy.Time.now()), path=self.path, children=children,
+                internal_outcomes=outcome, outcomes_from=frm, outcomes_to=to,
+                container_outcomes=list(self.container.get_registered_outcomes())))
+            try:
+                data = base64.b64encode(pickle.dumps(dict(self.container.userdata._data), 2)).decode("ascii")
+            except Exception:  # noqa: BLE001 - unpicklable userdata must not stop introspection
+                data = ""
+            self._status_pub.publish(self.msgs["SmachContainerStatus"](
+                header=Header(stamp=rospy.Time.now()), path=self.path,
+                initial_states=list(self.container.get_initial_states()),
+                active_states=list(self.container.get_active_states()), local_data=data, info=""))
+
+    def _on_init(self, msg):
+        if msg.path == self.path and msg.initial_states:
+            self.container.set_initial_state(list(msg.initial_states))
+
+
+def make_introspection(name: str, container, path: str):
+    try:
+        import smach_ros
+        return smach_ros.IntrospectionServer(name, container, path)
+    except ImportError:
+        return IntrospectionServer(name, container, path)

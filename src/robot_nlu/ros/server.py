@@ -1,0 +1,41 @@
+"""nlu_server: the Parse service, one service per parser stage, and a text topic."""
+from __future__ import annotations
+
+import json
+
+import rospy
+from std_msgs.msg import String
+
+from robot_nlu.srv import Parse
+
+from ..bundle import BundleError
+from ..paths import models_dir
+from ..pipeline import Parser
+from .convert import parse_handler, safe_parse
+from .stages import LocalStages, serve_stages
+
+
+def main():
+    rospy.init_node("robot_nlu")
+    domain = rospy.get_param("~domain", "gpsr")
+    model = rospy.get_param("~model", "") or str(models_dir() / domain)
+    extra = rospy.get_param("~extra_models", {})  # {"fbm3": "/path/to/models/fbm3"}
+    try:
+        parsers = {d: Parser.load(path) for d, path in {domain: model, **extra}.items()}
+    except BundleError as exc:
+        rospy.logfatal("robot_nlu cannot start: %s", exc)
+        raise SystemExit(1)
+    stages = LocalStages(parsers, domain)
+    rospy.Service("~parse", Parse, parse_handler(stages.parse))
+    serve_stages(stages)
+    pub = rospy.Publisher("~commands", String, queue_size=10)
+
+    def on_text(msg: String):
+        # Topic-based robots get the same answer as the service, as JSON.
+        commands, ok, error = safe_parse(stages.parse, msg.data)
+        pub.publish(String(data=json.dumps({"text": msg.data, "ok": ok, "error": error,
+                                            "commands": [c.to_json() for c in commands]})))
+    rospy.Subscriber("~text", String, on_text, queue_size=10)
+    rospy.loginfo("robot_nlu ready: %s on %s (domains: %s)", rospy.resolve_name("~parse"), model,
+                  ", ".join(sorted(parsers)))
+    rospy.spin()

@@ -1,0 +1,68 @@
+"""sim_skills: stands in for the robot's skills so the whole loop runs without a robot.
+
+Serves every dispatch target of config/dispatch.yaml, logs each request (``~log``, JSON),
+and fails or dawdles on demand: ``~fail`` (list of actions that fail) and ``~seconds``
+(how long an action-type skill takes) are read on every request.
+"""
+from __future__ import annotations
+
+import json
+import time
+
+import actionlib
+import rospy
+from std_msgs.msg import String
+
+from robot_nlu.msg import ExecuteAction, ExecuteResult
+from robot_nlu.srv import Execute, ExecuteResponse
+
+from ..dispatching import load_dispatch_rules
+from .convert import msg_to_command
+
+
+class ActionSkill:
+    """An actionlib skill that takes ``~seconds`` and can be cancelled meanwhile."""
+
+    def __init__(self, name, action, do):
+        self.action, self.do = action, do
+        self.server = actionlib.SimpleActionServer(name, ExecuteAction, execute_cb=self.run, auto_start=False)
+        self.server.start()
+
+    def run(self, goal):
+        deadline = time.monotonic() + float(rospy.get_param("~seconds", 0.0))
+        while time.monotonic() < deadline:
+            if self.server.is_preempt_requested():
+                self.server.set_preempted(ExecuteResult(False, "preempted"))
+                return
+            time.sleep(0.02)
+        ok, text = self.do(self.action, goal.command)
+        self.server.set_succeeded(ExecuteResult(ok, text))
+
+
+def main():
+    rospy.init_node("sim_skills")
+    rules = load_dispatch_rules(rospy.get_param("~dispatch", "") or None)
+    log = rospy.Publisher("~log", String, queue_size=50, latch=False)
+    keep = []
+
+    def do(action, msg) -> tuple[bool, str]:
+        cmd = msg_to_command(msg)
+        fail = action in rospy.get_param("~fail", [])
+        what = ", ".join(f"{s.name}={s.referent or s.value}" for s in cmd.slots)
+        text = f"{'FAILED ' if fail else ''}{action}({what})"
+        rospy.loginfo("sim_skills: %s", text)
+        log.publish(String(data=json.dumps({"action": action, "slots": cmd.slot_values(),
+                                            "referents": cmd.referents(), "success": not fail})))
+        return not fail, text
+
+    for action, target in rules.targets.items():
+        if target.type == "service":
+            keep.append(rospy.Service(target.name, Execute,
+                                      lambda req, a=action: ExecuteResponse(*do(a, req.command))))
+        elif target.type == "action":
+            keep.append(ActionSkill(target.name, action, do))
+        elif target.type == "topic":
+            from robot_nlu.msg import Command as CommandMsg
+            keep.append(rospy.Subscriber(target.name, CommandMsg, lambda m, a=action: do(a, m)))
+    rospy.loginfo("sim_skills ready: %s", ", ".join(f"{a} ({t.type} {t.name})" for a, t in rules.targets.items()))
+    rospy.spin()

@@ -1,0 +1,146 @@
+"""The parser's stages as the executive sees them: in-process (the library) or remote
+(nlu_server's stage services). Both take and return the same plain values, so the state
+machine does not care where the NLU runs."""
+from __future__ import annotations
+
+import threading
+from dataclasses import dataclass
+
+import numpy as np
+import rospy
+
+from robot_nlu.srv import CheckOther, Classify, FillSlots, Split
+
+from ..pipeline import Parser
+from ..types import Command
+from .convert import command_to_msg, msg_to_command
+
+
+@dataclass
+class Decisions:
+    actions: list[str]
+    confidences: list[float]
+    rejected: list[bool]
+
+
+class LocalStages:
+    def __init__(self, parsers: dict[str, Parser], default_domain: str):
+        self.parsers, self.default = parsers, default_domain
+        self.lock = threading.Lock()  # torch modules are shared between service threads
+
+    def parser(self, domain: str = "") -> Parser:
+        domain = (domain or self.default).strip().lower()
+        if domain not in self.parsers:
+            raise ValueError(f"unknown domain {domain!r} (this server has: {', '.join(sorted(self.parsers))})")
+        return self.parsers[domain]
+
+    def split(self, text: str, domain: str = "") -> tuple[list[str], list[str]]:
+        p = self.parser(domain)
+        with self.lock:
+            tokens = p.tokens(text)
+            return tokens, [" ".join(tokens[a:b]) for a, b in p.split(tokens)]
+
+    def classify(self, phrases: list[str], domain: str = "") -> tuple[list[str], np.ndarray]:
+        p = self.parser(domain)
+        with self.lock:
+            return list(p.domain.labels), p.classify([ph.split() for ph in phrases])
+
+    def check_other(self, scores: np.ndarray, domain: str = "") -> Decisions:
+        p = self.parser(domain)
+        scores = np.asarray(scores, np.float32).reshape(-1, len(p.domain.labels))
+        with self.lock:
+            d = p.check_other(scores)
+        return Decisions([x.action for x in d], [x.confidence for x in d], [x.rejected for x in d])
+
+    def fill_slots(self, phrases: list[str], actions: list[str], confidences: list[float],
+                   domain: str = "") -> list[Command]:
+        if not (len(phrases) == len(actions) == len(confidences)):
+            raise ValueError(f"{len(phrases)} phrases, {len(actions)} actions and {len(confidences)} "
+                             "confidences: one of each per phrase")
+        p = self.parser(domain)
+        with self.lock:
+            return p.build_commands([ph.split() for ph in phrases], actions, confidences)
+
+    def parse(self, text: str, domain: str = "") -> list[Command]:
+        p = self.parser(domain)
+        with self.lock:
+            return p.parse(text)
+
+
+class RemoteStages:
+    """The same calls through nlu_server's services (``NS/split``, ``NS/classify``, ...)."""
+
+    def __init__(self, namespace: str = "/robot_nlu", timeout: float = 30.0):
+        self.ns = namespace.rstrip("/")
+        self._proxies = {}
+        for name, srv in (("split", Split), ("classify", Classify), ("check_other", CheckOther),
+                          ("fill_slots", FillSlots)):
+            rospy.wait_for_service(f"{self.ns}/{name}", timeout=timeout)
+            self._proxies[name] = rospy.ServiceProxy(f"{self.ns}/{name}", srv, persistent=False)
+
+    def _call(self, name, **kwargs):
+        resp = self._proxies[name](**kwargs)
+        if not resp.ok:
+            raise ValueError(resp.error)
+        return resp
+
+    def split(self, text, domain=""):
+        r = self._call("split", text=text, domain=domain)
+        return list(r.tokens), list(r.phrases)
+
+    def classify(self, phrases, domain=""):
+        r = self._call("classify", phrases=list(phrases), domain=domain)
+        return list(r.labels), np.asarray(r.scores, np.float32).reshape(len(phrases), len(r.labels))
+
+    def check_other(self, scores, domain=""):
+        scores = np.asarray(scores, np.float32)
+        r = self._call("check_other", scores=scores.ravel().tolist(), phrases=len(scores), domain=domain)
+        return Decisions(list(r.actions), list(r.confidences), list(r.rejected))
+
+    def fill_slots(self, phrases, actions, confidences, domain=""):
+        r = self._call("fill_slots", phrases=list(phrases), actions=list(actions),
+                       confidences=list(confidences), domain=domain)
+        return [msg_to_command(c) for c in r.commands]
+
+
+def serve_stages(stages: LocalStages):
+    """Advertises ``~split``, ``~classify``, ``~check_other`` and ``~fill_slots``."""
+    from robot_nlu.srv import CheckOtherResponse, ClassifyResponse, FillSlotsResponse, SplitResponse
+
+    def guarded(fn, response, empty):
+        def handle(req):
+            try:
+                return response(ok=True, error="", **fn(req))
+            except ValueError as exc:
+                return response(ok=False, error=str(exc), **empty)
+            except Exception as exc:  # noqa: BLE001 - every request gets an answer
+                rospy.logerr("stage failed: %r", exc)
+                return response(ok=False, error=f"internal error: {exc}", **empty)
+        return handle
+
+    def split(req):
+        tokens, phrases = stages.split(req.text, req.domain)
+        return {"tokens": tokens, "phrases": phrases}
+
+    def classify(req):
+        labels, scores = stages.classify(list(req.phrases), req.domain)
+        return {"labels": labels, "scores": scores.ravel().tolist()}
+
+    def check_other(req):
+        n = len(stages.parser(req.domain).domain.labels)
+        if len(req.scores) != req.phrases * n:
+            raise ValueError(f"{len(req.scores)} scores for {req.phrases} phrases x {n} labels")
+        d = stages.check_other(np.asarray(req.scores, np.float32), req.domain)
+        return {"actions": d.actions, "confidences": d.confidences, "rejected": d.rejected}
+
+    def fill_slots(req):
+        cmds = stages.fill_slots(list(req.phrases), list(req.actions), list(req.confidences), req.domain)
+        return {"commands": [command_to_msg(c) for c in cmds]}
+
+    return [
+        rospy.Service("~split", Split, guarded(split, SplitResponse, {"tokens": [], "phrases": []})),
+        rospy.Service("~classify", Classify, guarded(classify, ClassifyResponse, {"labels": [], "scores": []})),
+        rospy.Service("~check_other", CheckOther, guarded(check_other, CheckOtherResponse,
+                                                          {"actions": [], "confidences": [], "rejected": []})),
+        rospy.Service("~fill_slots", FillSlots, guarded(fill_slots, FillSlotsResponse, {"commands": []})),
+    ]

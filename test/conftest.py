@@ -1,0 +1,17 @@
+"""Shared fixtures: a tiny GPSR bundle trained once per test session (seconds, not minutes)."""
+import pytest
+import torch
+
+from robot_nlu.paths import config_dir
+from robot_nlu.pipeline import Parser
+from robot_nlu.training import TrainConfig, train
+
+
+@pytest.fixture(scope="session")
+def tiny(tmp_path_factory):
+    torch.set_num_threads(1)
+    out = tmp_path_factory.mktemp("tiny") / "gpsr"
+    cfg = TrainConfig.load(config_dir() / "train" / "tiny.yaml", domain="gpsr")
+    cfg.training["threads"] = 1
+    metrics = train(cfg, out, progress=False, command="test")
+    return out, metrics, Parser.load(out)

@@ -1,0 +1,147 @@
+"""The whole loop on a private master: nlu_server, gpsr_executive and sim_skills."""
+import json
+import queue
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+import rospy
+from std_msgs.msg import Empty, String
+
+from robot_nlu.paths import models_dir, package_root
+from robot_nlu.pipeline import Parser
+from robot_nlu.ros.introspection import MD5
+from robot_nlu.ros.stages import LocalStages, RemoteStages
+
+SCRIPTS = package_root() / "scripts"
+MODEL = models_dir() / "gpsr"
+EXEC = "/gpsr_executive"
+
+
+def _start(ros_env, name, *args):
+    return subprocess.Popen([sys.executable, str(SCRIPTS / name), *args], env=ros_env)
+
+
+@pytest.fixture(scope="module")
+def loop(ros_env, ros_node):
+    procs = [_start(ros_env, "nlu_server", f"_model:={MODEL}", "__name:=nlu_exec"),
+             _start(ros_env, "sim_skills"),
+             _start(ros_env, "gpsr_executive", "_nlu:=/nlu_exec", "_mode:=remote")]
+    results, says, skills = queue.Queue(), queue.Queue(), queue.Queue()
+    subs = [rospy.Subscriber(f"{EXEC}/result", String, lambda m: results.put(json.loads(m.data))),
+            rospy.Subscriber(f"{EXEC}/say", String, lambda m: says.put(m.data)),
+            rospy.Subscriber("/sim_skills/log", String, lambda m: skills.put(json.loads(m.data)))]
+    pub = rospy.Publisher(f"{EXEC}/instruction", String, queue_size=10)
+    cancel = rospy.Publisher(f"{EXEC}/cancel", Empty, queue_size=1)
+    deadline = time.monotonic() + 90
+    while pub.get_num_connections() == 0 or cancel.get_num_connections() == 0:
+        assert time.monotonic() < deadline, "gpsr_executive did not come up"
+        assert all(p.poll() is None for p in procs), "a node died at start"
+        time.sleep(0.1)
+    rospy.wait_for_service("/skills/meet", timeout=30)
+
+    def say(text, timeout=60):
+        for q in (results, skills, says):
+            while not q.empty():
+                q.get()
+        pub.publish(String(data=text))
+        return results.get(timeout=timeout)
+
+    yield {"say": say, "skills": skills, "says": says, "cancel": cancel, "results": results, "pub": pub}
+    for s in subs:
+        s.unregister()
+    for p in procs:
+        p.terminate()
+    for p in procs:
+        p.wait(10)
+
+
+def _drain(q):
+    out = []
+    while not q.empty():
+        out.append(q.get())
+    return out
+
+
+def test_instruction_runs_end_to_end_through_the_skills(loop):
+    rospy.set_param("/sim_skills/fail", [])
+    rospy.set_param("/sim_skills/seconds", 0.0)
+    result = loop["say"]("go to the kitchen, find the milk and bring it to me")
+    assert result["outcome"] == "succeeded", result
+    assert [c["action"] for c in result["commands"]] == ["motion", "find", "take"]
+    done = _drain(loop["skills"])
+    assert [d["action"] for d in done] == ["motion", "find", "take"]
+    assert done[2]["referents"] == {"object": "milk"}
+
+
+def test_failing_skill_is_reported_and_the_machine_loops(loop):
+    rospy.set_param("/sim_skills/fail", ["find"])
+    try:
+        result = loop["say"]("go to the kitchen and find the milk")
+        assert result["outcome"] == "failed" and "find failed" in result["error"]
+        assert [d["outcome"] for d in result["done"]] == ["succeeded", "failed"]
+    finally:
+        rospy.set_param("/sim_skills/fail", [])
+    assert loop["say"]("go to the kitchen")["outcome"] == "succeeded"
+
+
+def test_out_of_domain_goes_to_clarification_not_to_a_skill(loop):
+    result = loop["say"]("what is the capital of france")
+    assert result["outcome"] == "clarify"
+    assert _drain(loop["skills"]) == []
+    assert "cannot" in loop["says"].get(timeout=10)
+
+
+def test_empty_instruction_is_not_understood(loop):
+    result = loop["say"]("   ")
+    assert result["outcome"] == "not_understood" and "empty" in result["error"]
+
+
+def test_preemption_cancels_the_running_skill(loop):
+    rospy.set_param("/sim_skills/seconds", 5.0)
+    try:
+        for q in (loop["results"], loop["skills"]):
+            _drain(q)
+        loop["pub"].publish(String(data="go to the bedroom"))
+        time.sleep(1.5)
+        loop["cancel"].publish(Empty())
+        result = loop["results"].get(timeout=30)
+        assert result["outcome"] == "preempted", result
+    finally:
+        rospy.set_param("/sim_skills/seconds", 0.0)
+    assert loop["say"]("go to the kitchen")["outcome"] == "succeeded"
+
+
+def test_introspection_topics_carry_the_states_and_transitions(loop):
+    from robot_nlu.ros.introspection import smach_msgs_classes
+    msgs = smach_msgs_classes()
+    assert {n: c._md5sum for n, c in msgs.items()} == MD5
+    structure = rospy.wait_for_message(f"{EXEC}/smach/container_structure", msgs["SmachContainerStructure"], 10)
+    assert {"Listen", "Split", "Classify", "CheckOther", "FillSlots", "Dispatch"} <= set(structure.children)
+    edges = set(zip(structure.outcomes_from, structure.internal_outcomes, structure.outcomes_to))
+    assert ("Listen", "heard", "Split") in edges and ("CheckOther", "checked", "FillSlots") in edges
+    seen = set()
+    sub = rospy.Subscriber(f"{EXEC}/smach/container_status", msgs["SmachContainerStatus"],
+                           lambda m: seen.update(m.active_states))
+    time.sleep(0.5)
+    loop["say"]("go to the kitchen")
+    time.sleep(0.5)
+    sub.unregister()
+    assert {"Split", "Classify", "CheckOther", "FillSlots", "Dispatch"} <= seen
+
+
+def test_in_process_and_remote_stages_give_identical_commands(loop):
+    local = LocalStages({"gpsr": Parser.load(MODEL)}, "gpsr")
+    remote = RemoteStages("/nlu_exec", timeout=10)
+    for text in ["go to the kitchen, find the milk and bring it to me", "meet sophia at the sofa and guide her",
+                 "turn off the radio and follow me"]:
+        results = []
+        for stages in (local, remote):
+            _, phrases = stages.split(text)
+            _, scores = stages.classify(phrases)
+            d = stages.check_other(scores)
+            results.append(([c.to_json() for c in stages.fill_slots(phrases, d.actions, d.confidences)],
+                            np.round(scores, 3).tolist()))
+        assert results[0] == results[1], text

@@ -1,0 +1,123 @@
+"""Tiny models on tiny generated data: they must learn, round-trip and stay well-formed."""
+import io
+import json
+import shutil
+
+import pytest
+import torch
+
+from robot_nlu import cli
+from robot_nlu.bundle import BundleError
+from robot_nlu.models import iob_transitions, viterbi
+from robot_nlu.pipeline import Parser, slots_from_tags
+
+
+def test_tiny_model_learns_well_above_chance(tiny):
+    _, metrics, _ = tiny
+    test = metrics["sets"]["test_iid"]
+    assert test["action_accuracy"] > 0.6      # chance is 1/11
+    assert test["slot_f1"] > 0.5
+    assert test["split_accuracy"] > 0.5
+
+
+def test_bundle_round_trips(tiny, tmp_path):
+    folder, _, parser = tiny
+    text = "go to the kitchen and bring me a coke"
+    again = Parser.load(folder)
+    assert [c.to_json() for c in again.parse(text)] == [c.to_json() for c in parser.parse(text)]
+    card = (folder / "METRICS.md").read_text()
+    assert "instruction EM" in card and "Trained by: `test`" in card
+    manifest = json.loads((folder / "manifest.json").read_text())
+    assert manifest["format"] == 1 and "torch" in manifest["versions"]
+
+
+def test_approach_one_drops_slots_the_action_may_not_carry(tiny):
+    _, _, parser = tiny
+    phrase = "grasp the cup from the kitchen table".split()
+    (as_grasp,), _ = parser.fill_slots([phrase], ["grasp"])
+    (as_motion,), (mentions,) = parser.fill_slots([phrase], ["motion"])
+    assert all(s.name in ("object", "source") for s in as_grasp)
+    assert "object" not in {s.name for s in as_motion}
+    assert {s.name for s in as_grasp} - {s.name for s in as_motion} <= {s.name for s in mentions} | {"source"}
+
+
+def test_clearly_out_of_domain_phrases_are_rejected(tiny):
+    _, _, parser = tiny
+    commands = parser.parse("what is the capital of france")
+    assert [c.action for c in commands] == ["other"] and commands[0].slots == []
+
+
+@pytest.mark.parametrize("method", ["svm", "class"])
+def test_shipped_model_rejects_out_of_domain_and_keeps_commands(method):
+    from robot_nlu.paths import models_dir
+    parser = Parser.load(models_dir() / "gpsr")
+    other = [p.split() for p in ["what is the capital of france", "turn on the lights", "sing a song for me",
+                                 "i am hungry", "wash the dishes"]]
+    inside = [p.split() for p in ["go to the kitchen", "bring me a coke", "follow me", "find the milk"]]
+    rejected = parser.rejector.reject(parser.classify(other + inside), method)
+    assert rejected.tolist() == [True] * len(other) + [False] * len(inside)
+
+
+def test_bad_input_is_a_clear_error_not_a_crash(tiny):
+    _, _, parser = tiny
+    for bad, message in [("", "empty"), ("  \t ", "empty"), ("!!!", "empty"), ("x" * 5000, "too long"),
+                         (" ".join(["go"] * 400), "too long"), (None, "must be text")]:
+        with pytest.raises(ValueError, match=message):
+            parser.parse(bad)
+    assert parser.parse("日本語のテキスト") is not None  # other scripts: parsed (as other), not a crash
+
+
+def test_parse_cli_keeps_one_line_per_input_line(tiny, tmp_path, monkeypatch, capsys):
+    folder, _, _ = tiny
+    src = tmp_path / "in.txt"
+    src.write_text("go to the kitchen\n\nfind the milk and bring it to me\n\x00\x01\n")
+    assert cli.main(["parse", "--model", str(folder), "--input", str(src)]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert len(lines) == 4
+    rows = [json.loads(line) for line in lines]
+    assert rows[1]["commands"] == [] and "empty" in rows[1]["error"]
+    assert rows[0]["text"] == "go to the kitchen" and rows[0]["commands"]
+    monkeypatch.setattr("sys.stdin", io.StringIO("go to the kitchen\n"))
+    assert cli.main(["parse", "--model", str(folder), "--format", "cfr"]) == 0
+    assert "(" in capsys.readouterr().out
+
+
+def test_broken_bundles_are_refused_clearly(tiny, tmp_path):
+    folder, _, _ = tiny
+    with pytest.raises(BundleError, match="not a directory"):
+        Parser.load(tmp_path / "nothing")
+    copy = tmp_path / "copy"
+    shutil.copytree(folder, copy)
+    (copy / "weights.pt").write_bytes((copy / "weights.pt").read_bytes()[:100])
+    with pytest.raises(BundleError, match="weights.pt: corrupt or truncated"):
+        Parser.load(copy)
+    (copy / "weights.pt").unlink()
+    with pytest.raises(BundleError, match="weights.pt: missing"):
+        Parser.load(copy)
+    manifest = json.loads((folder / "manifest.json").read_text())
+    manifest["format"] = 99
+    (copy / "manifest.json").write_text(json.dumps(manifest))
+    with pytest.raises(BundleError, match="format 99"):
+        Parser.load(copy)
+
+
+def test_constrained_decoding_never_outputs_invalid_iob():
+    tags = ["O", "B-object", "I-object", "B-person", "I-person"]
+    trans, start = iob_transitions(tags)
+    torch.manual_seed(0)
+    em = torch.randn(200, 9, len(tags)) * 5
+    lengths = torch.randint(1, 10, (200,))
+    for path, n in zip(viterbi(em, lengths, torch.tensor(trans), torch.tensor(start),
+                               torch.zeros(len(tags))), lengths.tolist()):
+        assert len(path) == n
+        names = [tags[i] for i in path]
+        for prev, cur in zip(["O"] + names, names):
+            if cur.startswith("I-"):
+                assert prev[2:] == cur[2:]
+
+
+def test_slots_from_tags_reads_runs():
+    toks = "deliver a coke to peter at the living room".split()
+    tags = ["O", "O", "B-object", "O", "B-person", "O", "O", "B-destination", "I-destination"]
+    assert [(s.name, s.value) for s in slots_from_tags(toks, tags)] == [
+        ("object", "coke"), ("person", "peter"), ("destination", "living room")]
