@@ -16,6 +16,9 @@ lexicon:
   prep_at: [in, on, at, near, next to, beside, in front of, behind, under, on top of, inside,
             close to, by, over, in the center of, at the end of, to the left of, to the right of]
   prep_to: [to, into, in, towards, toward, inside, near, next to, in front of, close to, at, beside, behind]
+  # Bringing moves the theme somewhere: directional prepositions only ("take the cup in the
+  # kitchen" is a taking of the cup that is in the kitchen).
+  prep_dir: [to, to, into, towards, toward, onto, over to, back to, up to, down to]
   prep_on: [on, in, into, inside, on top of, onto, near, next to, under, beside, at, in the center of]
   prep_from: [from, off, out of, away from]
   go: [go, move, walk, navigate, drive, head, come, get, proceed, run, roll, reach]
@@ -66,16 +69,16 @@ commands:
   BRINGING:
     - $ask $bring_v {beneficiary $ben} {theme $np}
     - $ask $bring_v {theme $np} {beneficiary to $ben}
-    - $ask $bring_v {theme $np} {goal $prep_to $loc_np}
+    - $ask $bring_v {theme $np} {goal $prep_dir $loc_np}
     - $ask $bring_v {theme $np} {goal (here|there)}
-    - $ask $bring_v {theme $np} {source $prep_from $loc_np} {goal $prep_to $loc_np}
+    - $ask $bring_v {theme $np} {source $prep_from $loc_np} {goal $prep_dir $loc_np}
     - $ask $bring_v {beneficiary $ben} {theme $np} {source $prep_from $loc_np}
     - $ask $bring_v {theme $np} {source $prep_from $loc_np} {beneficiary to $ben}
     - $ask $bring_v {theme @object} {goal (here|there|to me)}
-    - $ask $bring_v {theme @object} {goal $prep_to $loc_np}
+    - $ask $bring_v {theme @object} {goal $prep_dir $loc_np}
     - $ask $bring_v {theme @object} {beneficiary to $ben}
     - $ask $bring_v {beneficiary $ben} {theme @object}
-    - $ask $bring_v {theme $np} {goal $prep_to $loc_np} {source $prep_from $loc_np}
+    - $ask $bring_v {theme $np} {goal $prep_dir $loc_np} {source $prep_from $loc_np}
     - $ask (serve|offer) {theme $np} {beneficiary to $ben}
 
 other:

@@ -6,7 +6,7 @@ data: {train: 16000, dev: 1500, test: 3000, noise: 0.02}
 embeddings: {kind: glove, cap: 50000}
 approach: 1
 crf: false
-rejection: class
+rejection: auto
 models:
   splitter: {cell: lstm, layers: 1, hidden: 96, bidirectional: true}
   detector: {cell: lstm, layers: 1, hidden: 128, bidirectional: true}

@@ -114,3 +114,45 @@ def print_json(result: dict, out: str | None = None) -> None:
 
 def cpu_info() -> str:
     return f"{os.cpu_count()} CPUs"
+
+
+VOICES = (("en-us", 150, 0.0), ("en-gb", 170, 0.0), ("en-us", 130, 0.01))
+
+
+def bench_speech(gold_files: list[str], models: dict[str, str], limit: int = 0, voices=VOICES) -> dict:
+    """Synthesise gold sentences with espeak-ng, transcribe them, and score WER, real-time
+    factor and the parser on the transcripts next to the parser on the text."""
+    import tempfile
+    from dataclasses import replace
+
+    from .arena import load_arena
+    from .asr import WhisperASR, arena_bias, synthesize, word_error_rate
+    from .pipeline import Parser
+    from .training import evaluate_parser
+    from .types import read_jsonl
+    asr = WhisperASR(prompt=arena_bias(load_arena("default")))
+    out = {"engine": asr.name, "voices": [list(v) for v in voices]}
+    with tempfile.TemporaryDirectory() as tmp:
+        for gold_file in gold_files:
+            gold = read_jsonl(gold_file)[: limit or None]
+            domain = "fbm3" if gold and gold[0].commands and gold[0].commands[0].action.isupper() else "gpsr"
+            parser = Parser.load(models[domain])
+            refs, hyps, rtf, heard = [], [], [], []
+            for k, ins in enumerate(gold):
+                voice, speed, noise = voices[k % len(voices)]
+                wav = synthesize(ins.text, Path(tmp) / f"{k}.wav", voice=voice, speed=speed, noise=noise, seed=k)
+                t = asr.transcribe(wav)
+                refs.append(ins.text)
+                hyps.append(t.text)
+                rtf.append(t.real_time_factor)
+                heard.append(replace(ins, text=t.text or " "))
+            text_scores = evaluate_parser(parser, gold)
+            speech_scores = evaluate_parser(parser, heard)
+            keys = ("instruction_exact_match", "action_accuracy", "slot_f1")
+            out[Path(gold_file).stem] = {
+                "sentences": len(gold), "wer": round(word_error_rate(refs, hyps), 4),
+                "real_time_factor_median": round(statistics.median(rtf), 4),
+                "text": {k: round(text_scores[k], 4) for k in keys},
+                "speech": {k: round(speech_scores[k], 4) for k in keys},
+                "examples": [{"said": r, "heard": h} for r, h in list(zip(refs, hyps))[:5]]}
+    return out

@@ -112,16 +112,14 @@ def cmd_evaluate(args) -> int:
     return 0
 
 
-def _cfr(commands: list) -> str:
-    """The RoCKIn command frame representation: ACTION(arg:"value",...)#ACTION(...)."""
-    parts = []
-    for c in commands:
-        slots = c["slots"] if isinstance(c["slots"], dict) else {s["name"]: s["value"] for s in c["slots"]}
-        parts.append(c["action"] + "(" + ",".join(f'{k}:"{v}"' for k, v in slots.items()) + ")")
-    return "#".join(parts)
+def _cfr(gold_commands: list) -> str:
+    from .fbm3 import cfr
+    from .types import Command
+    return cfr([Command.from_gold(c) for c in gold_commands])
 
 
 def cmd_parse(args) -> int:
+    from .fbm3 import cfr
     from .pipeline import Parser
     parser = Parser.load(args.model or _default_model(args.domain))
     source = open(args.input, encoding="utf-8", errors="replace") if args.input else sys.stdin
@@ -129,11 +127,11 @@ def cmd_parse(args) -> int:
         for line in source:
             text = line.rstrip("\n")
             try:
-                commands = [c.to_json() for c in parser.parse(text)]
-                out = {"text": text, "commands": commands}
+                commands = parser.parse(text)
+                out = {"text": text, "commands": [c.to_json() for c in commands]}
             except ValueError as exc:
                 commands, out = [], {"text": text, "commands": [], "error": str(exc)}
-            sys.stdout.write((_cfr(commands) if args.format == "cfr" else json.dumps(out, ensure_ascii=False)) + "\n")
+            sys.stdout.write((cfr(commands) if args.format == "cfr" else json.dumps(out, ensure_ascii=False)) + "\n")
             sys.stdout.flush()
     return 0
 
@@ -146,6 +144,9 @@ def cmd_bench(args) -> int:
         result = bench.bench_latency(args.model or _default_model(args.domain), args.repeats, args.threads)
     elif args.what == "split":
         result = bench.bench_split(args.model or _default_model(args.domain), args.gold or [])
+    elif args.what == "speech":
+        result = bench.bench_speech(args.gold or [], {"gpsr": _default_model("gpsr"), "fbm3": _default_model("fbm3")},
+                                    limit=args.limit)
     else:
         from .ros.bench import bench_ros
         result = bench_ros(args.model or _default_model(args.domain), args.repeats)
@@ -177,6 +178,27 @@ def cmd_embeddings(args) -> int:
         rows[path or kind] = {"load_seconds": round(seconds, 3), **et.intrinsic(emb)}
     from .bench import print_json
     print_json(rows, args.json)
+    return 0
+
+
+def cmd_fbm3(args) -> int:
+    from . import fbm3
+    from .arena import load_arena
+    from .asr import WhisperASR, arena_bias
+    from .pipeline import Parser
+    parser = Parser.load(args.model or _default_model("fbm3"))
+    asr = WhisperASR(prompt=arena_bias(load_arena(args.arena)))
+    n = fbm3.run(parser, asr, args.audio, args.out, progress=not args.quiet)
+    print(f"{n} files -> {args.out}", file=sys.stderr)
+    return 0
+
+
+def cmd_report(args) -> int:
+    from .report import run_report
+    out = args.out or ("reports/quick" if not args.full else "reports")
+    results = run_report(out, quick=not args.full, domains=tuple(args.domains), progress=not args.quiet,
+                         peers=not args.no_peers)
+    print(f"report ({results['mode']}, {results['seconds']} s) -> {out}/README.md")
     return 0
 
 
@@ -239,7 +261,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.set_defaults(func=cmd_parse)
 
     b = sub.add_parser("bench", help="benchmarks that print numbers (also as JSON with --json)")
-    b.add_argument("what", choices=("generator", "latency", "split", "ros"))
+    b.add_argument("what", choices=("generator", "latency", "split", "speech", "ros"))
+    b.add_argument("--limit", type=int, default=0, help="speech: at most this many sentences per gold file")
     b.add_argument("--domain", default="gpsr")
     b.add_argument("--model")
     b.add_argument("--count", type=int, default=100000, help="generator: instructions to generate")
@@ -261,6 +284,22 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("--json")
     w.add_argument("--quiet", action="store_true")
     w.set_defaults(func=cmd_embeddings)
+
+    f = sub.add_parser("fbm3", help="FBM3 runner: WAV folder -> file.wav|transcription|CFR lines")
+    f.add_argument("--model", help="bundle folder (default: models/fbm3)")
+    f.add_argument("--audio", required=True, help="folder of .wav files")
+    f.add_argument("--out", required=True)
+    f.add_argument("--arena", default="default", help="arena whose words bias the recogniser")
+    f.add_argument("--quiet", action="store_true")
+    f.set_defaults(func=cmd_fbm3)
+
+    q = sub.add_parser("report", help="rerun the paper's experiments and write a markdown report with plots")
+    q.add_argument("--out", help="folder (default: reports/quick, or reports with --full)")
+    q.add_argument("--full", action="store_true", help="the paper's sizes (about an hour); default is quick mode")
+    q.add_argument("--domains", nargs="+", default=["gpsr", "fbm3"])
+    q.add_argument("--no-peers", action="store_true")
+    q.add_argument("--quiet", action="store_true")
+    q.set_defaults(func=cmd_report)
 
     m = sub.add_parser("demo", help="parse a few spoken-style instructions through the ROS service")
     m.add_argument("--model", help="bundle folder (default: models/gpsr)")

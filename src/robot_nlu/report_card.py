@@ -15,7 +15,7 @@ def write_card(path: Path, domain: str, cfg, metrics: dict, command: str) -> Non
              f"Trained by: `{command or '(library call)'}`", "",
              f"Training time: {metrics['train_seconds']} s on this machine; seed {cfg.seed}; "
              f"embeddings {cfg.embeddings}; approach {cfg.approach}; CRF {cfg.crf}; "
-             f"rejection {cfg.rejection}.", "",
+             f"rejection {cfg.rejection} -> {metrics.get('rejection_method', cfg.rejection)}.", "",
              "Data sizes: " + ", ".join(f"{k} {v}" for k, v in metrics["sizes"].items()), "",
              "## Scores (evaluator of shared/docs/annotation.md; sets never trained on)", "",
              "| set | instructions | instruction EM | action acc | command EM | slot F1 | OOD rejection | referent acc | split acc |",

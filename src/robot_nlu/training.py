@@ -39,7 +39,7 @@ class TrainConfig:
     embeddings: dict = field(default_factory=lambda: {"kind": "glove", "cap": 50000})
     approach: int = 1            # 1: one tagger, disallowed slots dropped; 2: one tagger per action
     crf: bool = False
-    rejection: str = "svm"       # svm (the paper's) or class (explicit other label)
+    rejection: str = "auto"      # svm (the paper's), svm_scores, class (explicit other label), or auto
     models: dict = field(default_factory=lambda: {
         "splitter": {"hidden": 96}, "detector": {"hidden": 128}, "tagger": {"hidden": 128}})
     training: dict = field(default_factory=lambda: {
@@ -176,89 +176,136 @@ def _scores_all(model: ActionDetector, feat: Featurizer, seqs, size=512) -> np.n
     return np.concatenate(parts) if parts else np.zeros((0, 1))
 
 
+def make_splits(cfg: TrainConfig, domain: Domain, arena) -> dict:
+    d = cfg.data
+    return build_splits(load_grammar(domain), arena, DatasetConfig(
+        train=d["train"], dev=d["dev"], test=d["test"], seed=cfg.seed,
+        sampler=SamplerConfig(noise_rate=d.get("noise", 0.0))))
+
+
+class Trainer:
+    """Everything the networks of one bundle share: data, vocabularies, word vectors, settings.
+    The report reuses it to train single networks for the paper's tables."""
+
+    def __init__(self, cfg: TrainConfig, splits: Optional[dict] = None, progress: bool = True,
+                 embeddings=None):
+        _seed(cfg.seed)
+        torch.set_num_threads(int(cfg.training.get("threads", 2)))
+        self.cfg, self.progress = cfg, progress
+        self.domain = load_domain(cfg.domain)
+        self.arena = load_arena(cfg.arena)
+        self.splits = splits if splits is not None else make_splits(cfg, self.domain, self.arena)
+        self.tcfg = cfg.training
+        self.rng = np.random.default_rng(cfg.seed)
+        train_set = self.splits["train"]
+        self.words = Vocabulary.build((t for ins in train_set for t in ins.tokens), self.tcfg["min_count"])
+        arena_words = {w for vs in self.arena.lists().values() for v in vs for w in v.split()}
+        self.emb = embeddings or load_embeddings(cfg.embeddings["kind"], cfg.embeddings.get("cap", 50000),
+                                                 sorted(set(self.words.words) | arena_words),
+                                                 cfg.embeddings.get("path"))
+        self.feat = Featurizer(self.words, self.emb.vocab, char_vocabulary())
+        self.table = frozen_table(self.emb.vectors)
+        self.slot_tags = list(self.domain.iob_tags())
+        self.tag_index = {t: i for i, t in enumerate(self.slot_tags)}
+        self.phrases = {name: phrase_examples(data, self.domain, self.tag_index)
+                        for name, data in self.splits.items() if name in ("train", "dev", "test")}
+
+    def encoder(self, name: str, override: Optional[dict] = None) -> Encoder:
+        settings = {**self.cfg.models[name], **(override or {})}
+        return Encoder(EncoderConfig.from_dict(settings), len(self.words), len(self.feat.chars), self.table)
+
+    def _fit(self, name, model, train_ex, loss, score):
+        return fit(name, model, train_ex, loss, score, self.tcfg, self.cfg.seed, self.progress)
+
+    def _tag_loss(self, model, chunk, training):
+        b = self.feat.batch([e[0] for e in chunk], self.tcfg["word_dropout"] if training else 0.0, self.rng)
+        return model.loss(b, _gold_tensor([e[-1] for e in chunk]))
+
+    def train_splitter(self, override=None):
+        tr, dv = split_examples(self.splits["train"]), split_examples(self.splits["dev"])
+        model = Tagger(self.encoder("splitter", override), SPLIT_TAGS)
+
+        def score(m):
+            pred = _decode_all(m, self.feat, [e[0] for e in dv])
+            return float(np.mean([p == g for p, (_, g) in zip(pred, dv)]))
+        return model, self._fit("splitter", model, tr, self._tag_loss, score)
+
+    def train_detector(self, override=None):
+        dv = self.phrases["dev"]
+        model = ActionDetector(self.encoder("detector", override), len(self.domain.labels))
+
+        def loss(m, chunk, training):
+            b = self.feat.batch([e[0] for e in chunk], self.tcfg["word_dropout"] if training else 0.0, self.rng)
+            return torch.nn.functional.cross_entropy(m(b), torch.tensor([e[1] for e in chunk]))
+
+        def score(m):
+            return self.action_accuracy(m, dv)
+        return model, self._fit("detector", model, self.phrases["train"], loss, score)
+
+    def action_accuracy(self, detector, examples) -> float:
+        scores = _scores_all(detector, self.feat, [e[0] for e in examples])
+        return float(np.mean(scores.argmax(1) == np.array([e[1] for e in examples])))
+
+    def train_taggers(self, approach: int, crf: bool, override=None):
+        tr_all, dv_all = self.phrases["train"], self.phrases["dev"]
+        if approach == 1:
+            groups = {SHARED: (tr_all, dv_all)}
+        elif approach == 2:
+            groups = {label: ([e for e in tr_all if e[1] == i], [e for e in dv_all if e[1] == i])
+                      for i, label in enumerate(self.domain.labels)}
+        else:
+            raise ValueError(f"approach must be 1 or 2, got {approach!r}")
+        taggers, curves = {}, {}
+        for key, (tr, dv) in groups.items():
+            if not tr:
+                continue
+            tagger = Tagger(self.encoder("tagger", override), self.slot_tags, crf=crf)
+            dv = dv or tr
+
+            def score(m, dv=dv):
+                pred = _decode_all(m, self.feat, [e[0] for e in dv])
+                return float(np.mean([p == e[2] for p, e in zip(pred, dv)]))
+            curves[f"tagger[{key}]"] = self._fit(f"tagger[{key}]", tagger, tr, self._tag_loss, score)
+            taggers[key] = tagger
+        return taggers, curves
+
+    def slot_f1(self, taggers: dict, examples, actions=None) -> float:
+        """seqeval F1 of the tagger(s) over phrases (approach 2 picks the tagger by gold action)."""
+        from seqeval.metrics import f1_score
+        gold, pred = [], []
+        labels = self.domain.labels
+        groups: dict = {}
+        for i, e in enumerate(examples):
+            key = labels[e[1]] if SHARED not in taggers else SHARED
+            groups.setdefault(key if key in taggers else SHARED, []).append(i)
+        out = [None] * len(examples)
+        for key, idx in groups.items():
+            if key not in taggers:
+                for i in idx:
+                    out[i] = [0] * len(examples[i][0])
+                continue
+            for i, path in zip(idx, _decode_all(taggers[key], self.feat, [examples[i][0] for i in idx])):
+                out[i] = path
+        for e, path in zip(examples, out):
+            gold.append([self.slot_tags[t] for t in e[2]])
+            pred.append([self.slot_tags[t] for t in path])
+        return float(f1_score(gold, pred))
+
+
 def train(cfg: TrainConfig, out_dir: str | Path, splits: Optional[dict] = None, progress: bool = True,
           command: str = "", evaluate_on: Optional[dict] = None) -> dict:
     t_start = time.perf_counter()
-    _seed(cfg.seed)
-    torch.set_num_threads(int(cfg.training.get("threads", 2)))
-    domain = load_domain(cfg.domain)
-    arena = load_arena(cfg.arena)
-    if splits is None:
-        grammar = load_grammar(domain)
-        d = cfg.data
-        splits = build_splits(grammar, arena, DatasetConfig(
-            train=d["train"], dev=d["dev"], test=d["test"], seed=cfg.seed,
-            sampler=SamplerConfig(noise_rate=d.get("noise", 0.0))))
-    train_set, dev_set = splits["train"], splits["dev"]
-    tcfg = cfg.training
-    rng = np.random.default_rng(cfg.seed)
-
-    words = Vocabulary.build((t for ins in train_set for t in ins.tokens), tcfg["min_count"])
-    arena_words = {w for vs in arena.lists().values() for v in vs for w in v.split()}
-    emb = load_embeddings(cfg.embeddings["kind"], cfg.embeddings.get("cap", 50000),
-                          sorted(set(words.words) | arena_words), cfg.embeddings.get("path"))
-    feat = Featurizer(words, emb.vocab, char_vocabulary())
-    pre = frozen_table(emb.vectors)
-    slot_tags = list(domain.iob_tags())
-    tag_index = {t: i for i, t in enumerate(slot_tags)}
-
-    def encoder(name):
-        return Encoder(EncoderConfig.from_dict(cfg.models[name]), len(words), len(feat.chars), pre)
-
-    def tag_loss(model, chunk, training):
-        b = feat.batch([e[0] for e in chunk], tcfg["word_dropout"] if training else 0.0, rng)
-        return model.loss(b, _gold_tensor([e[-1] for e in chunk]))
-
+    tr = Trainer(cfg, splits, progress)
+    domain, feat = tr.domain, tr.feat
     curves = {}
-    # -- splitter
-    split_train, split_dev = split_examples(train_set), split_examples(dev_set)
-    splitter = Tagger(encoder("splitter"), SPLIT_TAGS)
-
-    def split_score(model):
-        pred = _decode_all(model, feat, [e[0] for e in split_dev])
-        return float(np.mean([p == g for p, (_, g) in zip(pred, split_dev)]))
-    curves["splitter"] = fit("splitter", splitter, split_train, tag_loss, split_score, tcfg, cfg.seed, progress)
-
-    # -- action detector
-    ph_train = phrase_examples(train_set, domain, tag_index)
-    ph_dev = phrase_examples(dev_set, domain, tag_index)
-    detector = ActionDetector(encoder("detector"), len(domain.labels))
-
-    def det_loss(model, chunk, training):
-        b = feat.batch([e[0] for e in chunk], tcfg["word_dropout"] if training else 0.0, rng)
-        return torch.nn.functional.cross_entropy(model(b), torch.tensor([e[1] for e in chunk]))
-
-    def det_score(model):
-        scores = _scores_all(model, feat, [e[0] for e in ph_dev])
-        return float(np.mean(scores.argmax(1) == np.array([e[1] for e in ph_dev])))
-    curves["detector"] = fit("detector", detector, ph_train, det_loss, det_score, tcfg, cfg.seed, progress)
-
-    # -- slot tagger(s)
-    def tag_score_on(examples):
-        def score(model):
-            pred = _decode_all(model, feat, [e[0] for e in examples])
-            return float(np.mean([p == e[2] for p, e in zip(pred, examples)]))
-        return score
-
-    taggers = {}
-    if cfg.approach == 1:
-        groups = {SHARED: (ph_train, ph_dev)}
-    elif cfg.approach == 2:
-        groups = {}
-        for i, label in enumerate(domain.labels):
-            groups[label] = ([e for e in ph_train if e[1] == i], [e for e in ph_dev if e[1] == i])
-    else:
-        raise ValueError(f"approach must be 1 or 2, got {cfg.approach!r}")
-    for key, (tr, dv) in groups.items():
-        if not tr:
-            continue
-        tagger = Tagger(encoder("tagger"), slot_tags, crf=cfg.crf)
-        curves[f"tagger[{key}]"] = fit(f"tagger[{key}]", tagger, tr, tag_loss, tag_score_on(dv or tr),
-                                       tcfg, cfg.seed, progress)
-        taggers[key] = tagger
+    splitter, curves["splitter"] = tr.train_splitter()
+    detector, curves["detector"] = tr.train_detector()
+    taggers, tagger_curves = tr.train_taggers(cfg.approach, cfg.crf)
+    curves.update(tagger_curves)
 
     # -- other rejection, fitted on dev phrases (training scores are overconfident)
     n_act = len(domain.actions)
+    ph_dev = tr.phrases["dev"]
     dev_scores = _scores_all(detector, feat, [e[0] for e in ph_dev])
     is_other = np.array([e[1] == n_act for e in ph_dev])
     rejector = OtherRejector(n_act, cfg.rejection).fit(dev_scores, is_other, cfg.seed)
@@ -267,23 +314,29 @@ def train(cfg: TrainConfig, out_dir: str | Path, splits: Optional[dict] = None, 
     train_seconds = time.perf_counter() - t_start
 
     # -- metrics
-    metrics = {"train_seconds": round(train_seconds, 1), "embeddings_load_seconds": round(emb.load_seconds, 2),
-               "sizes": {k: len(v) for k, v in splits.items()}, "rejection": {}, "sets": {}}
-    test_ph = phrase_examples(splits.get("test", dev_set), domain, tag_index)
-    test_scores = _scores_all(detector, feat, [e[0] for e in test_ph])
-    truth = np.array([e[1] == n_act for e in test_ph])
-    for method in ("svm", "class"):
-        rej = rejector.reject(test_scores, method)
-        metrics["rejection"][method] = {
-            "accuracy": float(np.mean(rej == truth)),
-            "other_recall": float(rej[truth].mean()) if truth.any() else None,
-            "inside_kept": float((~rej[~truth]).mean()) if (~truth).any() else None}
-    sets = {k: v for k, v in splits.items() if k.startswith("test")}
+    metrics = {"train_seconds": round(train_seconds, 1), "embeddings_load_seconds": round(tr.emb.load_seconds, 2),
+               "sizes": {k: len(v) for k, v in tr.splits.items()}, "rejection": {}, "sets": {},
+               "rejection_method": rejector.method}
+    test_ph = tr.phrases.get("test", ph_dev)
+    metrics["rejection"] = rejection_scores(rejector, _scores_all(detector, feat, [e[0] for e in test_ph]),
+                                            np.array([e[1] == n_act for e in test_ph]))
+    sets = {k: v for k, v in tr.splits.items() if k.startswith("test")}
     sets.update(evaluate_on or {})
     for name, gold in sets.items():
         metrics["sets"][name] = evaluate_parser(parser, gold)
-    save(parser, cfg, out_dir, words, emb, slot_tags, metrics, curves, command)
+    save(parser, cfg, out_dir, tr.words, tr.emb, tr.slot_tags, metrics, curves, command)
     return metrics
+
+
+def rejection_scores(rejector: OtherRejector, scores: np.ndarray, truth: np.ndarray) -> dict:
+    out = {}
+    from .other import METHODS
+    for method in METHODS:
+        rej = rejector.reject(scores, method)
+        out[method] = {"accuracy": float(np.mean(rej == truth)),
+                       "other_recall": float(rej[truth].mean()) if truth.any() else None,
+                       "inside_kept": float((~rej[~truth]).mean()) if (~truth).any() else None}
+    return out
 
 
 def evaluate_parser(parser: Parser, gold: list[Instruction], strict: bool = False) -> dict:

@@ -28,7 +28,7 @@ def _start(ros_env, name, *args):
 def loop(ros_env, ros_node):
     procs = [_start(ros_env, "nlu_server", f"_model:={MODEL}", "__name:=nlu_exec"),
              _start(ros_env, "sim_skills"),
-             _start(ros_env, "gpsr_executive", "_nlu:=/nlu_exec", "_mode:=remote")]
+             _start(ros_env, "gpsr_executive", "_nlu:=/nlu_exec", "_mode:=remote", "_asr:=true")]
     results, says, skills = queue.Queue(), queue.Queue(), queue.Queue()
     subs = [rospy.Subscriber(f"{EXEC}/result", String, lambda m: results.put(json.loads(m.data))),
             rospy.Subscriber(f"{EXEC}/say", String, lambda m: says.put(m.data)),
@@ -145,3 +145,18 @@ def test_in_process_and_remote_stages_give_identical_commands(loop):
             results.append(([c.to_json() for c in stages.fill_slots(phrases, d.actions, d.confidences)],
                             np.round(scores, 3).tolist()))
         assert results[0] == results[1], text
+
+
+def test_spoken_instruction_from_a_wav_file(loop, tmp_path):
+    from robot_nlu.asr import synthesize
+    wav = synthesize("go to the kitchen", tmp_path / "say.wav")
+    audio = rospy.Publisher(f"{EXEC}/audio_file", String, queue_size=1)
+    deadline = time.monotonic() + 30
+    while audio.get_num_connections() == 0 and time.monotonic() < deadline:
+        time.sleep(0.1)
+    _drain(loop["results"])
+    audio.publish(String(data=str(wav)))
+    result = loop["results"].get(timeout=60)
+    assert result["outcome"] == "succeeded", result
+    assert [c["action"] for c in result["commands"]] == ["motion"]
+    assert result["commands"][0]["slots"][0]["value"] == "kitchen"

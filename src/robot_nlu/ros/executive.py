@@ -30,7 +30,8 @@ def _commands(dicts):
 
 
 class Listen(smach.State):
-    """Waits for an instruction on ``~instruction`` (std_msgs/String)."""
+    """Waits for an instruction: ``~instruction`` (std_msgs/String), or speech with ``~asr``
+    (``~audio_file`` WAV paths, ``~audio`` WAV bytes; see audio.py)."""
 
     def __init__(self, inbox: "queue.Queue[str]"):
         super().__init__(outcomes=["heard", "preempted"], output_keys=["instruction"])
@@ -219,6 +220,9 @@ def main():
 
     inbox: "queue.Queue[str]" = queue.Queue()
     rospy.Subscriber("~instruction", String, lambda m: inbox.put(m.data), queue_size=10)
+    if rospy.get_param("~asr", False):
+        from .audio import listen_for_speech
+        listen_for_speech(inbox.put, rospy.get_param("~arena", "default"))
     result_pub = rospy.Publisher("~result", String, queue_size=10)
     say_pub = rospy.Publisher("~say", String, queue_size=10)
 

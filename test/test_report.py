@@ -1,0 +1,23 @@
+"""The report's quick mode: every table, plots, peers, in about a minute."""
+import json
+
+from robot_nlu.report import Size, run_report
+
+# Smaller than the CLI's quick mode: this checks the report's shape, not the models' scores.
+TINY = Size(train=150, dev=40, test=60, hidden=16, epochs=1, repeats=1, w2v_generated=500, lr=0.01, w2v_epochs=1)
+
+
+def test_quick_report_has_every_table_and_the_peers(tmp_path):
+    results = run_report(tmp_path, quick=True, domains=("gpsr",), progress=False, size=TINY)
+    text = (tmp_path / "README.md").read_text()
+    for heading in ("Word vectors", "approach 1", "RNN vs LSTM", "LSTM / DLSTM / BLSTM / DBLSTM", "Peers"):
+        assert heading in text
+    for key in ("vectors", "approach", "cell", "architecture"):
+        assert (tmp_path / f"gpsr_{key}.png").stat().st_size > 1000
+    tables = results["tables"]["gpsr"]
+    assert set(tables["architecture"]) == {"LSTM", "DLSTM", "BLSTM", "DBLSTM 2x8", "DBLSTM 2x16"}
+    assert all(0.0 <= r["action"][0] <= 1.0 for r in tables["vectors"].values())
+    peers = results["peers"]["gpsr"]
+    assert {"crf+logreg", "spacy textcat+ner", "robot_nlu (shipped model)"} == set(peers)
+    assert peers["crf+logreg"]["phrase_level"]["action_accuracy"] > 0.5
+    assert json.loads((tmp_path / "results.json").read_text())["mode"] == "quick"

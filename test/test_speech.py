@@ -1,0 +1,60 @@
+"""Speech in: espeak-ng audio through Whisper and the parser, and the FBM3 runner."""
+import wave
+
+import numpy as np
+import pytest
+
+from robot_nlu import fbm3
+from robot_nlu.asr import WhisperASR, synthesize, wav_bytes_to_array, word_error_rate
+from robot_nlu.paths import models_dir
+from robot_nlu.pipeline import Parser
+
+
+@pytest.fixture(scope="module")
+def asr():
+    return WhisperASR(prompt="kitchen, bedroom, coke, mary", threads=1)
+
+
+def test_synthesised_command_through_asr_and_parser(asr, tmp_path):
+    wav = synthesize("go to the kitchen and bring me a coke", tmp_path / "c.wav")
+    heard = asr.transcribe(wav)
+    assert word_error_rate(["go to the kitchen and bring me a coke"], [heard.text]) < 0.3, heard.text
+    assert heard.audio_seconds > 1 and heard.real_time_factor > 0
+    commands = Parser.load(models_dir() / "gpsr").parse(heard.text)
+    assert [c.action for c in commands] == ["motion", "take"]
+
+
+def _silent(path, seconds=1.0):
+    with wave.open(str(path), "wb") as w:
+        w.setnchannels(1)
+        w.setsampwidth(2)
+        w.setframerate(16000)
+        w.writeframes(np.zeros(int(16000 * seconds), np.int16).tobytes())
+
+
+def test_fbm3_runner_writes_a_line_for_good_empty_and_corrupt_files(asr, tmp_path):
+    audio = tmp_path / "audio"
+    audio.mkdir()
+    synthesize("bring me the glasses", audio / "a_good.wav")
+    _silent(audio / "b_silent.wav")
+    (audio / "c_corrupt.wav").write_bytes(b"RIFF\x00\x00garbage")
+    (audio / "d_empty.wav").write_bytes(b"")
+    out = tmp_path / "results.txt"
+    n = fbm3.run(Parser.load(models_dir() / "fbm3"), asr, audio, out, progress=False)
+    lines = out.read_text().splitlines()
+    assert n == 4 and len(lines) == 4
+    rows = [line.split("|") for line in lines]
+    assert all(len(r) == 3 for r in rows)
+    assert rows[0][0] == "a_good.wav" and rows[0][2].startswith("BRINGING(")
+    assert rows[1] == ["b_silent.wav", "", ""]
+    assert rows[2] == ["c_corrupt.wav", "", ""] and rows[3] == ["d_empty.wav", "", ""]
+
+
+def test_wav_bytes_are_resampled_to_16k_mono(tmp_path):
+    path = tmp_path / "s.wav"
+    with wave.open(str(path), "wb") as w:
+        w.setnchannels(2)
+        w.setsampwidth(2)
+        w.setframerate(8000)
+        w.writeframes(np.zeros((8000, 2), np.int16).tobytes())
+    assert wav_bytes_to_array(path.read_bytes()).shape == (16000,)
