@@ -70,3 +70,11 @@ def test_pronoun_chains_and_mentions_in_out_of_domain_phrases():
 def test_no_antecedent_no_referent():
     cmds = resolve([Command("take", [Slot("object", "it"), Slot("person", "me")])], GPSR)
     assert cmds[0].referents() == {}
+
+
+def test_definite_description_refers_to_an_earlier_person():
+    cmds = resolve([Command("meet", [Slot("person", "jane")], "meet jane at the door"),
+                    Command("follow", [Slot("person", "woman")], "follow the woman")], GPSR)
+    assert cmds[1].referents() == {"person": "jane"}
+    alone = resolve([Command("tell", [Slot("person", "person")], "tell the time to the person at the bed")], GPSR)
+    assert alone[0].referents() == {}

@@ -52,7 +52,7 @@ def run_demo(args) -> int:
     from .ros.master import private_master
     with private_master() as env:
         os.environ.update(env)
-        launch = subprocess.Popen(["roslaunch", "--wait", str(package_root() / "launch" / "demo.launch"),
+        launch = subprocess.Popen(["roslaunch", str(package_root() / "launch" / "demo.launch"),
                                    f"model:={model}"], env=env, stdout=subprocess.DEVNULL,
                                   stderr=subprocess.DEVNULL, start_new_session=True)
         try:

@@ -14,6 +14,9 @@ PRONOUNS = {"object": {"it", "them", "this", "that", "these", "those", "one"},
             "person": {"him", "her", "them", "they"},
             "place": {"there"}}
 SPEAKER = {"me", "us", "myself", "here"}
+# "meet jane ... and follow the woman": a definite description repeating an earlier person.
+GENERIC_PERSON = {"person", "man", "woman", "guy", "girl", "boy", "lady", "gentleman", "child", "kid",
+                  "visitor", "guest", "people", "someone"}
 
 
 def _bare(value: str) -> str:
@@ -37,6 +40,9 @@ def resolve(commands: Sequence[Command], domain: Domain,
             word = _bare(s.value)
             if kind and not ref and len(s.value.split()) <= 2 and word in PRONOUNS[kind]:
                 ref = latest.get(kind, "")
+            elif (kind == "person" and not ref and s.value in GENERIC_PERSON
+                  and f" the {s.value} " in f" {cmd.phrase} " and latest.get(kind, s.value) != s.value):
+                ref = latest[kind]
             slots.append(Slot(s.name, s.value, ref))
         for s in list(slots) + list(mentions[i] if i < len(mentions) else ()):
             kind = kind_of.get(s.name)

@@ -33,7 +33,7 @@ class Size:
 
 
 QUICK = Size(train=500, dev=80, test=120, hidden=32, epochs=3, repeats=2, w2v_generated=3000, lr=0.01, w2v_epochs=2)
-FULL = Size(train=1500, dev=200, test=450, hidden=500, epochs=2, repeats=1, w2v_generated=20000)
+FULL = Size(train=2000, dev=250, test=450, hidden=256, epochs=5, repeats=1, w2v_generated=20000, lr=0.003)
 
 VIEWS = {  # the paper's input comparison: one-hot alone, or pretrained vectors alone
     "one-hot": ("onehot", {"word_dim": 64, "char_dim": 0}),
@@ -81,19 +81,23 @@ class Experiments:
             self._trainers[key] = tr
         return self._trainers[key]
 
-    def score(self, kind: str, override: dict, task: str, approach: int = 1) -> tuple[float, float]:
-        values = []
+    def score(self, kind: str, override: dict, task: str, approach: int = 1, on: str = "test"):
+        """Mean and spread over seeds; with ``on="both"`` also on the held-out-vocabulary phrases."""
+        values, vocab = [], []
         for r in range(self.size.repeats):
             tr = self.trainer(kind, 1 + r)
             if task == "action":
                 model, _ = tr.train_detector(override)
-                values.append(tr.action_accuracy(model, tr.phrases["test"]))
+                measure = lambda split: tr.action_accuracy(model, tr.phrases[split])  # noqa: E731
             else:
                 taggers, _ = tr.train_taggers(approach, False, override)
-                values.append(tr.slot_f1(taggers, tr.phrases["test"]))
+                measure = lambda split: tr.slot_f1(taggers, tr.phrases[split])  # noqa: E731
+            values.append(measure("test"))
+            if on == "both":
+                vocab.append(measure("test_vocab"))
             if self.progress:
                 print(f"  {self.domain} {task} {kind} {override} approach {approach}: {values[-1]:.4f}", file=sys.stderr)
-        return _mean_sd(values)
+        return _mean_sd(values) if on != "both" else {"all": _mean_sd(values), "vocab": _mean_sd(vocab)}
 
 
 def train_report_vectors(out: Path, size: Size) -> dict:
@@ -119,8 +123,12 @@ def run_report(out_dir: str | Path, quick: bool = True, domains=("gpsr", "fbm3")
     for domain in domains:
         ex = Experiments(domain, size, out / "vectors" / "word2vec", progress)
         t = results["tables"].setdefault(domain, {})
-        t["vectors"] = {name: {task: ex.score(kind, {**blstm, **view}, task) for task in ("action", "slots")}
-                        for name, (kind, view) in VIEWS.items()}
+        t["vectors"], t["oov"] = {}, {}
+        for name, (kind, view) in VIEWS.items():
+            for task in ("action", "slots"):
+                both = ex.score(kind, {**blstm, **view}, task, on="both")
+                t["vectors"].setdefault(name, {})[task] = both["all"]
+                t["oov"].setdefault(name, {})[task] = both["vocab"]
         glove_only = VIEWS["GloVe 6B"][1]
         t["approach"] = {f"approach {a}": {"slots": ex.score("glove", {**blstm, **glove_only}, "slots", a)}
                          for a in (1, 2)}
@@ -207,6 +215,7 @@ def _plot(path: Path, title: str, rows: dict, tasks: tuple) -> None:
 
 TABLE_TITLES = {
     "vectors": "Word vectors, BLSTM 1x{h} (paper tables 1 and 2)",
+    "oov": "The same models on the held-out-vocabulary third only (names, places, objects never seen in training): the out-of-vocabulary policy at work",
     "approach": "Slot filling: approach 1 (one tagger) vs approach 2 (one per action), GloVe BLSTM 1x{h} (table 3)",
     "cell": "RNN vs LSTM, unidirectional 1x{h}, GloVe (tables 4 and 7)",
     "architecture": "LSTM / DLSTM / BLSTM / DBLSTM, GloVe (tables 5, 6, 8 and 9)",

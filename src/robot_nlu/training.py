@@ -208,7 +208,7 @@ class Trainer:
         self.slot_tags = list(self.domain.iob_tags())
         self.tag_index = {t: i for i, t in enumerate(self.slot_tags)}
         self.phrases = {name: phrase_examples(data, self.domain, self.tag_index)
-                        for name, data in self.splits.items() if name in ("train", "dev", "test")}
+                        for name, data in self.splits.items() if name in ("train", "dev", "test", "test_vocab")}
 
     def encoder(self, name: str, override: Optional[dict] = None) -> Encoder:
         settings = {**self.cfg.models[name], **(override or {})}

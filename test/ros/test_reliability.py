@@ -123,3 +123,48 @@ def test_nlu_server_respawned_by_roslaunch_and_clients_reconnect(tiny, ros_env, 
         import os
         os.killpg(launch.pid, 15)
         launch.wait(20)
+
+
+def test_nodes_register_again_with_a_restarted_master(tiny, tmp_path):
+    import os
+
+    from robot_nlu.ros.master import free_port
+    folder, _, _ = tiny
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}/", ROS_HOSTNAME="localhost",
+               ROS_HOME=str(tmp_path), ROS_LOG_DIR=str(tmp_path / "log"))
+
+    def master():
+        return subprocess.Popen(["rosmaster", "--core", "-p", str(port)], env=env,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+    def registered():
+        try:
+            code, _, _ = xmlrpc.client.ServerProxy(env["ROS_MASTER_URI"]).lookupService("/t", "/robot_nlu/parse")
+            return code == 1
+        except OSError:
+            return False
+
+    def wait_for(cond, seconds):
+        deadline = time.monotonic() + seconds
+        while not cond():
+            assert time.monotonic() < deadline
+            time.sleep(0.2)
+
+    m = master()
+    node = subprocess.Popen([sys.executable, str(package_root() / "scripts" / "nlu_server"), f"_model:={folder}"],
+                            env=env)
+    try:
+        wait_for(registered, 60)
+        m.terminate()
+        m.wait(10)
+        m = master()
+        wait_for(registered, 30)
+        out = subprocess.run(["rosservice", "call", "/robot_nlu/parse", "text: 'go to the kitchen'"],
+                             env=env, capture_output=True, text=True, timeout=60)
+        assert out.returncode == 0 and "ok: True" in out.stdout, out.stderr
+    finally:
+        node.terminate()
+        node.wait(10)
+        m.terminate()
+        m.wait(10)

@@ -12,6 +12,7 @@ from std_msgs.msg import Empty, String
 from ..dispatching import load_dispatch_rules
 from ..types import Command, Slot
 from .dispatch import Dispatcher
+from .master_watch import watch_master
 from .introspection import make_introspection
 from .smach_compat import import_smach
 
@@ -237,6 +238,7 @@ def main():
     intro = make_introspection(rospy.get_name(), sm, "/GPSR")
     intro.start()
     rospy.on_shutdown(sm.request_preempt)
+    watch_master()
     rospy.loginfo("gpsr_executive ready (%s NLU): send instructions on %s", mode, rospy.resolve_name("~instruction"))
     sm.execute()
     intro.stop()

@@ -11,6 +11,7 @@ from robot_nlu.srv import Parse
 from ..bundle import BundleError
 from ..paths import models_dir
 from ..pipeline import Parser
+from .master_watch import watch_master
 from .convert import parse_handler, safe_parse
 from .stages import LocalStages, serve_stages
 
@@ -36,6 +37,7 @@ def main():
         pub.publish(String(data=json.dumps({"text": msg.data, "ok": ok, "error": error,
                                             "commands": [c.to_json() for c in commands]})))
     rospy.Subscriber("~text", String, on_text, queue_size=10)
+    watch_master()
     rospy.loginfo("robot_nlu ready: %s on %s (domains: %s)", rospy.resolve_name("~parse"), model,
                   ", ".join(sorted(parsers)))
     rospy.spin()
