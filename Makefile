@@ -60,6 +60,10 @@ demo: setup
 test: setup
 	$(ROS_ENV) $(PY) -m pytest test
 
+bench: setup
+	$(ROS_ENV) $(PY) -m robot_nlu bench latency --model models/gpsr
+	$(ROS_ENV) $(PY) -m robot_nlu bench ros --model models/gpsr
+
 test-unit: setup
 	$(PY) -m pytest test --ignore=test/ros
 

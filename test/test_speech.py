@@ -58,3 +58,14 @@ def test_wav_bytes_are_resampled_to_16k_mono(tmp_path):
         w.setframerate(8000)
         w.writeframes(np.zeros((8000, 2), np.int16).tobytes())
     assert wav_bytes_to_array(path.read_bytes()).shape == (16000,)
+
+
+def test_pocketsphinx_is_the_light_option_with_an_nbest_list(tmp_path):
+    from robot_nlu.asr import make_asr
+    asr = make_asr("pocketsphinx")
+    heard = asr.transcribe(synthesize("go to the kitchen", tmp_path / "k.wav"))
+    assert isinstance(heard.text, str) and heard.audio_seconds > 0.5
+    assert heard.alternatives and all(isinstance(a, str) for a in heard.alternatives)
+    assert asr.transcribe(np.zeros(16000, np.float32)).text == ""
+    with pytest.raises(ValueError):
+        asr.transcribe(tmp_path / "missing.wav")

@@ -117,3 +117,49 @@ def word_error_rate(references: Sequence[str], hypotheses: Sequence[str]) -> flo
     refs = [normalize(r) or "<empty>" for r in references]
     hyps = [normalize(h) for h in hypotheses]
     return float(jiwer.wer(refs, hyps))
+
+
+class PocketsphinxASR:
+    """The light option: CMU PocketSphinx with its shipped en-us acoustic and language model.
+    Fast and small, but much less accurate than Whisper on open speech (measured by the
+    speech benchmark); it offers an n-best list."""
+
+    name = "pocketsphinx en-us"
+
+    def __init__(self, nbest: int = 5):
+        from pocketsphinx import Decoder
+        self.decoder = Decoder(samprate=SAMPLE_RATE, logfn="/dev/null")
+        self.nbest = nbest
+
+    def transcribe(self, audio: Audio) -> Transcript:
+        import itertools
+        if isinstance(audio, (str, Path)):
+            try:
+                audio = Path(audio).read_bytes()
+            except OSError as exc:
+                raise ValueError(f"{audio}: unreadable audio ({exc})") from exc
+        if isinstance(audio, bytes):
+            try:
+                audio = wav_bytes_to_array(audio)
+            except (EOFError, wave.Error) as exc:
+                raise ValueError(f"unreadable WAV audio ({exc})") from exc
+        duration = len(audio) / SAMPLE_RATE
+        if duration < 0.1 or float(np.abs(audio).max(initial=0.0)) < 1e-4:
+            return Transcript("", [], 0.0, duration)
+        t0 = time.perf_counter()
+        pcm = (np.clip(audio, -1, 1) * 32767).astype(np.int16).tobytes()
+        self.decoder.start_utt()
+        self.decoder.process_raw(pcm, full_utt=True)
+        self.decoder.end_utt()
+        hyp = self.decoder.hyp()
+        alternatives = [h.hypstr for h in itertools.islice(self.decoder.nbest(), self.nbest) if h is not None]
+        return Transcript(hyp.hypstr if hyp else "", alternatives, time.perf_counter() - t0, duration)
+
+
+ENGINES = {"whisper": WhisperASR, "pocketsphinx": PocketsphinxASR}
+
+
+def make_asr(engine: str = "whisper", prompt: str = ""):
+    if engine not in ENGINES:
+        raise ValueError(f"unknown speech engine {engine!r} (known: {', '.join(ENGINES)})")
+    return WhisperASR(prompt=prompt) if engine == "whisper" else PocketsphinxASR()

@@ -119,18 +119,19 @@ def cpu_info() -> str:
 VOICES = (("en-us", 150, 0.0), ("en-gb", 170, 0.0), ("en-us", 130, 0.01))
 
 
-def bench_speech(gold_files: list[str], models: dict[str, str], limit: int = 0, voices=VOICES) -> dict:
+def bench_speech(gold_files: list[str], models: dict[str, str], limit: int = 0, voices=VOICES,
+                 engine: str = "whisper") -> dict:
     """Synthesise gold sentences with espeak-ng, transcribe them, and score WER, real-time
     factor and the parser on the transcripts next to the parser on the text."""
     import tempfile
     from dataclasses import replace
 
     from .arena import load_arena
-    from .asr import WhisperASR, arena_bias, synthesize, word_error_rate
+    from .asr import arena_bias, make_asr, synthesize, word_error_rate
     from .pipeline import Parser
     from .training import evaluate_parser
     from .types import read_jsonl
-    asr = WhisperASR(prompt=arena_bias(load_arena("default")))
+    asr = make_asr(engine, prompt=arena_bias(load_arena("default")))
     out = {"engine": asr.name, "voices": [list(v) for v in voices]}
     with tempfile.TemporaryDirectory() as tmp:
         for gold_file in gold_files:

@@ -146,7 +146,10 @@ def cmd_bench(args) -> int:
         result = bench.bench_split(args.model or _default_model(args.domain), args.gold or [])
     elif args.what == "speech":
         result = bench.bench_speech(args.gold or [], {"gpsr": _default_model("gpsr"), "fbm3": _default_model("fbm3")},
-                                    limit=args.limit)
+                                    limit=args.limit, engine=args.engine)
+    elif args.what == "soak":
+        from .ros.bench import bench_soak
+        result = bench_soak(args.model or _default_model(args.domain), args.count)
     else:
         from .ros.bench import bench_ros
         result = bench_ros(args.model or _default_model(args.domain), args.repeats)
@@ -184,10 +187,10 @@ def cmd_embeddings(args) -> int:
 def cmd_fbm3(args) -> int:
     from . import fbm3
     from .arena import load_arena
-    from .asr import WhisperASR, arena_bias
+    from .asr import arena_bias, make_asr
     from .pipeline import Parser
     parser = Parser.load(args.model or _default_model("fbm3"))
-    asr = WhisperASR(prompt=arena_bias(load_arena(args.arena)))
+    asr = make_asr(args.engine, prompt=arena_bias(load_arena(args.arena)))
     n = fbm3.run(parser, asr, args.audio, args.out, progress=not args.quiet)
     print(f"{n} files -> {args.out}", file=sys.stderr)
     return 0
@@ -261,11 +264,12 @@ def build_parser() -> argparse.ArgumentParser:
     r.set_defaults(func=cmd_parse)
 
     b = sub.add_parser("bench", help="benchmarks that print numbers (also as JSON with --json)")
-    b.add_argument("what", choices=("generator", "latency", "split", "speech", "ros"))
+    b.add_argument("what", choices=("generator", "latency", "split", "speech", "ros", "soak"))
     b.add_argument("--limit", type=int, default=0, help="speech: at most this many sentences per gold file")
+    b.add_argument("--engine", choices=("whisper", "pocketsphinx"), default="whisper", help="speech: recogniser")
     b.add_argument("--domain", default="gpsr")
     b.add_argument("--model")
-    b.add_argument("--count", type=int, default=100000, help="generator: instructions to generate")
+    b.add_argument("--count", type=int, default=100000, help="generator: instructions; soak: parses")
     b.add_argument("--repeats", type=int, default=300)
     b.add_argument("--threads", type=int, default=1, help="torch threads for in-process parsing")
     b.add_argument("--gold", nargs="*", help="split: gold JSONL files to score on")
@@ -290,6 +294,7 @@ def build_parser() -> argparse.ArgumentParser:
     f.add_argument("--audio", required=True, help="folder of .wav files")
     f.add_argument("--out", required=True)
     f.add_argument("--arena", default="default", help="arena whose words bias the recogniser")
+    f.add_argument("--engine", choices=("whisper", "pocketsphinx"), default="whisper")
     f.add_argument("--quiet", action="store_true")
     f.set_defaults(func=cmd_fbm3)
 

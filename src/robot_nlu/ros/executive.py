@@ -223,7 +223,7 @@ def main():
     rospy.Subscriber("~instruction", String, lambda m: inbox.put(m.data), queue_size=10)
     if rospy.get_param("~asr", False):
         from .audio import listen_for_speech
-        listen_for_speech(inbox.put, rospy.get_param("~arena", "default"))
+        listen_for_speech(inbox.put, rospy.get_param("~arena", "default"), rospy.get_param("~asr_engine", "whisper"))
     result_pub = rospy.Publisher("~result", String, queue_size=10)
     say_pub = rospy.Publisher("~say", String, queue_size=10)
 
