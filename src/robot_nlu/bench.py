@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import json
-import os
 import resource
 import statistics
 import time
@@ -110,10 +109,6 @@ def print_json(result: dict, out: str | None = None) -> None:
     if out:
         Path(out).parent.mkdir(parents=True, exist_ok=True)
         Path(out).write_text(text + "\n")
-
-
-def cpu_info() -> str:
-    return f"{os.cpu_count()} CPUs"
 
 
 VOICES = (("en-us", 150, 0.0), ("en-gb", 170, 0.0), ("en-us", 130, 0.01))

@@ -16,7 +16,7 @@ import time
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterable, Optional
+from typing import Iterable
 
 import numpy as np
 
@@ -132,10 +132,3 @@ def load_embeddings(kind: str, cap: int, extra_words: Iterable[str] = (), path: 
 def char_vocabulary() -> Vocabulary:
     """Characters the normaliser lets through, plus <pad> and <unk> for anything else."""
     return Vocabulary([PAD, UNK] + list("abcdefghijklmnopqrstuvwxyz0123456789'"))
-
-
-def extra_words_of(texts: Iterable[str]) -> Optional[set]:
-    out = set()
-    for t in texts:
-        out.update(t.split())
-    return out

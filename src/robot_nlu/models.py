@@ -160,9 +160,12 @@ class Encoder(nn.Module):
 
     def forward(self, b: Batch):
         x = self.drop(self.features(b))
-        packed = pack_padded_sequence(x, b.lengths, batch_first=True, enforce_sorted=False)
-        out, state = self.rnn(packed)
-        out, _ = pad_packed_sequence(out, batch_first=True, total_length=x.shape[1])
+        if bool((b.lengths == x.shape[1]).all()):
+            out, state = self.rnn(x)  # no padding (one instruction, or equal phrases): no packing cost
+        else:
+            packed = pack_padded_sequence(x, b.lengths, batch_first=True, enforce_sorted=False)
+            out, state = self.rnn(packed)
+            out, _ = pad_packed_sequence(out, batch_first=True, total_length=x.shape[1])
         h = state[0] if isinstance(state, tuple) else state
         final = torch.cat([h[-2], h[-1]], dim=-1) if self.cfg.bidirectional else h[-1]
         masked = out.masked_fill(~b.mask.unsqueeze(-1), -1e4)
@@ -236,26 +239,29 @@ class Tagger(nn.Module):
 
 def viterbi(em: torch.Tensor, lengths: torch.Tensor, trans: torch.Tensor, start: torch.Tensor,
             end: torch.Tensor) -> list[list[int]]:
-    """Best tag path per sequence under additive transition scores, batched over sequences."""
+    """Best tag path per sequence under additive transition scores, batched over sequences.
+
+    In numpy: with a dozen tags and a dozen tokens, per-step torch dispatch costs more than
+    the arithmetic."""
+    em = em.detach().numpy()
+    trans, end = trans.detach().numpy(), end.detach().numpy()
+    lengths = lengths.tolist()
     bsz, t, _ = em.shape
-    score = em[:, 0] + start
-    back = []
+    score = em[:, 0] + start.detach().numpy()
+    back = np.zeros((max(t - 1, 0), bsz, em.shape[2]), np.int64)
+    live = np.array(lengths)
     for i in range(1, t):
-        cand = score.unsqueeze(2) + trans.unsqueeze(0)          # (B, K_prev, K)
-        best, idx = cand.max(dim=1)
-        new = best + em[:, i]
-        live = (i < lengths).unsqueeze(1)
-        score = torch.where(live, new, score)
-        back.append(idx)
-    score = score + end
+        cand = score[:, :, None] + trans[None]                   # (B, K_prev, K)
+        back[i - 1] = cand.argmax(axis=1)
+        new = cand.max(axis=1) + em[:, i]
+        score = np.where((i < live)[:, None], new, score)
+    last = (score + end).argmax(axis=1)
     paths = []
-    last = score.argmax(dim=1).tolist()
-    for s in range(bsz):
-        n = int(lengths[s])
-        tag = last[s]
+    for s, n in enumerate(lengths):
+        tag = int(last[s])
         path = [tag]
         for i in range(n - 1, 0, -1):
-            tag = int(back[i - 1][s, tag])
+            tag = int(back[i - 1, s, tag])
             path.append(tag)
         paths.append(path[::-1])
     return paths

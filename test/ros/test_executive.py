@@ -13,6 +13,7 @@ from std_msgs.msg import Empty, String
 from robot_nlu.paths import models_dir, package_root
 from robot_nlu.pipeline import Parser
 from robot_nlu.ros.introspection import MD5
+from robot_nlu.ros.executive import STATES
 from robot_nlu.ros.stages import LocalStages, RemoteStages
 
 SCRIPTS = package_root() / "scripts"
@@ -119,7 +120,7 @@ def test_introspection_topics_carry_the_states_and_transitions(loop):
     msgs = smach_msgs_classes()
     assert {n: c._md5sum for n, c in msgs.items()} == MD5
     structure = rospy.wait_for_message(f"{EXEC}/smach/container_structure", msgs["SmachContainerStructure"], 10)
-    assert {"Listen", "Split", "Classify", "CheckOther", "FillSlots", "Dispatch"} <= set(structure.children)
+    assert set(STATES) <= set(structure.children)
     edges = set(zip(structure.outcomes_from, structure.internal_outcomes, structure.outcomes_to))
     assert ("Listen", "heard", "Split") in edges and ("CheckOther", "checked", "FillSlots") in edges
     seen = set()

@@ -84,7 +84,7 @@ class Sampler:
         raw: list = []
         self._expand(template.node, raw, None, state)
         # Normalise word by word so each token keeps the slot its word came from.
-        words, slot_of, begins = [], [], []
+        words, slot_of = [], []
         spans = {}
         index_map = []
         for word, slot in raw:
