@@ -2,6 +2,7 @@
 import io
 import json
 import shutil
+from pathlib import Path
 
 import pytest
 import torch
@@ -121,3 +122,17 @@ def test_slots_from_tags_reads_runs():
     tags = ["O", "O", "B-object", "O", "B-person", "O", "O", "B-destination", "I-destination"]
     assert [(s.name, s.value) for s in slots_from_tags(toks, tags)] == [
         ("object", "coke"), ("person", "peter"), ("destination", "living room")]
+
+
+def test_one_command_trains_a_bundle_for_a_teams_arena(tmp_path, capsys):
+    from robot_nlu.paths import config_dir
+    arena = Path(__file__).parent / "data" / "competition_arena"
+    out = tmp_path / "arena_model"
+    assert cli.main(["train", "--config", str(config_dir() / "train" / "tiny.yaml"), "--domain", "gpsr",
+                     "--arena", str(arena), "--out", str(out), "--quiet"]) == 0
+    printed = capsys.readouterr().out
+    assert "test_vocab" in printed and "instr EM" in printed
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert "--arena" in manifest["command"]
+    config = json.loads((out / "config.json").read_text())
+    assert config["train_config"]["arena"] == str(arena)

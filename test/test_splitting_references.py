@@ -37,7 +37,9 @@ def test_shipped_learned_splitter_handles_commas_connectives_and_run_ons():
                     ("go to the kitchen, find the milk and bring it to me", 3),
                     ("go to the kitchen find the milk bring it to me", 3),
                     ("go to the kitchen then find a coke then grasp it and bring it to mary", 4),
-                    ("bring me the salt and pepper", 1)]:
+                    ("bring me the salt and pepper", 1),
+                    ("i lost my wallet, find it in the bedroom", 2),
+                    ("i am thirsty could you bring me a coke", 2)]:
         tokens = parser.tokens(text)
         assert len(parser.split(tokens)) == n, text
 

@@ -50,7 +50,24 @@ def bench_generator(count: int = 100000, domain: str = "gpsr", seed: int = 0) ->
             "actions": s["actions"], "slots": s["slots"]}
 
 
-def bench_latency(model: str, repeats: int = 200, threads: int = 1) -> dict:
+def _latencies(parse, repeats: int) -> dict:
+    out = {}
+    for n, texts in INSTRUCTIONS.items():
+        for t in texts:
+            parse(t)  # warm-up
+        ms = []
+        for i in range(repeats):
+            t = texts[i % len(texts)]
+            s = time.perf_counter()
+            parse(t)
+            ms.append((time.perf_counter() - s) * 1000)
+        out[f"{n}_commands"] = _summary(ms)
+    return out
+
+
+def bench_latency(model: str, repeats: int = 200, threads: int = 1, peers: bool = False) -> dict:
+    """In-process parse latency; with ``peers``, the spaCy and CRF peers (trained here on
+    generated data) are timed in the same run and reported as ratios to ours."""
     import torch
 
     from .pipeline import Parser
@@ -59,17 +76,19 @@ def bench_latency(model: str, repeats: int = 200, threads: int = 1) -> dict:
     parser = Parser.load(model)
     load_s = time.perf_counter() - t0
     out = {"model": model, "threads": threads, "load_seconds": round(load_s, 3)}
-    for n, texts in INSTRUCTIONS.items():
-        for t in texts:
-            parser.parse(t)  # warm-up
-        ms = []
-        for i in range(repeats):
-            t = texts[i % len(texts)]
-            s = time.perf_counter()
-            parser.parse(t)
-            ms.append((time.perf_counter() - s) * 1000)
-        out[f"{n}_commands"] = _summary(ms)
+    out.update(_latencies(parser.parse, repeats))
     out["rss_mb"] = round(rss_mb(), 1)
+    if peers:
+        from .peers import CrfPeer, SpacyPeer
+        from .training import TrainConfig, Trainer
+        cfg = TrainConfig(domain=parser.domain.name, data={"train": 2000, "dev": 100, "test": 100, "noise": 0.02})
+        cfg.embeddings = {"kind": "onehot", "cap": 0}
+        tr = Trainer(cfg, progress=False)
+        for peer in (CrfPeer(parser).fit(tr.phrases["train"], tr.slot_tags),
+                     SpacyPeer(parser).fit(tr.phrases["train"], tr.slot_tags, epochs=4)):
+            lat = _latencies(peer.parse, repeats)
+            out[f"peer {peer.name}"] = {k: {**v, "ratio_to_ours_p50": round(v["p50_ms"] / out[k]["p50_ms"], 2)}
+                                        for k, v in lat.items()}
     return out
 
 

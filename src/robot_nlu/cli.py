@@ -67,7 +67,7 @@ def cmd_train(args) -> int:
     if args.epochs:
         cfg.training = {**cfg.training, "epochs": args.epochs}
     gold = {Path(f).stem: read_jsonl(f) for f in args.eval or []}
-    command = "python -m robot_nlu " + " ".join(sys.argv[1:]) if args.record_command is None else args.record_command
+    command = args.record_command or "python -m robot_nlu " + " ".join(args.argv)
     metrics = train(cfg, args.out, progress=not args.quiet, command=command, evaluate_on=gold)
     print(f"trained {cfg.domain} in {metrics['train_seconds']} s -> {args.out}")
     print(_score_table(metrics["sets"]))
@@ -141,7 +141,8 @@ def cmd_bench(args) -> int:
     if args.what == "generator":
         result = bench.bench_generator(args.count, args.domain)
     elif args.what == "latency":
-        result = bench.bench_latency(args.model or _default_model(args.domain), args.repeats, args.threads)
+        result = bench.bench_latency(args.model or _default_model(args.domain), args.repeats, args.threads,
+                                     peers=args.peers)
     elif args.what == "split":
         result = bench.bench_split(args.model or _default_model(args.domain), args.gold or [])
     elif args.what == "speech":
@@ -272,6 +273,7 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--count", type=int, default=100000, help="generator: instructions; soak: parses")
     b.add_argument("--repeats", type=int, default=300)
     b.add_argument("--threads", type=int, default=1, help="torch threads for in-process parsing")
+    b.add_argument("--peers", action="store_true", help="latency: also time the spaCy and CRF peers (ratios)")
     b.add_argument("--gold", nargs="*", help="split: gold JSONL files to score on")
     b.add_argument("--json", help="also write the result here")
     b.set_defaults(func=cmd_bench)
@@ -314,6 +316,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
+    args.argv = list(sys.argv[1:] if argv is None else argv)
     try:
         return args.func(args)
     except (ConfigError, FileNotFoundError, ValueError) as exc:
