@@ -65,17 +65,22 @@ def _latencies(parse, repeats: int) -> dict:
     return out
 
 
-def bench_latency(model: str, repeats: int = 200, threads: int = 1, peers: bool = False) -> dict:
+def bench_latency(model: str, repeats: int = 200, threads: int = 1, peers: bool = False,
+                  tuned: bool = True) -> dict:
     """In-process parse latency; with ``peers``, the spaCy and CRF peers (trained here on
     generated data) are timed in the same run and reported as ratios to ours."""
     import torch
 
     from .pipeline import Parser
-    torch.set_num_threads(threads)
+    from .runtime import tune_for_parsing
+    if tuned:
+        tune_for_parsing(threads)
+    else:
+        torch.set_num_threads(threads)
     t0 = time.perf_counter()
     parser = Parser.load(model)
     load_s = time.perf_counter() - t0
-    out = {"model": model, "threads": threads, "load_seconds": round(load_s, 3)}
+    out = {"model": model, "threads": threads, "tuned": tuned, "load_seconds": round(load_s, 3)}
     out.update(_latencies(parser.parse, repeats))
     out["rss_mb"] = round(rss_mb(), 1)
     if peers:

@@ -121,6 +121,8 @@ def _cfr(gold_commands: list) -> str:
 def cmd_parse(args) -> int:
     from .fbm3 import cfr
     from .pipeline import Parser
+    from .runtime import tune_for_parsing
+    tune_for_parsing(1)
     parser = Parser.load(args.model or _default_model(args.domain))
     source = open(args.input, encoding="utf-8", errors="replace") if args.input else sys.stdin
     with source:
@@ -142,7 +144,7 @@ def cmd_bench(args) -> int:
         result = bench.bench_generator(args.count, args.domain)
     elif args.what == "latency":
         result = bench.bench_latency(args.model or _default_model(args.domain), args.repeats, args.threads,
-                                     peers=args.peers)
+                                     peers=args.peers, tuned=not args.untuned)
     elif args.what == "split":
         result = bench.bench_split(args.model or _default_model(args.domain), args.gold or [])
     elif args.what == "speech":
@@ -274,6 +276,7 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--repeats", type=int, default=300)
     b.add_argument("--threads", type=int, default=1, help="torch threads for in-process parsing")
     b.add_argument("--peers", action="store_true", help="latency: also time the spaCy and CRF peers (ratios)")
+    b.add_argument("--untuned", action="store_true", help="latency: torch defaults (oneDNN on), for comparison")
     b.add_argument("--gold", nargs="*", help="split: gold JSONL files to score on")
     b.add_argument("--json", help="also write the result here")
     b.set_defaults(func=cmd_bench)

@@ -134,6 +134,8 @@ def test_introspection_topics_carry_the_states_and_transitions(loop):
 
 
 def test_in_process_and_remote_stages_give_identical_commands(loop):
+    from robot_nlu.runtime import tune_for_parsing
+    tune_for_parsing(1)  # as nlu_server runs: the same kernels, so the same floating point
     local = LocalStages({"gpsr": Parser.load(MODEL)}, "gpsr")
     remote = RemoteStages("/nlu_exec", timeout=10)
     for text in ["go to the kitchen, find the milk and bring it to me", "meet sophia at the sofa and guide her",

@@ -204,7 +204,9 @@ def main():
         from ..bundle import BundleError
         from ..paths import models_dir
         from ..pipeline import Parser
+        from ..runtime import tune_for_parsing
         from .stages import LocalStages
+        tune_for_parsing(rospy.get_param("~threads", 1))
         try:
             parser = Parser.load(rospy.get_param("~model", "") or str(models_dir() / domain))
         except BundleError as exc:

@@ -4,7 +4,6 @@ from __future__ import annotations
 import json
 
 import rospy
-import torch
 from std_msgs.msg import String
 
 from robot_nlu.srv import Parse
@@ -12,6 +11,7 @@ from robot_nlu.srv import Parse
 from ..bundle import BundleError
 from ..paths import models_dir
 from ..pipeline import Parser
+from ..runtime import tune_for_parsing
 from .master_watch import watch_master
 from .convert import parse_handler, safe_parse
 from .stages import LocalStages, serve_stages
@@ -22,8 +22,7 @@ def main():
     domain = rospy.get_param("~domain", "gpsr")
     model = rospy.get_param("~model", "") or str(models_dir() / domain)
     extra = rospy.get_param("~extra_models", {})  # {"fbm3": "/path/to/models/fbm3"}
-    # One thread parses one short instruction fastest; the robot's other nodes keep their cores.
-    torch.set_num_threads(int(rospy.get_param("~threads", 1)))
+    tune_for_parsing(rospy.get_param("~threads", 1))
     try:
         parsers = {d: Parser.load(path) for d, path in {domain: model, **extra}.items()}
     except BundleError as exc:
