@@ -88,8 +88,10 @@ def _score_table(sets: dict) -> str:
 
 def cmd_evaluate(args) -> int:
     from .pipeline import Parser
+    from .runtime import tune_for_parsing
     from .training import evaluate_parser
     from .types import read_jsonl
+    tune_for_parsing(1)
     parser = Parser.load(args.model)
     results = {}
     for gold_file in args.gold:

@@ -44,7 +44,10 @@ class PeerParser:
         return self.base.split(tokens)
 
     def parse_tokens(self, tokens) -> list[Command]:
-        phrases = [list(tokens[a:b]) for a, b in self.base.split(tokens)]
+        return self.parse_spans(tokens, self.base.split(tokens))
+
+    def parse_spans(self, tokens, spans) -> list[Command]:
+        phrases = [list(tokens[a:b]) for a, b in spans]
         actions, confidences = self.classify(phrases)
         tags = self.tag(phrases)
         commands, mentions = [], []

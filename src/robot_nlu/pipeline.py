@@ -160,7 +160,10 @@ class Parser:
 
     # ---- all of it ----------------------------------------------------------------------
     def parse_tokens(self, tokens: Sequence[str]) -> list[Command]:
-        phrases = [list(tokens[a:b]) for a, b in self.split(tokens)]
+        return self.parse_spans(tokens, self.split(tokens))
+
+    def parse_spans(self, tokens: Sequence[str], spans: Sequence[tuple[int, int]]) -> list[Command]:
+        phrases = [list(tokens[a:b]) for a, b in spans]
         decisions = self.check_other(self.classify(phrases))
         return self.build_commands(phrases, [d.action for d in decisions], [d.confidence for d in decisions])
 

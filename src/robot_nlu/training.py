@@ -345,7 +345,7 @@ def evaluate_parser(parser: Parser, gold: list[Instruction], strict: bool = Fals
         try:
             toks = parser.tokens(ins.text)
             sp = parser.split(toks)
-            preds.append(parser.parse_tokens(toks))
+            preds.append(parser.parse_spans(toks, sp))
             spans.append(sp)
         except ValueError:
             preds.append([])
