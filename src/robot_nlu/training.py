@@ -269,7 +269,7 @@ class Trainer:
             taggers[key] = tagger
         return taggers, curves
 
-    def slot_f1(self, taggers: dict, examples, actions=None) -> float:
+    def slot_f1(self, taggers: dict, examples) -> float:
         """seqeval F1 of the tagger(s) over phrases (approach 2 picks the tagger by gold action)."""
         from seqeval.metrics import f1_score
         gold, pred = [], []

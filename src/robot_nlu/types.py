@@ -8,7 +8,7 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterable, Iterator, Optional
+from typing import Iterable, Optional
 
 OTHER = "other"
 
@@ -84,12 +84,6 @@ class Instruction:
                    spans=[tuple(s) for s in spans] if spans is not None else None,
                    mentions=[tuple(m) for m in obj.get("mentions", [])])
 
-    def phrase_tokens(self) -> list[list[str]]:
-        return [self.tokens[a:b] for a, b in self.spans]
-
-    def phrase_tags(self) -> list[list[str]]:
-        return [self.tags[a:b] for a, b in self.spans]
-
 
 def read_jsonl(path: str | Path) -> list[Instruction]:
     """Reads a gold or generated JSONL file; a bad line is an error naming file and line."""
@@ -112,9 +106,3 @@ def write_jsonl(path: str | Path, instructions: Iterable[Instruction]) -> int:
             fh.write(json.dumps(ins.to_json(), ensure_ascii=False) + "\n")
             n += 1
     return n
-
-
-def iter_jsonl_lines(lines: Iterable[str]) -> Iterator[dict]:
-    for line in lines:
-        if line.strip():
-            yield json.loads(line)
