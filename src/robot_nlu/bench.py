@@ -65,6 +65,14 @@ def _latencies(parse, repeats: int) -> dict:
     return out
 
 
+def _card_training_seconds(model: str):
+    """The default model's training time, as its metrics card recorded it."""
+    try:
+        return json.loads((Path(model) / "metrics.json").read_text()).get("train_seconds")
+    except (OSError, ValueError):
+        return None
+
+
 def bench_latency(model: str, repeats: int = 200, threads: int = 1, peers: bool = False,
                   tuned: bool = True) -> dict:
     """In-process parse latency; with ``peers``, the spaCy and CRF peers (trained here on
@@ -80,7 +88,8 @@ def bench_latency(model: str, repeats: int = 200, threads: int = 1, peers: bool 
     t0 = time.perf_counter()
     parser = Parser.load(model)
     load_s = time.perf_counter() - t0
-    out = {"model": model, "threads": threads, "tuned": tuned, "load_seconds": round(load_s, 3)}
+    out = {"model": model, "threads": threads, "tuned": tuned, "load_seconds": round(load_s, 3),
+           "training_seconds": _card_training_seconds(model)}
     out.update(_latencies(parser.parse, repeats))
     out["rss_mb"] = round(rss_mb(), 1)
     if peers:
