@@ -34,6 +34,18 @@ class Domain:
     def allows(self, action: str, slot: str) -> bool:
         return slot in self.allowed_slots.get(action, ())
 
+    def to_dict(self) -> dict:
+        return {"name": self.name, "span_style": self.span_style, "other_action": self.other_action,
+                "slots": list(self.slots), "allowed_slots": {a: list(s) for a, s in self.allowed_slots.items()},
+                "antecedents": {k: list(v) for k, v in self.antecedents.items()}}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "Domain":
+        """The inverse of to_dict (a bundle carries its domain, so it loads without config/)."""
+        return cls(d["name"], d["span_style"], d["other_action"], tuple(d["slots"]),
+                   {a: tuple(s) for a, s in d["allowed_slots"].items()},
+                   {k: tuple(v) for k, v in d.get("antecedents", {}).items()})
+
     def iob_tags(self) -> tuple[str, ...]:
         return ("O",) + tuple(f"{p}-{s}" for s in self.slots for p in ("B", "I"))
 

@@ -188,10 +188,7 @@ def _build(folder: Path, manifest: dict) -> Parser:
 
     config = json.loads((folder / "config.json").read_text())
     vocab = json.loads((folder / "vocab.json").read_text())
-    domain = Domain(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in config["domain"].items()})
-    domain = Domain(domain.name, domain.span_style, domain.other_action, tuple(domain.slots),
-                    {a: tuple(s) for a, s in domain.allowed_slots.items()},
-                    {k: tuple(v) for k, v in domain.antecedents.items()})
+    domain = Domain.from_dict(config["domain"])
     pretrained = Embeddings.load(folder)
     featurizer = Featurizer(Vocabulary(vocab["words"]), pretrained.vocab, Vocabulary(vocab["chars"]))
     state = torch.load(folder / "weights.pt", map_location="cpu", weights_only=True)

@@ -362,9 +362,7 @@ def save(parser: Parser, cfg: TrainConfig, out_dir, words, emb, slot_tags, metri
     files = emb.save(out)
     d = parser.domain
     config = {"train_config": asdict(cfg), "models": cfg.models, "crf": cfg.crf, "approach": cfg.approach,
-              "domain": {"name": d.name, "span_style": d.span_style, "other_action": d.other_action,
-                         "slots": list(d.slots), "allowed_slots": {a: list(s) for a, s in d.allowed_slots.items()},
-                         "antecedents": {k: list(v) for k, v in d.antecedents.items()}}}
+              "domain": d.to_dict()}
     (out / "config.json").write_text(json.dumps(config, indent=2))
     (out / "vocab.json").write_text(json.dumps({"words": words.words, "chars": parser.featurizer.chars.words,
                                                 "slot_tags": slot_tags, "labels": list(d.labels)}))

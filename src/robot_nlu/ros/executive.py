@@ -52,23 +52,25 @@ class Listen(smach.State):
 
 
 class _Stage(smach.State):
-    def __init__(self, stages, report, outcomes, **keys):
-        super().__init__(outcomes=outcomes + ["not_understood"], **keys)
-        self.stages, self.report = stages, report
+    """A parser stage: its result goes to userdata; a ValueError (a bad instruction, or the NLU
+    server saying so) becomes ``not_understood`` with the message in ``error``."""
+
+    def __init__(self, stages, domain, outcome, input_keys, output_keys):
+        super().__init__(outcomes=[outcome, "not_understood"], input_keys=input_keys,
+                         output_keys=output_keys + ["error"])
+        self.stages, self.domain = stages, domain
 
     def execute(self, ud):
         try:
             return self.run(ud)
-        except ValueError as exc:  # a bad instruction, or the NLU server saying so
-            self.report(ud, str(exc))
+        except ValueError as exc:
+            ud.error = str(exc)
             return "not_understood"
 
 
 class Split(_Stage):
-    def __init__(self, stages, report, domain):
-        super().__init__(stages, report, ["split"], input_keys=["instruction"],
-                         output_keys=["tokens", "phrases", "error"])
-        self.domain = domain
+    def __init__(self, stages, domain):
+        super().__init__(stages, domain, "split", ["instruction"], ["tokens", "phrases"])
 
     def run(self, ud):
         ud.tokens, ud.phrases = self.stages.split(ud.instruction, self.domain)
@@ -76,10 +78,8 @@ class Split(_Stage):
 
 
 class Classify(_Stage):
-    def __init__(self, stages, report, domain):
-        super().__init__(stages, report, ["classified"], input_keys=["phrases"],
-                         output_keys=["labels", "scores", "error"])
-        self.domain = domain
+    def __init__(self, stages, domain):
+        super().__init__(stages, domain, "classified", ["phrases"], ["labels", "scores"])
 
     def run(self, ud):
         labels, scores = self.stages.classify(ud.phrases, self.domain)
@@ -88,10 +88,8 @@ class Classify(_Stage):
 
 
 class CheckOther(_Stage):
-    def __init__(self, stages, report, domain):
-        super().__init__(stages, report, ["checked"], input_keys=["scores"],
-                         output_keys=["actions", "confidences", "rejected", "error"])
-        self.domain = domain
+    def __init__(self, stages, domain):
+        super().__init__(stages, domain, "checked", ["scores"], ["actions", "confidences", "rejected"])
 
     def run(self, ud):
         d = self.stages.check_other(ud.scores, self.domain)
@@ -100,10 +98,8 @@ class CheckOther(_Stage):
 
 
 class FillSlots(_Stage):
-    def __init__(self, stages, report, domain):
-        super().__init__(stages, report, ["filled"], input_keys=["phrases", "actions", "confidences"],
-                         output_keys=["commands", "error"])
-        self.domain = domain
+    def __init__(self, stages, domain):
+        super().__init__(stages, domain, "filled", ["phrases", "actions", "confidences"], ["commands"])
 
     def run(self, ud):
         ud.commands = _cmd_dicts(self.stages.fill_slots(ud.phrases, ud.actions, ud.confidences, self.domain))
@@ -160,9 +156,6 @@ def build_state_machine(stages, dispatcher: Dispatcher, inbox, domain: str, othe
                        ("done", []), ("error", "")):
         sm.userdata[key] = value
 
-    def report(ud, error):
-        ud.error = error
-
     def finish(outcome):
         def cb(ud):
             publish_result(outcome, ud)
@@ -175,13 +168,13 @@ def build_state_machine(stages, dispatcher: Dispatcher, inbox, domain: str, othe
 
     with sm:
         smach.StateMachine.add("Listen", Listen(inbox), transitions={"heard": "Split", "preempted": "preempted"})
-        smach.StateMachine.add("Split", Split(stages, report, domain),
+        smach.StateMachine.add("Split", Split(stages, domain),
                                transitions={"split": "Classify", "not_understood": "NotUnderstood"})
-        smach.StateMachine.add("Classify", Classify(stages, report, domain),
+        smach.StateMachine.add("Classify", Classify(stages, domain),
                                transitions={"classified": "CheckOther", "not_understood": "NotUnderstood"})
-        smach.StateMachine.add("CheckOther", CheckOther(stages, report, domain),
+        smach.StateMachine.add("CheckOther", CheckOther(stages, domain),
                                transitions={"checked": "FillSlots", "not_understood": "NotUnderstood"})
-        smach.StateMachine.add("FillSlots", FillSlots(stages, report, domain),
+        smach.StateMachine.add("FillSlots", FillSlots(stages, domain),
                                transitions={"filled": "Dispatch", "not_understood": "NotUnderstood"})
         smach.StateMachine.add("Dispatch", Dispatch(dispatcher, other_action, say),
                                transitions={"succeeded": "Succeeded", "failed": "Failed",
