@@ -136,3 +136,18 @@ def test_one_command_trains_a_bundle_for_a_teams_arena(tmp_path, capsys):
     assert "--arena" in manifest["command"]
     config = json.loads((out / "config.json").read_text())
     assert config["train_config"]["arena"] == str(arena)
+
+
+def test_approach_two_taggers_get_the_shared_taggers_update_budget():
+    from robot_nlu.paths import config_dir
+    from robot_nlu.training import TrainConfig, Trainer
+    cfg = TrainConfig.load(config_dir() / "train" / "tiny.yaml", domain="gpsr")
+    cfg.data = {"train": 200, "dev": 40, "test": 20, "noise": 0.0}
+    cfg.training.update(epochs=1, patience=1, threads=1)
+    trainer = Trainer(cfg, progress=False)
+    taggers, curves = trainer.train_taggers(2, False, {"hidden": 8, "char_dim": 0})
+    # Each action has about a tenth of the phrases, so a tenth of an epoch's updates per epoch:
+    # one epoch of the shared tagger is several of a per-action one (at most ten).
+    epochs_run = [len(c) for c in curves.values()]
+    assert set(taggers) <= set(trainer.domain.labels) and len(taggers) > 5
+    assert max(epochs_run) > 1 and max(epochs_run) <= 10

@@ -18,6 +18,9 @@ def test_quick_report_has_every_table_and_the_peers(tmp_path):
     assert set(tables["architecture"]) == {"LSTM", "DLSTM", "BLSTM", "DBLSTM 2x8", "DBLSTM 2x16"}
     assert all(0.0 <= r["action"][0] <= 1.0 for r in tables["vectors"].values())
     peers = results["peers"]["gpsr"]
-    assert {"crf+logreg", "spacy textcat+ner", "robot_nlu (shipped model)"} == set(peers)
+    ours = "robot_nlu (default config, same data)"
+    assert {ours, "crf+logreg", "spacy textcat+ner", "robot_nlu (shipped model, its own larger split)"} == set(peers)
     assert peers["crf+logreg"]["phrase_level"]["action_accuracy"] > 0.5
+    assert peers[ours]["train_seconds"] > 0 and 0.0 <= peers[ours]["phrase_level"]["slot_f1"] <= 1.0
+    assert "Produced by `python -m robot_nlu report`" in text
     assert json.loads((tmp_path / "results.json").read_text())["mode"] == "quick"

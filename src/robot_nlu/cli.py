@@ -205,7 +205,7 @@ def cmd_report(args) -> int:
     from .report import run_report
     out = args.out or ("reports/quick" if not args.full else "reports")
     results = run_report(out, quick=not args.full, domains=tuple(args.domains), progress=not args.quiet,
-                         peers=not args.no_peers)
+                         peers=not args.no_peers, command="python -m robot_nlu " + " ".join(sys.argv[1:]))
     print(f"report ({results['mode']}, {results['seconds']} s) -> {out}/README.md")
     return 0
 

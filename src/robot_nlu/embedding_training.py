@@ -71,10 +71,15 @@ def corpus(generated: int = 20000, seed: int = 0) -> list[list[str]]:
 
 
 def train_word2vec(sentences: list[list[str]], dim: int = 100, window: int = 2, negative: int = 15,
-                   sample: float = 1e-5, epochs: int = 5, min_count: int = 2, seed: int = 1,
+                   sample: float = 1e-3, epochs: int = 5, min_count: int = 2, seed: int = 1,
                    workers: int = 2) -> Embeddings:
-    """Skip-gram with negative sampling; the paper's settings are the defaults (k=15,
-    subsampling 1e-5, two words each side)."""
+    """Skip-gram with negative sampling, k=15 and two words each side as in the paper.
+
+    The paper's subsampling threshold (1e-5) suits a Wikipedia-sized corpus; on our 1.5M tokens,
+    where the command words are the frequent ones, it drops most of their occurrences and leaves
+    their vectors barely trained (GPSR action accuracy 0.40 with them against 0.94 with 1e-3,
+    gensim's default; measured in the report's setup).
+    """
     from gensim.models import Word2Vec
     model = Word2Vec(sentences=sentences, vector_size=dim, window=window, negative=negative, sample=sample,
                      sg=1, epochs=epochs, min_count=min_count, seed=seed, workers=workers)

@@ -152,12 +152,17 @@ class SpacyPeer(PeerParser):
         return out
 
 
-def phrase_level(peer: PeerParser, examples, tags) -> dict:
-    """Action accuracy and seqeval slot F1 with gold phrases, as the paper measured."""
+def phrase_level(model: PeerParser | Parser, examples, tags) -> dict:
+    """Action accuracy and seqeval slot F1 with gold phrases, as the paper measured; for our
+    Parser the action is the one after the `other` check."""
     from seqeval.metrics import f1_score
     phrases = [list(e[0]) for e in examples]
-    actions, _ = peer.classify(phrases)
-    acc = float(np.mean([a == peer.domain.labels[e[1]] for a, e in zip(actions, examples)]))
-    pred = [list(t) for t in peer.tag(phrases)]
+    if isinstance(model, Parser):
+        actions = [d.action for d in model.check_other(model.classify(phrases))]
+        pred = model.phrase_tags(phrases, actions)
+    else:
+        actions, _ = model.classify(phrases)
+        pred = [list(t) for t in model.tag(phrases)]
+    acc = float(np.mean([a == model.domain.labels[e[1]] for a, e in zip(actions, examples)]))
     gold = [[tags[t] for t in e[2]] for e in examples]
     return {"action_accuracy": acc, "slot_f1": float(f1_score(gold, pred))}

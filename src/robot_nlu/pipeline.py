@@ -125,9 +125,8 @@ class Parser:
         return out
 
     @torch.inference_mode()
-    def fill_slots(self, phrases: Sequence[Sequence[str]], actions: Sequence[str]
-                   ) -> tuple[list[list[Slot]], list[list[Slot]]]:
-        """(slots of each command, other things named in each phrase)."""
+    def phrase_tags(self, phrases: Sequence[Sequence[str]], actions: Sequence[str]) -> list[list[str]]:
+        """IOB tags of each phrase, from its action's tagger (approach 2) or the shared one."""
         tags: list = [None] * len(phrases)
         groups: dict[str, list[int]] = {}
         for i, a in enumerate(actions):
@@ -137,6 +136,12 @@ class Parser:
             decoded = tagger.decode(self.featurizer.batch([phrases[i] for i in idx]))
             for i, path in zip(idx, decoded):
                 tags[i] = [tagger.tags[t] for t in path]
+        return tags
+
+    def fill_slots(self, phrases: Sequence[Sequence[str]], actions: Sequence[str]
+                   ) -> tuple[list[list[Slot]], list[list[Slot]]]:
+        """(slots of each command, other things named in each phrase)."""
+        tags = self.phrase_tags(phrases, actions)
         slots, mentions = [], []
         for phrase, tag_seq, action in zip(phrases, tags, actions):
             allowed = set(self.domain.allowed_slots.get(action, ()))

@@ -33,7 +33,8 @@ class Size:
 
 
 QUICK = Size(train=500, dev=80, test=120, hidden=32, epochs=3, repeats=2, w2v_generated=3000, lr=0.01, w2v_epochs=2)
-FULL = Size(train=2000, dev=250, test=450, hidden=256, epochs=5, repeats=1, w2v_generated=20000, lr=0.003)
+# The paper's sizes (BLSTM 1x500, DBLSTM 2x250 / 2x500); two seeds per cell fit about an hour here.
+FULL = Size(train=2000, dev=250, test=450, hidden=500, epochs=5, repeats=2, w2v_generated=20000, lr=0.003)
 
 VIEWS = {  # the paper's input comparison: one-hot alone, or pretrained vectors alone
     "one-hot": ("onehot", {"word_dim": 64, "char_dim": 0}),
@@ -111,12 +112,14 @@ def train_report_vectors(out: Path, size: Size) -> dict:
 
 
 def run_report(out_dir: str | Path, quick: bool = True, domains=("gpsr", "fbm3"), progress: bool = True,
-               peers: bool = True, size: Size | None = None) -> dict:
+               peers: bool = True, size: Size | None = None, command: str = "") -> dict:
     size = size or (QUICK if quick else FULL)
+    command = command or "python -m robot_nlu report" + ("" if quick else " --full")
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     t_start = time.perf_counter()
-    results: dict = {"mode": "quick" if quick else "full", "size": size.__dict__, "tables": {}, "peers": {}}
+    results: dict = {"mode": "quick" if quick else "full", "command": command, "size": size.__dict__,
+                     "tables": {}, "peers": {}}
     results["word2vec"] = train_report_vectors(out / "vectors" / "word2vec", size)
     h = size.hidden
     blstm = _archs(h)["BLSTM"]
@@ -138,39 +141,43 @@ def run_report(out_dir: str | Path, quick: bool = True, domains=("gpsr", "fbm3")
         t["architecture"] = {name: {task: ex.score("glove", {**arch, **glove_only}, task) for task in ("action", "slots")}
                              for name, arch in _archs(h).items()}
         if peers:
-            results["peers"][domain] = run_peers(ex, size)
+            results["peers"][domain] = run_peers(ex, size, out / "models", command)
     results["seconds"] = round(time.perf_counter() - t_start, 1)
     (out / "results.json").write_text(json.dumps(results, indent=2))
     write_markdown(out, results)
     return results
 
 
-def run_peers(ex: Experiments, size: Size) -> dict:
-    from .paths import models_dir
+def run_peers(ex: Experiments, size: Size, work: Path, command: str) -> dict:
+    """Our default pipeline and the peers, all trained on the report's training split; the
+    shipped model (trained on its own, larger split) is listed for reference."""
+    from .paths import config_dir, models_dir, package_root
     from .peers import CrfPeer, SpacyPeer, phrase_level
     from .pipeline import Parser
-    from .training import evaluate_parser
+    from .training import TrainConfig, evaluate_parser, train
     from .types import read_jsonl
-    from .paths import package_root
     tr = ex.trainer("glove", 1)
-    base = Parser.load(models_dir() / ex.domain)
+    cfg = TrainConfig.load(config_dir() / "train" / f"{ex.domain}.yaml", data=ex.cfg.data, seed=ex.cfg.seed)
+    t0 = time.perf_counter()
+    train(cfg, work / ex.domain, splits=ex.splits, progress=False, command=command)
+    ours = Parser.load(work / ex.domain)
+    candidates = [("robot_nlu (default config, same data)", ours, time.perf_counter() - t0)]
+    for peer_cls in (CrfPeer, SpacyPeer):
+        t0 = time.perf_counter()
+        kwargs = {"epochs": max(2, size.epochs * 2)} if peer_cls is SpacyPeer else {}
+        peer = peer_cls(ours).fit(tr.phrases["train"], tr.slot_tags, **kwargs)
+        candidates.append((peer.name, peer, time.perf_counter() - t0))
+    shipped = models_dir() / ex.domain
+    if shipped.exists():
+        candidates.append(("robot_nlu (shipped model, its own larger split)", Parser.load(shipped), None))
     gold_sets = {"generated test": ex.splits["test"]}
     shared = package_root().parent / "shared" / "data" / ("gpsr_dev.jsonl" if ex.domain == "gpsr" else "fbm3_huric_rockin1.jsonl")
     if shared.exists():
         gold_sets[shared.stem] = read_jsonl(shared)
     out = {}
-    candidates = [("robot_nlu (shipped model)", base, 0.0)]
-    for peer_cls in (CrfPeer, SpacyPeer):
-        t0 = time.perf_counter()
-        kwargs = {"epochs": max(2, size.epochs * 2)} if peer_cls is SpacyPeer else {}
-        peer = peer_cls(base).fit(tr.phrases["train"], tr.slot_tags, **kwargs)
-        candidates.append((peer.name, peer, time.perf_counter() - t0))
     for name, model, train_s in candidates:
-        row = {"train_seconds": round(train_s, 1)}
-        if name.startswith("robot_nlu"):
-            row["phrase_level"] = None
-        else:
-            row["phrase_level"] = phrase_level(model, tr.phrases["test"], tr.slot_tags)
+        row = {"train_seconds": None if train_s is None else round(train_s, 1),
+               "phrase_level": phrase_level(model, tr.phrases["test"], tr.slot_tags)}
         for set_name, gold in gold_sets.items():
             m = evaluate_parser(model, gold)
             row[set_name] = {k: round(m[k], 4) for k in ("instruction_exact_match", "action_accuracy", "slot_f1")}
@@ -183,12 +190,14 @@ def run_peers(ex: Experiments, size: Size) -> dict:
     return out
 
 
-def _f(v) -> str:
+def _f(v, spread: bool = False) -> str:
+    """A score; a (mean, spread) pair shows its spread when there were several seeds, even
+    when they agreed."""
     if v is None:
         return "—"
     if isinstance(v, (list, tuple)):
         mean, sd = v
-        return f"{mean:.3f}" + (f" ± {sd:.3f}" if sd else "")
+        return f"{mean:.3f}" + (f" ± {sd:.3f}" if spread else "")
     return f"{v:.3f}"
 
 
@@ -222,6 +231,21 @@ TABLE_TITLES = {
 }
 
 
+def _best_line(domain: str, tables: dict) -> str:
+    """Our best cell per task across the paper's tables (not the held-out-vocabulary view)."""
+    best = {}
+    for key, rows in tables.items():
+        if key == "oov":
+            continue
+        for name, r in rows.items():
+            for task, (mean, _) in r.items():
+                if mean > best.get(task, (-1.0, ""))[0]:
+                    best[task] = (mean, f"{name}, {key} table")
+    return "Best here: " + "; ".join(
+        f"{'action' if t == 'action' else 'slots'} {m:.3f} ({where}) against the paper's {PAPER[domain][t]:.2f}"
+        for t, (m, where) in sorted(best.items())) + "."
+
+
 def write_markdown(out: Path, results: dict) -> None:
     size = results["size"]
     h = size["hidden"]
@@ -229,18 +253,23 @@ def write_markdown(out: Path, results: dict) -> None:
              f"Mode **{results['mode']}**: {size['train']} generated training instructions, {size['dev']} dev, "
              f"{size['test']} test (a third each in-distribution, held-out vocabulary, held-out templates); "
              f"hidden size {h}; up to {size['epochs']} epochs with early stopping on dev; "
-             f"{size['repeats']} seed(s) per cell (mean ± spread over seeds where more than one). "
+             f"{size['repeats']} seed(s) per cell (mean ± population standard deviation over seeds where more than one). "
              f"Run time {results['seconds']} s on this 2-core machine.", "",
              "Scores are on the generated **test split's phrases** with gold phrase boundaries: action accuracy "
              "over the domain's actions plus `other`, slot F1 with seqeval. The paper's numbers are its "
              "published headline results (best configuration: GPSR action 0.93 / slots 0.95, FBM3 action 0.98 / "
-             "slots 0.76); the per-row numbers of the paper's tables are not reproduced here, so each table shows the published best beside ours.",
-             "", f"word2vec (ours, skip-gram k=15, subsampling 1e-5, window 2, 50-d) trained on "
+             "slots 0.76), measured on the paper's own test sets; its per-row numbers are not in our material, so each table shows the published best beside ours.",
+             "", "Approach 2 trains one tagger per action; each gets the shared tagger's number of updates "
+             "and patience (its epochs scaled by how much smaller its share of the phrases is), so the "
+             "comparison is between designs, not training budgets.", "",
+             f"Produced by `{results.get('command', 'python -m robot_nlu report')}`.", "",
+             f"word2vec (ours, skip-gram k=15, window 2, subsampling 1e-3, 50-d; the paper's 1e-5 "
+             f"suits a Wikipedia-sized corpus and leaves our command words untrained) trained on "
              f"{results['word2vec'].get('sentences')} sentences in {results['word2vec'].get('seconds')} s: "
              f"WordSim-353 Spearman {_f(results['word2vec'].get('wordsim353_spearman'))}, "
              f"analogies {_f(results['word2vec'].get('analogy_accuracy'))}.", ""]
     for domain, tables in results["tables"].items():
-        lines += [f"## {domain.upper()}", ""]
+        lines += [f"## {domain.upper()}", "", _best_line(domain, tables), ""]
         for key, rows in tables.items():
             title = TABLE_TITLES[key].format(h=h)
             tasks = tuple(t for t in ("action", "slots") if any(t in r for r in rows.values()))
@@ -248,7 +277,7 @@ def write_markdown(out: Path, results: dict) -> None:
                 "action accuracy" if t == "action" else "slot F1" for t in tasks) + " |",
                 "|---" * (1 + len(tasks)) + "|"]
             for name, r in rows.items():
-                lines.append(f"| {name} | " + " | ".join(_f(r[t]) for t in tasks) + " |")
+                lines.append(f"| {name} | " + " | ".join(_f(r[t], size["repeats"] > 1) for t in tasks) + " |")
             lines += ["", "Paper, best configuration as published: " + ", ".join(
                 f"{'action' if t == 'action' else 'slots'} {PAPER[domain][t]:.2f}" for t in tasks) + "."]
             png = f"{domain}_{key}.png"
@@ -258,7 +287,10 @@ def write_markdown(out: Path, results: dict) -> None:
         if peers:
             sets = [k for k in next(iter(peers.values())) if k not in ("train_seconds", "phrase_level", "latency_ms")]
             lines += ["### Peers trained on the same data, scored by the same evaluator", "",
-                      "End to end (our splitter and reference resolution for everyone); phrase level as above.", "",
+                      "Trained on the report's training split; end to end with the same splitter (ours, "
+                      "from the same-data model) and reference resolution for everyone; phrase level as above "
+                      "(ours: the action after the `other` check). The shipped model was trained on its own "
+                      "larger split, which may share instructions with this generated test: for reference only.", "",
                       "| system | phrase action | phrase slot F1 | " + " | ".join(
                           f"{s}: instr EM / action / slot F1" for s in sets) + " | parse ms | train s |",
                       "|---" * (5 + len(sets)) + "|"]
@@ -267,6 +299,6 @@ def write_markdown(out: Path, results: dict) -> None:
                 cells = [_f(pl.get("action_accuracy")), _f(pl.get("slot_f1"))]
                 cells += [" / ".join(_f(row[s][k]) for k in ("instruction_exact_match", "action_accuracy", "slot_f1"))
                           for s in sets]
-                lines.append(f"| {name} | " + " | ".join(cells) + f" | {row['latency_ms']} | {row['train_seconds']} |")
+                lines.append(f"| {name} | " + " | ".join(cells) + f" | {row['latency_ms']} | {'—' if row['train_seconds'] is None else row['train_seconds']} |")
             lines.append("")
     (out / "README.md").write_text("\n".join(lines) + "\n")

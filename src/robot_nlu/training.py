@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import copy
 import json
+import math
 import random
 import sys
 import time
@@ -214,8 +215,10 @@ class Trainer:
         settings = {**self.cfg.models[name], **(override or {})}
         return Encoder(EncoderConfig.from_dict(settings), len(self.words), len(self.feat.chars), self.table)
 
-    def _fit(self, name, model, train_ex, loss, score):
-        return fit(name, model, train_ex, loss, score, self.tcfg, self.cfg.seed, self.progress)
+    def _fit(self, name, model, train_ex, loss, score, scale: float = 1.0):
+        tcfg = {**self.tcfg, "epochs": math.ceil(self.tcfg["epochs"] * scale),
+                "patience": math.ceil(self.tcfg["patience"] * scale)}
+        return fit(name, model, train_ex, loss, score, tcfg, self.cfg.seed, self.progress)
 
     def _tag_loss(self, model, chunk, training):
         b = self.feat.batch([e[0] for e in chunk], self.tcfg["word_dropout"] if training else 0.0, self.rng)
@@ -261,11 +264,15 @@ class Trainer:
                 continue
             tagger = Tagger(self.encoder("tagger", override), self.slot_tags, crf=crf)
             dv = dv or tr
+            # A per-action tagger sees a fraction of the phrases; counted in epochs, its budget and
+            # its patience would be a fraction of the shared tagger's updates, and approach 2
+            # would lose on training budget, not on its design.
+            scale = min(len(tr_all) / len(tr), 10.0)
 
             def score(m, dv=dv):
                 pred = _decode_all(m, self.feat, [e[0] for e in dv])
                 return float(np.mean([p == e[2] for p, e in zip(pred, dv)]))
-            curves[f"tagger[{key}]"] = self._fit(f"tagger[{key}]", tagger, tr, self._tag_loss, score)
+            curves[f"tagger[{key}]"] = self._fit(f"tagger[{key}]", tagger, tr, self._tag_loss, score, scale)
             taggers[key] = tagger
         return taggers, curves
 
