@@ -77,8 +77,8 @@ def train_word2vec(sentences: list[list[str]], dim: int = 100, window: int = 2, 
 
     The paper's subsampling threshold (1e-5) suits a Wikipedia-sized corpus; on our 1.5M tokens,
     where the command words are the frequent ones, it drops most of their occurrences and leaves
-    their vectors barely trained (GPSR action accuracy 0.40 with them against 0.94 with 1e-3,
-    gensim's default; measured in the report's setup).
+    their vectors barely trained (a BLSTM 1x128 on the report's GPSR split: action accuracy 0.40
+    with 1e-5 against 0.94 with 1e-3, gensim's default).
     """
     from gensim.models import Word2Vec
     model = Word2Vec(sentences=sentences, vector_size=dim, window=window, negative=negative, sample=sample,
