@@ -36,6 +36,13 @@ if(ROBOT_NLU_SCRIPTS)
   )
 endif()
 
-install(DIRECTORY launch config models
+# `catkin_make run_tests`: the service and executive integration tests on rostest's own master.
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  add_rostest(test/rostest/nlu_server.test)
+  add_rostest(test/rostest/executive.test)
+endif()
+
+install(DIRECTORY launch config models data
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 )

@@ -22,8 +22,14 @@
   <depend>actionlib_msgs</depend>
 
   <exec_depend>actionlib</exec_depend>
+  <exec_depend>genpy</exec_depend>
+  <exec_depend>rosgraph</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rosbash</exec_depend>
   <exec_depend>smach</exec_depend>
-  <exec_depend>smach_ros</exec_depend>
+  <!-- smach_viewer's message types; without the package the executive builds them with genpy.
+       smach_ros is not needed: its IntrospectionServer unpickles what the network sends. -->
+  <exec_depend>smach_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-sklearn</exec_depend>
@@ -33,6 +39,9 @@
        requirements.txt pins them and `make setup` installs them into the package's venv. -->
 
   <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
   <test_depend>rosservice</test_depend>
+  <test_depend>rosmaster</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-hypothesis</test_depend>
 </package>

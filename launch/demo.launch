@@ -1,16 +1,37 @@
 <launch>
-  <!-- The whole loop without a robot: NLU, SMACH executive (with introspection) and simulated skills. -->
-  <arg name="domain" default="gpsr"/>
-  <arg name="model" default="$(find robot_nlu)/models/$(arg domain)"/>
-  <arg name="mode" default="remote"/>
+  <!-- The whole loop without a robot: NLU, SMACH executive (with introspection) and simulated skills.
+       On a robot, leave out sim_skills (sim:=false) and point dispatch at your own skills. -->
+  <arg name="domain" default="gpsr" doc="gpsr or fbm3"/>
+  <arg name="model" default="$(find robot_nlu)/models/$(arg domain)" doc="model bundle folder"/>
+  <arg name="mode" default="remote" doc="remote: the executive calls nlu_server; in_process: it loads the model itself"/>
+  <arg name="nlu" default="robot_nlu" doc="nlu_server's node name (the stage services' namespace)"/>
+  <arg name="dispatch" default="$(find robot_nlu)/config/dispatch/$(arg domain).yaml" doc="action -> skill rules"/>
+  <arg name="asr" default="false" doc="also listen to speech on ~audio_file / ~audio"/>
+  <arg name="asr_engine" default="whisper" doc="whisper or pocketsphinx"/>
+  <arg name="arena" default="default" doc="arena whose words bias speech recognition"/>
+  <arg name="queue_size" default="3" doc="instructions waiting while one runs; more are dropped, and said so"/>
+  <arg name="respawn" default="true" doc="restart nodes that die"/>
+  <arg name="sim" default="true" doc="start sim_skills in place of a robot's skills"/>
   <include file="$(find robot_nlu)/launch/nlu.launch">
     <arg name="domain" value="$(arg domain)"/>
     <arg name="model" value="$(arg model)"/>
+    <arg name="name" value="$(arg nlu)"/>
+    <arg name="respawn" value="$(arg respawn)"/>
   </include>
-  <node pkg="robot_nlu" type="sim_skills" name="sim_skills" output="screen"/>
-  <node pkg="robot_nlu" type="gpsr_executive" name="gpsr_executive" output="screen">
+  <node if="$(arg sim)" pkg="robot_nlu" type="sim_skills" name="sim_skills" output="screen" respawn="$(arg respawn)">
+    <param name="domain" value="$(arg domain)"/>
+    <param name="dispatch" value="$(arg dispatch)"/>
+  </node>
+  <node pkg="robot_nlu" type="gpsr_executive" name="gpsr_executive" output="screen"
+        respawn="$(arg respawn)" respawn_delay="1">
     <param name="domain" value="$(arg domain)"/>
     <param name="mode" value="$(arg mode)"/>
     <param name="model" value="$(arg model)"/>
+    <param name="nlu" value="$(arg nlu)"/>
+    <param name="dispatch" value="$(arg dispatch)"/>
+    <param name="asr" value="$(arg asr)"/>
+    <param name="asr_engine" value="$(arg asr_engine)"/>
+    <param name="arena" value="$(arg arena)"/>
+    <param name="queue_size" value="$(arg queue_size)"/>
   </node>
 </launch>

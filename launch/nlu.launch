@@ -1,9 +1,14 @@
 <launch>
-  <!-- Only the NLU: /robot_nlu/parse and the stage services. -->
-  <arg name="domain" default="gpsr"/>
-  <arg name="model" default="$(find robot_nlu)/models/$(arg domain)"/>
-  <node pkg="robot_nlu" type="nlu_server" name="robot_nlu" output="screen" respawn="true" respawn_delay="1">
+  <!-- Only the NLU: NAME/parse and the stage services (NAME/split, classify, check_other, fill_slots). -->
+  <arg name="domain" default="gpsr" doc="default domain of the parse service: gpsr or fbm3"/>
+  <arg name="model" default="$(find robot_nlu)/models/$(arg domain)" doc="model bundle folder"/>
+  <arg name="name" default="robot_nlu" doc="node name, and so the services' namespace (/NAME/parse)"/>
+  <arg name="threads" default="1" doc="torch threads for parsing"/>
+  <arg name="respawn" default="true" doc="restart nlu_server if it dies"/>
+  <node pkg="robot_nlu" type="nlu_server" name="$(arg name)" output="screen"
+        respawn="$(arg respawn)" respawn_delay="1">
     <param name="domain" value="$(arg domain)"/>
     <param name="model" value="$(arg model)"/>
+    <param name="threads" value="$(arg threads)"/>
   </node>
 </launch>

@@ -1,22 +1,70 @@
 import pytest
 
-from robot_nlu.dispatching import load_dispatch_rules
+from robot_nlu.dispatching import dispatch_plan, load_dispatch_rules
+from robot_nlu.domain import load_domain
 from robot_nlu.types import Command, Slot
 from robot_nlu.yamlfile import ConfigError
 
+GPSR = load_domain("gpsr")
 
-def test_shipped_rules_cover_every_gpsr_action():
-    from robot_nlu.domain import load_domain
+
+@pytest.mark.parametrize("domain", ["gpsr", "fbm3"])
+def test_shipped_rules_cover_every_action_of_their_domain(domain):
+    rules = load_dispatch_rules(domain=domain)
+    assert set(rules.targets) == set(load_domain(domain).actions)
+
+
+def test_gpsr_motion_needs_a_destination():
     rules = load_dispatch_rules()
-    assert set(rules.targets) == set(load_domain("gpsr").actions)
     assert rules.targets["motion"].type == "action" and rules.targets["motion"].requires == ("destination",)
 
 
 def test_clarification_for_other_and_missing_required_slots():
     rules = load_dispatch_rules()
-    assert rules.clarification(Command("motion", [Slot("destination", "kitchen")], "go to the kitchen"), "other") is None
-    assert "destination" in rules.clarification(Command("motion", [], "go"), "other")
-    assert "cannot" in rules.clarification(Command("other", [], "open the window"), "other")
+    assert rules.clarification(Command("motion", [Slot("destination", "kitchen")], "go to the kitchen"), GPSR) is None
+    assert "destination" in rules.clarification(Command("motion", [], "go"), GPSR)
+    assert "cannot" in rules.clarification(Command("other", [], "open the window"), GPSR)
+
+
+@pytest.mark.parametrize("command", [
+    Command("take", [Slot("object", "it")], "bring it"),
+    Command("motion", [Slot("destination", "there")], "go there"),
+    Command("guide", [Slot("person", "him"), Slot("destination", "exit")], "please guide him to the exit"),
+    Command("place", [Slot("object", "coke"), Slot("destination", "here")], "put the coke here"),
+])
+def test_a_pointing_word_without_a_referent_is_not_sent_to_a_skill(command):
+    reason = load_dispatch_rules().clarification(command, GPSR)
+    assert reason and "do not know what" in reason and command.phrase in reason
+
+
+def test_a_resolved_pronoun_and_the_speaker_go_ahead():
+    rules = load_dispatch_rules()
+    take = Command("take", [Slot("object", "it", "coke"), Slot("person", "me")], "bring it to me")
+    assert rules.clarification(take, GPSR) is None
+
+
+def test_fbm3_spans_with_prepositions_count_as_pointing_words():
+    fbm3 = load_domain("fbm3")
+    cmd = Command("BRINGING", [Slot("theme", "it"), Slot("goal", "to the kitchen")], "bring it to the kitchen")
+    assert "do not know" in load_dispatch_rules(domain="fbm3").clarification(cmd, fbm3)
+
+
+def test_plan_skips_other_and_stops_at_the_first_unclear_command():
+    rules = load_dispatch_rules()
+    commands = [Command("motion", [Slot("destination", "kitchen")], "go to the kitchen"),
+                Command("other", [], "open the window"),
+                Command("find", [Slot("object", "coke")], "find a coke"),
+                Command("take", [Slot("object", "it")], "bring it"),
+                Command("motion", [Slot("destination", "exit")], "go to the exit")]
+    plan = dispatch_plan(commands, rules, GPSR)
+    assert [c.phrase for c in plan.run] == ["go to the kitchen", "find a coke"]
+    assert len(plan.clarify) == 2 and "open the window" in plan.reason and "bring it" in plan.reason
+
+
+def test_plan_of_clear_commands_runs_them_all():
+    cmds = [Command("find", [Slot("object", "coke")], "find a coke")]
+    plan = dispatch_plan(cmds, load_dispatch_rules(), GPSR)
+    assert plan.run == cmds and plan.clarify == [] and plan.reason == ""
 
 
 def test_bad_dispatch_file(tmp_path):
@@ -24,3 +72,8 @@ def test_bad_dispatch_file(tmp_path):
     bad.write_text("actions:\n  motion: {type: teleport, name: /x}\n")
     with pytest.raises(ConfigError, match="type must be one of"):
         load_dispatch_rules(bad)
+
+
+def test_a_domain_without_dispatch_rules_says_so():
+    with pytest.raises(ConfigError, match="no dispatch rules for domain 'kitchen_duty'"):
+        load_dispatch_rules(domain="kitchen_duty")

@@ -8,7 +8,7 @@ import pytest
 import torch
 
 from robot_nlu import cli
-from robot_nlu.bundle import BundleError
+from robot_nlu.bundle import FILES, FORMAT, BundleError
 from robot_nlu.models import iob_transitions, viterbi
 from robot_nlu.pipeline import Parser, slots_from_tags
 
@@ -29,7 +29,9 @@ def test_bundle_round_trips(tiny, tmp_path):
     card = (folder / "METRICS.md").read_text()
     assert "instruction EM" in card and "Trained by: `test`" in card
     manifest = json.loads((folder / "manifest.json").read_text())
-    assert manifest["format"] == 1 and "torch" in manifest["versions"]
+    assert manifest["format"] == FORMAT and "torch" in manifest["versions"]
+    # What training writes is what the loader accepts: no pickle, nothing unlisted.
+    assert sorted(p.name for p in folder.iterdir()) == sorted(FILES + ("manifest.json",))
 
 
 def test_approach_one_drops_slots_the_action_may_not_carry(tiny):
@@ -78,7 +80,7 @@ def test_parse_cli_keeps_one_line_per_input_line(tiny, tmp_path, monkeypatch, ca
     rows = [json.loads(line) for line in lines]
     assert rows[1]["commands"] == [] and "empty" in rows[1]["error"]
     assert rows[0]["text"] == "go to the kitchen" and rows[0]["commands"]
-    monkeypatch.setattr("sys.stdin", io.StringIO("go to the kitchen\n"))
+    monkeypatch.setattr("sys.stdin", io.TextIOWrapper(io.BytesIO(b"go to the kitchen\n")))
     assert cli.main(["parse", "--model", str(folder), "--format", "cfr"]) == 0
     assert "(" in capsys.readouterr().out
 

@@ -1,6 +1,8 @@
 """The report's quick mode: every table, plots, peers, in about a minute."""
 import json
 
+import pytest
+
 from robot_nlu.report import Size, run_report
 
 # Smaller than the CLI's quick mode: this checks the report's shape, not the models' scores.
@@ -8,6 +10,8 @@ TINY = Size(train=150, dev=40, test=60, hidden=16, epochs=1, repeats=1, w2v_gene
 
 
 def test_quick_report_has_every_table_and_the_peers(tmp_path):
+    for module in ("spacy", "matplotlib", "sklearn_crfsuite"):
+        pytest.importorskip(module, reason="the report's peers and plots (requirements.txt, not -noetic)")
     results = run_report(tmp_path, quick=True, domains=("gpsr",), progress=False, size=TINY)
     text = (tmp_path / "README.md").read_text()
     for heading in ("Word vectors", "approach 1", "RNN vs LSTM", "LSTM / DLSTM / BLSTM / DBLSTM", "Peers"):

@@ -12,6 +12,7 @@ from robot_nlu.pipeline import Parser
 
 @pytest.fixture(scope="module")
 def asr():
+    pytest.importorskip("faster_whisper", reason="speech needs faster-whisper (not in requirements-noetic.txt)")
     return WhisperASR(prompt="kitchen, bedroom, coke, mary", threads=1)
 
 
@@ -61,6 +62,7 @@ def test_wav_bytes_are_resampled_to_16k_mono(tmp_path):
 
 
 def test_pocketsphinx_is_the_light_option_with_an_nbest_list(tmp_path):
+    pytest.importorskip("pocketsphinx", reason="the light speech option needs pocketsphinx")
     from robot_nlu.asr import make_asr
     asr = make_asr("pocketsphinx")
     heard = asr.transcribe(synthesize("go to the kitchen", tmp_path / "k.wav"))

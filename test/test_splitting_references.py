@@ -9,6 +9,7 @@ from robot_nlu.types import Command, Slot
 
 @pytest.fixture(scope="module")
 def dependency():
+    pytest.importorskip("spacy", reason="the dependency splitter needs spaCy (Python >= 3.9)")
     return DependencySplitter()
 
 

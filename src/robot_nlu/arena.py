@@ -13,12 +13,15 @@ from pathlib import Path
 
 from .paths import config_dir
 from .text import normalize
-from .yamlfile import Checker, ConfigError, load_yaml
+from .yamlfile import Checker, ConfigError, line_of, load_yaml, read_text
 
 # Lists that every arena must have, and those with a sensible default when absent.
 REQUIRED = ("names", "rooms", "placements", "objects")
 LIST_FIELDS = ("names", "rooms", "placements", "locations", "gestures", "poses", "clothes",
                "tell", "questions")
+# People and sentences to tell are general English, not one arena's: where an arena leaves them
+# out it gets the default arena's (the grammar's $gesture, $pose, ... cannot sample from none).
+GENERAL = ("gestures", "poses", "clothes", "tell", "questions")
 
 
 @dataclass(frozen=True)
@@ -91,14 +94,34 @@ def load_arena(path_or_name: str | Path) -> Arena:
     return _load_yaml_arena(path)
 
 
-def _clean(values) -> tuple[str, ...]:
-    # Vocabulary is stored as the parser will see it, so "Living-Room" matches "living room".
+def _default_path() -> Path:
+    return config_dir() / "arenas" / "default.yaml"
+
+
+def _clean(path: str | Path, values: list[tuple[int, str]]) -> tuple[str, ...]:
+    """(line, value) pairs as the parser will see them, so "Living-Room" matches "living room"."""
     out = []
-    for v in values:
-        n = normalize(v)
-        if n and n not in out:
+    for line, v in values:
+        n = _normalized(path, line, v)
+        if n not in out:
             out.append(n)
     return tuple(out)
+
+
+def _normalized(path: str | Path, line: int, value: str) -> str:
+    # A value with no words left could never be heard nor generated: a mistake in the file.
+    n = normalize(value)
+    if not n:
+        raise ConfigError(path, line, f"{value!r} has no words once punctuation is removed")
+    return n
+
+
+def _with_general(path: Path, lists: dict) -> dict:
+    missing = [f for f in GENERAL if not lists.get(f)]
+    if not missing or path.resolve() == _default_path().resolve():
+        return lists
+    base = load_arena("default")
+    return {**lists, **{f: getattr(base, f) for f in missing}}
 
 
 def _load_yaml_arena(path: Path) -> Arena:
@@ -110,7 +133,7 @@ def _load_yaml_arena(path: Path) -> Arena:
     for key in data:
         if key not in known:
             check.fail(data, key, f"unknown arena field '{key}' (known: {', '.join(sorted(known))})")
-    lists = {f: _clean(check.strings(data, f, required=f in REQUIRED)) for f in LIST_FIELDS}
+    lists = {f: _yaml_list(check, data, f, required=f in REQUIRED) for f in LIST_FIELDS}
     objects = check.mapping(data, "objects")
     categories = []
     for cat_name, spec in objects.items():
@@ -120,9 +143,16 @@ def _load_yaml_arena(path: Path) -> Arena:
         singular = spec.get("singular")
         if not isinstance(singular, str):
             check.fail(spec, None, f"category '{cat_name}' needs a 'singular' string")
-        categories.append(Category(normalize(cat_name), normalize(singular),
-                                   _clean(check.strings(spec, "items"))))
-    return Arena(name=str(data.get("name", path.stem)), categories=tuple(categories), **lists)
+        categories.append(Category(_normalized(path, line_of(objects, cat_name), str(cat_name)),
+                                   _normalized(path, line_of(spec, "singular"), singular),
+                                   _yaml_list(check, spec, "items")))
+    return Arena(name=str(data.get("name", path.stem)), categories=tuple(categories),
+                 **_with_general(path, lists))
+
+
+def _yaml_list(check: Checker, container: dict, key: str, required: bool = True) -> tuple[str, ...]:
+    values = check.strings(container, key, required)
+    return _clean(check.path, [(line_of(container.get(key), i), v) for i, v in enumerate(values)])
 
 
 _TABLE_ROW = re.compile(r"^\s*\|(.+)\|\s*$")
@@ -132,7 +162,7 @@ _CLASS = re.compile(r"^#+\s*class\s+(.+?)\s*\((.+?)\)\s*$", re.IGNORECASE)
 def _table_cells(path: Path) -> list[tuple[int, list[str]]]:
     """(line number, cells) of each data row of the markdown tables in a file."""
     rows = []
-    for lineno, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+    for lineno, line in enumerate(read_text(path).splitlines(), 1):
         m = _TABLE_ROW.match(line)
         if not m:
             continue
@@ -160,40 +190,41 @@ def load_competition_template(folder: Path) -> Arena:
             raise ConfigError(p, 0, f"missing: a CompetitionTemplate folder needs {rel}")
         return p
 
-    names = [c for _, c in _name_column(need("names/names.md"))]
-    rooms = [c for _, c in _name_column(need("maps/room_names.md"))]
+    names_md, rooms_md = need("names/names.md"), need("maps/room_names.md")
+    locations_md = need("maps/location_names.md")
     placements, locations = [], []
-    for _, cell in _name_column(need("maps/location_names.md")):
+    for lineno, cell in _name_column(locations_md):
         if re.search(r"\(p\)\s*$", cell):
-            placements.append(re.sub(r"\(p\)\s*$", "", cell))
+            placements.append((lineno, re.sub(r"\(p\)\s*$", "", cell)))
         else:
-            locations.append(cell)
+            locations.append((lineno, cell))
     categories, current, items = [], None, []
     objects_md = need("objects/objects.md")
-    for lineno, line in enumerate(objects_md.read_text(encoding="utf-8").splitlines(), 1):
+    for lineno, line in enumerate(read_text(objects_md).splitlines(), 1):
         m = _CLASS.match(line)
         if m:
             if current:
-                categories.append(Category(current[0], current[1], _clean(items)))
-            current, items = (normalize(m.group(1)), normalize(m.group(2))), []
+                categories.append(Category(current[0], current[1], _clean(objects_md, items)))
+            current, items = (_normalized(objects_md, lineno, m.group(1)),
+                              _normalized(objects_md, lineno, m.group(2))), []
             continue
         row = _TABLE_ROW.match(line)
         if row and current:
             cell = row.group(1).split("|")[0].strip()
             if cell and not re.fullmatch(r":?-{2,}:?", cell) and cell.lower() not in ("objectname", "object name", "name"):
-                items.append(cell.replace("_", " "))
+                items.append((lineno, cell.replace("_", " ")))
         elif row and not current:
             raise ConfigError(objects_md, lineno, "object table before any '# Class NAME (singular)' heading")
     if current:
-        categories.append(Category(current[0], current[1], _clean(items)))
-    for label, values, p in (("names", names, "names/names.md"), ("rooms", rooms, "maps/room_names.md"),
-                             ("placements", placements, "maps/location_names.md"),
-                             ("object categories", categories, "objects/objects.md")):
+        categories.append(Category(current[0], current[1], _clean(objects_md, items)))
+    names, rooms = _clean(names_md, _name_column(names_md)), _clean(rooms_md, _name_column(rooms_md))
+    for label, values, p in (("names", names, names_md), ("rooms", rooms, rooms_md),
+                             ("placements", placements, locations_md),
+                             ("object categories", categories, objects_md)):
         if not values:
-            raise ConfigError(folder / p, 0, f"no {label} found")
+            raise ConfigError(p, 0, f"no {label} found")
     # People and sentences are not part of the template; ours are general English.
-    base = load_arena("default")
-    return Arena(name=folder.name, names=_clean(names), rooms=_clean(rooms),
-                 placements=_clean(placements), locations=_clean(locations),
-                 categories=tuple(c for c in categories if c.objects), gestures=base.gestures,
-                 poses=base.poses, clothes=base.clothes, tell=base.tell, questions=base.questions)
+    return Arena(name=folder.name, names=names, rooms=rooms, placements=_clean(locations_md, placements),
+                 locations=_clean(locations_md, locations),
+                 categories=tuple(c for c in categories if c.objects),
+                 **_with_general(folder, {}))

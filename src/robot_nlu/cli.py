@@ -6,6 +6,7 @@ import json
 import sys
 import time
 from pathlib import Path
+from typing import Iterator
 
 from .yamlfile import ConfigError
 
@@ -120,30 +121,60 @@ def _cfr(gold_commands: list) -> str:
     return cfr([Command.from_gold(c) for c in gold_commands])
 
 
+# ensure_ascii=False keeps the text readable but leaves these as they are, and str.splitlines()
+# (and JavaScript) end a line at each: escaped, every output line is one line to any reader.
+_LINE_BREAKS = {0x85: "\\u0085", 0x2028: "\\u2028", 0x2029: "\\u2029"}
+
+
+def input_lines(binary) -> Iterator[str]:
+    r"""The lines of a byte stream as one instruction each: only b"\n" ends a line (a bare \r is
+    whitespace inside it; the \r of \r\n is dropped), and bytes that are not UTF-8 become
+    U+FFFD, whatever the locale."""
+    for raw in binary:
+        raw = raw[:-1] if raw.endswith(b"\n") else raw
+        raw = raw[:-1] if raw.endswith(b"\r") else raw
+        yield raw.decode("utf-8", errors="replace")
+
+
+def parse_line(parser, text: str) -> tuple[list, dict]:
+    """(commands, JSON object) of one line; a line that cannot be parsed still gets its object."""
+    try:
+        commands = parser.parse(text)
+        return commands, {"text": text, "commands": [c.to_json() for c in commands]}
+    except ValueError as exc:
+        return [], {"text": text, "commands": [], "error": str(exc)}
+    except Exception as exc:  # a bug met on one line must not cost the lines after it
+        return [], {"text": text, "commands": [], "error": f"internal error: {type(exc).__name__}: {exc}"}
+
+
 def cmd_parse(args) -> int:
     from .fbm3 import cfr
     from .pipeline import Parser
     from .runtime import tune_for_parsing
-    tune_for_parsing(1)
-    parser = Parser.load(args.model or _default_model(args.domain))
-    source = open(args.input, encoding="utf-8", errors="replace") if args.input else sys.stdin
+    if sys.stdin is None and not args.input:
+        raise ValueError("no input: stdin is closed; give --input FILE")
+    source = open(args.input, "rb") if args.input else sys.stdin.buffer  # before the slow load
     with source:
-        for line in source:
-            text = line.rstrip("\n")
-            try:
-                commands = parser.parse(text)
-                out = {"text": text, "commands": [c.to_json() for c in commands]}
-            except ValueError as exc:
-                commands, out = [], {"text": text, "commands": [], "error": str(exc)}
-            sys.stdout.write((cfr(commands) if args.format == "cfr" else json.dumps(out, ensure_ascii=False)) + "\n")
+        tune_for_parsing(1)
+        parser = Parser.load(args.model or _default_model(args.domain))
+        # UTF-8 out whatever the locale: the text came in as UTF-8 (or U+FFFD where it was not).
+        if hasattr(sys.stdout, "reconfigure"):
+            sys.stdout.reconfigure(encoding="utf-8", errors="replace")
+        for text in input_lines(source):
+            commands, out = parse_line(parser, text)
+            line = cfr(commands) if args.format == "cfr" else json.dumps(out, ensure_ascii=False).translate(_LINE_BREAKS)
+            sys.stdout.write(line + "\n")
             sys.stdout.flush()
     return 0
 
 
 def cmd_bench(args) -> int:
     from . import bench
+    count = args.count or (10000 if args.what == "hostile" else 100000)
     if args.what == "generator":
-        result = bench.bench_generator(args.count, args.domain)
+        result = bench.bench_generator(count, args.domain)
+    elif args.what == "hostile":
+        result = bench.bench_hostile(args.model or _default_model(args.domain), count, args.seed)
     elif args.what == "latency":
         result = bench.bench_latency(args.model or _default_model(args.domain), args.repeats, args.threads,
                                      peers=args.peers, tuned=not args.untuned)
@@ -154,7 +185,7 @@ def cmd_bench(args) -> int:
                                     limit=args.limit, engine=args.engine)
     elif args.what == "soak":
         from .ros.bench import bench_soak
-        result = bench_soak(args.model or _default_model(args.domain), args.count)
+        result = bench_soak(args.model or _default_model(args.domain), count)
     else:
         from .ros.bench import bench_ros
         result = bench_ros(args.model or _default_model(args.domain), args.repeats)
@@ -215,6 +246,17 @@ def cmd_demo(args) -> int:
     return run_demo(args)
 
 
+def _at_least(low: int):
+    """argparse type: a whole number of at least ``low`` (as the training config requires)."""
+    def whole(text: str) -> int:
+        value = int(text)
+        if value < low:
+            raise argparse.ArgumentTypeError(f"must be at least {low}, got {value}")
+        return value
+    whole.__name__ = "whole number"  # argparse's message: "invalid whole number value: 'x'"
+    return whole
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m robot_nlu", description=__doc__)
     sub = p.add_subparsers(dest="command", required=True)
@@ -245,9 +287,9 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--config", help="training YAML (default: config/train/DOMAIN.yaml)")
     t.add_argument("--domain", help="gpsr or fbm3 (overrides the config)")
     t.add_argument("--arena", help="arena name, YAML or CompetitionTemplate folder (overrides the config)")
-    t.add_argument("--seed", type=int)
-    t.add_argument("--train-size", type=int, help="training instructions (overrides the config)")
-    t.add_argument("--epochs", type=int)
+    t.add_argument("--seed", type=_at_least(0))
+    t.add_argument("--train-size", type=_at_least(1), help="training instructions (overrides the config)")
+    t.add_argument("--epochs", type=_at_least(1))
     t.add_argument("--eval", nargs="*", help="gold JSONL files to score the bundle on (never trained on)")
     t.add_argument("--out", required=True)
     t.add_argument("--quiet", action="store_true", help="no progress bars")
@@ -269,12 +311,13 @@ def build_parser() -> argparse.ArgumentParser:
     r.set_defaults(func=cmd_parse)
 
     b = sub.add_parser("bench", help="benchmarks that print numbers (also as JSON with --json)")
-    b.add_argument("what", choices=("generator", "latency", "split", "speech", "ros", "soak"))
+    b.add_argument("what", choices=("generator", "latency", "split", "speech", "ros", "soak", "hostile"))
     b.add_argument("--limit", type=int, default=0, help="speech: at most this many sentences per gold file")
     b.add_argument("--engine", choices=("whisper", "pocketsphinx"), default="whisper", help="speech: recogniser")
     b.add_argument("--domain", default="gpsr")
     b.add_argument("--model")
-    b.add_argument("--count", type=int, default=100000, help="generator: instructions; soak: parses")
+    b.add_argument("--count", type=int, help="generator: instructions, soak: parses (100000); hostile: lines (10000)")
+    b.add_argument("--seed", type=int, default=0, help="hostile: seed of the lines")
     b.add_argument("--repeats", type=int, default=300)
     b.add_argument("--threads", type=int, default=1, help="torch threads for in-process parsing")
     b.add_argument("--peers", action="store_true", help="latency: also time the spaCy and CRF peers (ratios)")
@@ -324,6 +367,15 @@ def main(argv=None) -> int:
     args.argv = list(sys.argv[1:] if argv is None else argv)
     try:
         return args.func(args)
-    except (ConfigError, FileNotFoundError, ValueError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
+    except BrokenPipeError:  # `parse | head -1`: the reader has what it wanted
+        sys.stderr.close()
+        return 0
+    except (ConfigError, ValueError) as exc:  # BundleError is a ValueError
+        return _fail(str(exc))
+    except OSError as exc:  # an input or output path: say which and why, not a traceback
+        return _fail(f"{exc.filename}: {exc.strerror}" if exc.filename else str(exc))
+
+
+def _fail(message: str) -> int:
+    print(f"robot_nlu: error: {message}", file=sys.stderr)
+    return 2

@@ -15,7 +15,7 @@ import sys
 import time
 from pathlib import Path
 
-from .paths import models_dir, package_root
+from .paths import models_dir
 
 INSTRUCTIONS = [
     "go to the kitchen, find a coke and bring it to mary",
@@ -24,6 +24,7 @@ INSTRUCTIONS = [
     "i lost my wallet, find it in the bedroom",
     "tell me how many drinks there are on the shelf",
     "what is the capital of france",
+    "bring it to me",
 ]
 
 
@@ -52,8 +53,8 @@ def run_demo(args) -> int:
     from .ros.master import private_master
     with private_master() as env:
         os.environ.update(env)
-        launch = subprocess.Popen(["roslaunch", str(package_root() / "launch" / "demo.launch"),
-                                   f"model:={model}"], env=env, stdout=subprocess.DEVNULL,
+        # The form a user types: roslaunch finds the package through ROS_PACKAGE_PATH.
+        launch = subprocess.Popen(["roslaunch", "robot_nlu", "demo.launch", f"model:={model}"], env=env, stdout=subprocess.DEVNULL,
                                   stderr=subprocess.DEVNULL, start_new_session=True)
         try:
             rospy.init_node("robot_nlu_demo", anonymous=True, disable_signals=True)

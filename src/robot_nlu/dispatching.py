@@ -1,17 +1,20 @@
-"""Dispatch rules (config/dispatch.yaml): where each action goes and what it cannot do without.
+"""Dispatch rules (config/dispatch/DOMAIN.yaml): where each action goes and what it cannot do
+without, and the plan for one instruction's commands.
 
 Pure data and decisions, so the executive's choice between executing a command and asking
 for clarification is testable without ROS.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Optional
+from typing import Optional, Sequence
 
+from .domain import Domain
 from .paths import config_dir
+from .references import unresolved
 from .types import Command
-from .yamlfile import Checker, load_yaml
+from .yamlfile import Checker, ConfigError, load_yaml
 
 TARGET_TYPES = ("service", "action", "topic")
 
@@ -29,9 +32,9 @@ class DispatchRules:
     timeout: float = 60.0
     announce: str = ""
 
-    def clarification(self, command: Command, other_action: str) -> Optional[str]:
+    def clarification(self, command: Command, domain: Domain) -> Optional[str]:
         """Why this command must not be executed as it is, or None when it can be."""
-        if command.action == other_action:
+        if command.action == domain.other_action:
             return f"I cannot do that: \"{command.phrase}\""
         target = self.targets.get(command.action)
         if target is None:
@@ -40,11 +43,51 @@ class DispatchRules:
         missing = [r for r in target.requires if r not in have]
         if missing:
             return f"I did not understand the {' and '.join(missing)} in \"{command.phrase}\""
+        pointing = unresolved(command, domain)
+        if pointing:
+            words = " and ".join(f'"{s.value}"' for s in pointing)
+            return f"I do not know what {words} means in \"{command.phrase}\""
         return None
 
 
-def load_dispatch_rules(path: str | Path | None = None) -> DispatchRules:
-    path = Path(path) if path else config_dir() / "dispatch.yaml"
+@dataclass(frozen=True)
+class Plan:
+    """What Dispatch does with one instruction's commands: ``run`` in order, then ``clarify``
+    (why the rest, or an out-of-domain part, was not done; empty when all is clear)."""
+    run: list = field(default_factory=list)
+    clarify: list = field(default_factory=list)
+
+    @property
+    def reason(self) -> str:
+        return "; ".join(self.clarify)
+
+
+def dispatch_plan(commands: Sequence[Command], rules: DispatchRules, domain: Domain) -> Plan:
+    """Out-of-domain commands are skipped and reported; the first command a skill cannot run
+    as it is (missing slot, unresolved "it", no skill) stops the instruction there, since the
+    commands after it usually build on it ("find it and bring it to me")."""
+    run, clarify = [], []
+    for command in commands:
+        reason = rules.clarification(command, domain)
+        if reason is None:
+            run.append(command)
+            continue
+        clarify.append(reason)
+        if command.action != domain.other_action:
+            break
+    return Plan(run, clarify)
+
+
+def default_dispatch_file(domain: str) -> Path:
+    return config_dir() / "dispatch" / f"{domain}.yaml"
+
+
+def load_dispatch_rules(path: str | Path | None = None, domain: str = "gpsr") -> DispatchRules:
+    """A dispatch file, or the shipped one for ``domain`` (config/dispatch/DOMAIN.yaml)."""
+    if not path and not default_dispatch_file(domain).is_file():
+        raise ConfigError(default_dispatch_file(domain), 0,
+                          f"no dispatch rules for domain {domain!r}: pass a dispatch file (~dispatch)")
+    path = Path(path) if path else default_dispatch_file(domain)
     data = load_yaml(path)
     check = Checker(path)
     if not isinstance(data, dict):

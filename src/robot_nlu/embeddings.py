@@ -71,7 +71,7 @@ class Embeddings:
     def load(cls, folder: str | Path, stem: str = "pretrained") -> "Embeddings":
         folder = Path(folder)
         meta = json.loads((folder / f"{stem}.json").read_text())
-        vectors = np.load(folder / f"{stem}.npy").astype(np.float32)
+        vectors = np.load(folder / f"{stem}.npy", allow_pickle=False).astype(np.float32)
         if vectors.shape[0] != len(meta["words"]):
             raise ValueError(f"{folder}/{stem}.npy has {vectors.shape[0]} rows for {len(meta['words'])} words")
         return cls(meta["name"], Vocabulary(meta["words"]), vectors)

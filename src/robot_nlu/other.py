@@ -9,13 +9,23 @@
 - ``class``: the detector's explicit ``other`` label wins when it has the top score.
 
 ``auto`` picks, at training time, the method that rejects best on held-out generated phrases.
+
+scikit-learn fits the SVMs; what is kept, used and saved is only their arrays (support
+vectors, dual coefficients, intercept, gamma), evaluated here with numpy. A bundle's rejector
+is therefore ``rejector.json`` plus ``rejector.npz`` read without pickle: loading a model
+folder someone sent must never run code.
 """
 from __future__ import annotations
 
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
 import numpy as np
-from sklearn.svm import SVC
 
 METHODS = ("svm", "svm_scores", "class")
+SVM_METHODS = ("svm", "svm_scores")
+JSON_FILE, ARRAYS_FILE = "rejector.json", "rejector.npz"
 
 
 def max_inside_score(scores: np.ndarray, n_actions: int) -> np.ndarray:
@@ -29,31 +39,61 @@ def score_features(scores: np.ndarray, n_actions: int) -> np.ndarray:
     return np.hstack([top, scores[:, n_actions:n_actions + 1], margin])
 
 
+def _features(scores: np.ndarray, n_actions: int, method: str) -> np.ndarray:
+    return max_inside_score(scores, n_actions) if method == "svm" else score_features(scores, n_actions)
+
+
+@dataclass
+class RbfSvm:
+    """A fitted two-class RBF-kernel SVM as plain arrays; ``classes[1]`` where the decision is positive."""
+    support_vectors: np.ndarray  # (n_sv, n_features)
+    dual_coef: np.ndarray        # (n_sv,)
+    intercept: float
+    gamma: float
+    classes: tuple[int, int]
+
+    @classmethod
+    def from_sklearn(cls, svc) -> "RbfSvm":
+        # sklearn already flips libsvm's signs for two classes, so that its public dual_coef_
+        # and intercept_ give decision_function: positive means classes_[1].
+        return cls(np.asarray(svc.support_vectors_, np.float64), np.asarray(svc.dual_coef_, np.float64)[0],
+                   float(svc.intercept_[0]), float(svc._gamma), tuple(int(c) for c in svc.classes_))
+
+    def decision_function(self, x: np.ndarray) -> np.ndarray:
+        x = np.asarray(x, np.float64)
+        sv = self.support_vectors
+        sq = (x * x).sum(1)[:, None] + (sv * sv).sum(1)[None, :] - 2.0 * x @ sv.T
+        return np.exp(-self.gamma * np.maximum(sq, 0.0)) @ self.dual_coef + self.intercept
+
+    def predict(self, x: np.ndarray) -> np.ndarray:
+        return np.asarray(self.classes)[(self.decision_function(x) > 0).astype(int)]
+
+
 class OtherRejector:
     def __init__(self, n_actions: int, method: str = "svm"):
         if method not in METHODS + ("auto",):
             raise ValueError(f"unknown rejection method {method!r} (known: {', '.join(METHODS)}, auto)")
         self.n_actions, self.method = n_actions, method
-        self.svms: dict[str, SVC] = {}
-
-    def _features(self, scores, method):
-        return max_inside_score(scores, self.n_actions) if method == "svm" else score_features(scores, self.n_actions)
+        self.svms: dict[str, RbfSvm] = {}
 
     def fit(self, scores: np.ndarray, is_other: np.ndarray, seed: int = 0) -> "OtherRejector":
         order = np.random.default_rng(seed).permutation(len(scores))
         fit_idx, pick_idx = (order[: len(order) // 2], order[len(order) // 2:]) if self.method == "auto" else (order, order)
-        for method in ("svm", "svm_scores"):
-            svm = SVC(kernel="rbf", C=1.0, gamma="scale", class_weight="balanced", random_state=seed)
-            svm.fit(self._features(scores[fit_idx], method), is_other[fit_idx].astype(int))
-            self.svms[method] = svm
+        self._fit_svms(scores[fit_idx], is_other[fit_idx], seed)
         if self.method == "auto":
             truth = is_other[pick_idx]
             accuracy = {m: float(np.mean(self.reject(scores[pick_idx], m) == truth)) for m in METHODS}
             self.method = max(METHODS, key=lambda m: (accuracy[m], -METHODS.index(m)))
             self.auto_accuracy = accuracy
-            for method in ("svm", "svm_scores"):  # refit on all of it for use
-                self.svms[method].fit(self._features(scores, method), is_other.astype(int))
+            self._fit_svms(scores, is_other, seed)  # refit on all of it for use
         return self
+
+    def _fit_svms(self, scores: np.ndarray, is_other: np.ndarray, seed: int):
+        from sklearn.svm import SVC
+        for method in SVM_METHODS:
+            svm = SVC(kernel="rbf", C=1.0, gamma="scale", class_weight="balanced", random_state=seed)
+            svm.fit(_features(scores, self.n_actions, method), is_other.astype(int))
+            self.svms[method] = RbfSvm.from_sklearn(svm)
 
     def reject(self, scores: np.ndarray, method: str | None = None) -> np.ndarray:
         """True where the phrase is out of the robot's repertoire."""
@@ -64,4 +104,68 @@ class OtherRejector:
             return scores.argmax(axis=1) == self.n_actions
         if method not in self.svms:
             raise ValueError(f"the {method} rejector is not trained")
-        return self.svms[method].predict(self._features(scores, method)).astype(bool)
+        return self.svms[method].predict(_features(scores, self.n_actions, method)).astype(bool)
+
+    # ---- on disk: JSON and a pickle-free .npz ----------------------------------------------
+    def save(self, folder: str | Path) -> list[str]:
+        folder = Path(folder)
+        meta = {"method": self.method, "n_actions": self.n_actions,
+                "svms": {m: {"intercept": s.intercept, "gamma": s.gamma, "classes": list(s.classes)}
+                         for m, s in self.svms.items()}}
+        if hasattr(self, "auto_accuracy"):
+            meta["auto_accuracy"] = self.auto_accuracy
+        (folder / JSON_FILE).write_text(json.dumps(meta, indent=2) + "\n")
+        arrays = {}
+        for m, s in self.svms.items():
+            arrays[f"{m}.support_vectors"], arrays[f"{m}.dual_coef"] = s.support_vectors, s.dual_coef
+        np.savez(folder / ARRAYS_FILE, **arrays)
+        return [JSON_FILE, ARRAYS_FILE]
+
+    @classmethod
+    def load(cls, folder: str | Path) -> "OtherRejector":
+        """Reads what ``save`` wrote; anything else is a ValueError naming the file."""
+        folder = Path(folder)
+        meta_path, arrays_path = folder / JSON_FILE, folder / ARRAYS_FILE
+        meta = json.loads(meta_path.read_text(encoding="utf-8"))
+        if not isinstance(meta, dict) or not isinstance(meta.get("svms"), dict):
+            raise ValueError(f"{meta_path}: not a rejector (needs 'method', 'n_actions' and 'svms')")
+        n_actions = meta.get("n_actions")
+        if not isinstance(n_actions, int) or isinstance(n_actions, bool) or n_actions < 1:
+            raise ValueError(f"{meta_path}: 'n_actions' must be a positive whole number, got {n_actions!r}")
+        if meta.get("method") not in METHODS:
+            raise ValueError(f"{meta_path}: unknown rejection method {meta.get('method')!r}")
+        rejector = cls(n_actions, meta["method"])
+        if "auto_accuracy" in meta:
+            rejector.auto_accuracy = meta["auto_accuracy"]
+        with open(arrays_path, "rb") as fh:
+            if fh.read(4) != b"PK\x03\x04":  # else np.load would go on to see whether it is a pickle
+                raise ValueError(f"{arrays_path}: not a .npz archive of arrays")
+        try:
+            with np.load(arrays_path, allow_pickle=False) as arrays:
+                for m, spec in meta["svms"].items():
+                    rejector.svms[m] = _svm_from_disk(m, spec, arrays, n_actions)
+        except (ValueError, KeyError, TypeError, OSError) as exc:
+            raise ValueError(f"{arrays_path}: not a rejector's arrays ({exc})") from None
+        missing = [m for m in SVM_METHODS if m not in rejector.svms]
+        if missing:
+            raise ValueError(f"{meta_path}: no {', '.join(missing)} SVM")
+        return rejector
+
+
+def _svm_from_disk(method: str, spec: dict, arrays, n_actions: int) -> RbfSvm:
+    if method not in SVM_METHODS:
+        raise ValueError(f"unknown SVM {method!r}")
+    n_features = _features(np.zeros((1, n_actions + 1)), n_actions, method).shape[1]
+    sv = arrays[f"{method}.support_vectors"]
+    coef = arrays[f"{method}.dual_coef"]
+    # Numbers of the right shapes only: np.load without pickle gives no objects, but a file
+    # could still hold strings or arrays that do not fit together.
+    if sv.dtype.kind != "f" or coef.dtype.kind != "f" or sv.ndim != 2 or sv.shape[1] != n_features \
+            or coef.shape != (sv.shape[0],):
+        raise ValueError(f"{method}: support vectors {sv.dtype}{list(sv.shape)} and dual coefficients "
+                         f"{coef.dtype}{list(coef.shape)} do not fit {n_features} features")
+    classes = tuple(int(c) for c in spec["classes"])
+    if len(classes) != 2:
+        raise ValueError(f"{method}: a two-class SVM needs two classes, got {list(classes)}")
+    return RbfSvm(sv.astype(np.float64), coef.astype(np.float64), float(spec["intercept"]),
+                  float(spec["gamma"]), classes)

@@ -5,6 +5,8 @@ the stage services) and the one-shot parse service run the same code.
 from __future__ import annotations
 
 import json
+import pickle
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional, Sequence
@@ -15,14 +17,13 @@ import torch
 from .bundle import BundleError, check_bundle
 from .domain import Domain
 from .embeddings import Embeddings, Vocabulary
+from .limits import MAX_CHARS, MAX_TOKENS
 from .models import ActionDetector, Encoder, EncoderConfig, Featurizer, Tagger, frozen_table, load_trained_state
 from .other import OtherRejector
 from .references import resolve
 from .text import tokenize
 from .types import Command, Slot
 
-MAX_CHARS = 4000
-MAX_TOKENS = 150
 SPLIT_TAGS = ("O", "B-cmd", "I-cmd")
 SHARED = "*"  # approach 1: one tagger for every action
 
@@ -184,19 +185,39 @@ class Parser:
             return _build(folder, manifest)
         except BundleError:
             raise
-        except (KeyError, ValueError, RuntimeError, OSError) as exc:
+        # What a bundle's JSON or arrays of the wrong shape raise while the models are built.
+        except (KeyError, IndexError, TypeError, AttributeError, ValueError, RuntimeError, OSError) as exc:
             raise BundleError(f"{folder}: cannot build the models from this bundle ({exc})") from exc
 
 
-def _build(folder: Path, manifest: dict) -> Parser:
-    import joblib
+def _load_weights(path: Path) -> dict:
+    """weights.pt through torch's safe unpickler: tensors and plain containers, never code."""
+    try:
+        return torch.load(path, map_location="cpu", weights_only=True)
+    except pickle.UnpicklingError as exc:
+        raise BundleError(f"{path}: refused by torch's safe loader, which reads only tensors and plain "
+                          f"containers ({_torch_reason(exc)}); loading it any other way could run code") from None
+    except RuntimeError as exc:
+        raise BundleError(f"{path}: not readable as torch weights ({_torch_reason(exc)})") from None
 
-    config = json.loads((folder / "config.json").read_text())
-    vocab = json.loads((folder / "vocab.json").read_text())
+
+# torch's message is mostly advice on how to turn the check off, worded differently from one
+# version to the next; what it refused is the clause with "unsupported".
+_TORCH_REFUSAL = re.compile(r"(?:trying to load )?unsupported.*?(?=\.\s|\.?$)", re.IGNORECASE | re.MULTILINE)
+
+
+def _torch_reason(exc: Exception) -> str:
+    found = _TORCH_REFUSAL.search(str(exc))
+    return found.group(0) if found else (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+
+
+def _build(folder: Path, manifest: dict) -> Parser:
+    config = json.loads((folder / "config.json").read_text(encoding="utf-8"))
+    vocab = json.loads((folder / "vocab.json").read_text(encoding="utf-8"))
     domain = Domain.from_dict(config["domain"])
     pretrained = Embeddings.load(folder)
     featurizer = Featurizer(Vocabulary(vocab["words"]), pretrained.vocab, Vocabulary(vocab["chars"]))
-    state = torch.load(folder / "weights.pt", map_location="cpu", weights_only=True)
+    state = _load_weights(folder / "weights.pt")
 
     table = frozen_table(pretrained.vectors)
 
@@ -210,8 +231,12 @@ def _build(folder: Path, manifest: dict) -> Parser:
     detector = restore(ActionDetector(encoder("detector"), len(domain.labels)), state["detector"])
     taggers = {key: restore(Tagger(encoder("tagger"), vocab["slot_tags"], crf=config["crf"]), sd)
                for key, sd in state["taggers"].items()}
-    rejector = joblib.load(folder / "rejector.joblib")
-    if not isinstance(rejector, OtherRejector):
-        raise BundleError(f"{folder}/rejector.joblib: not an OtherRejector")
+    try:
+        rejector = OtherRejector.load(folder)
+    except ValueError as exc:  # its message names the file
+        raise BundleError(str(exc)) from None
+    if rejector.n_actions != len(domain.actions):
+        raise BundleError(f"{folder}/rejector.json: made for {rejector.n_actions} actions, the domain has "
+                          f"{len(domain.actions)}")
     return Parser(domain, featurizer, splitter, detector, taggers, rejector,
                   info={"manifest": manifest, "config": config, "folder": str(folder)})

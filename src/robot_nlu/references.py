@@ -14,6 +14,9 @@ PRONOUNS = {"object": {"it", "them", "this", "that", "these", "those", "one"},
             "person": {"him", "her", "them", "they"},
             "place": {"there"}}
 SPEAKER = {"me", "us", "myself", "here"}
+# Words that only point: "here" never takes an antecedent, yet a skill cannot go to "here"
+# unless something says where that is.
+POINTING = {"object": PRONOUNS["object"], "person": PRONOUNS["person"], "place": PRONOUNS["place"] | {"here"}}
 # "meet jane ... and follow the woman": a definite description repeating an earlier person.
 GENERIC_PERSON = {"person", "man", "woman", "guy", "girl", "boy", "lady", "gentleman", "child", "kid",
                   "visitor", "guest", "people", "someone"}
@@ -23,6 +26,18 @@ def _bare(value: str) -> str:
     # FBM3 spans carry prepositions: "to it", "for it" resolve like "it".
     words = value.split()
     return words[-1] if words else ""
+
+
+def _refers_back(kind: str, value: str) -> bool:
+    return len(value.split()) <= 2 and _bare(value) in POINTING[kind]
+
+
+def unresolved(command: Command, domain: Domain) -> list[Slot]:
+    """The command's slots that only point back ("it", "him", "there", "here") and found nothing
+    to point at: a skill given "it" as its object would search for an object named "it"."""
+    kind_of = {slot: kind for kind, slots in domain.antecedents.items() for slot in slots}
+    return [s for s in command.slots
+            if not s.referent and s.name in kind_of and _refers_back(kind_of[s.name], s.value)]
 
 
 def resolve(commands: Sequence[Command], domain: Domain,

@@ -171,7 +171,7 @@ def run_peers(ex: Experiments, size: Size, work: Path, command: str) -> dict:
     if shipped.exists():
         candidates.append(("robot_nlu (shipped model, its own larger split)", Parser.load(shipped), None))
     gold_sets = {"generated test": ex.splits["test"]}
-    shared = package_root().parent / "shared" / "data" / ("gpsr_dev.jsonl" if ex.domain == "gpsr" else "fbm3_huric_rockin1.jsonl")
+    shared = package_root() / "data" / ("gpsr_dev.jsonl" if ex.domain == "gpsr" else "fbm3_huric_rockin1.jsonl")
     if shared.exists():
         gold_sets[shared.stem] = read_jsonl(shared)
     out = {}

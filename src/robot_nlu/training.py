@@ -24,8 +24,8 @@ from .evaluation import evaluate, scoring_for
 from .generator.dataset import DatasetConfig, build_splits
 from .generator.grammar import load_grammar
 from .generator.sampler import SamplerConfig
-from .models import ActionDetector, Encoder, EncoderConfig, Featurizer, Tagger, frozen_table, trained_state
-from .other import OtherRejector
+from .models import CELLS, ActionDetector, Encoder, EncoderConfig, Featurizer, Tagger, frozen_table, trained_state
+from .other import METHODS, OtherRejector
 from .pipeline import SHARED, SPLIT_TAGS, Parser
 from .types import Instruction
 from .yamlfile import Checker, load_yaml
@@ -53,28 +53,72 @@ class TrainConfig:
         check = Checker(path)
         if not isinstance(data, dict):
             check.fail(data, None, "a training config must be a mapping")
-        cfg = cls()
-        for key, value in data.items():
-            if key not in cls.__dataclass_fields__:
-                check.fail(data, key, f"unknown training setting '{key}'")
-            default = getattr(cfg, key)
-            if isinstance(default, dict):
-                if not isinstance(value, dict):
-                    check.fail(data, key, f"'{key}' must be a mapping")
-                merged = dict(default)
-                for k, v in value.items():
-                    merged[k] = {**merged.get(k, {}), **v} if isinstance(v, dict) else v
-                value = merged
-            setattr(cfg, key, value)
+        cfg = cls(**_merged(check, data, SETTINGS, asdict(cls())))
         for k, v in overrides.items():
             if v is not None:
                 setattr(cfg, k, v)
-        for name in ("splitter", "detector", "tagger"):
-            try:
-                EncoderConfig.from_dict(cfg.models.get(name))
-            except (TypeError, ValueError) as exc:
-                check.fail(data.get("models", data), name if name in data.get("models", {}) else None, str(exc))
         return cfg
+
+
+# What each setting may be, so that a wrong one is refused with its file, line and key before
+# any data is generated: (type, test, what the message says it must be).
+def _whole(low: int):
+    return (int, lambda v: v >= low, f"a whole number, at least {low}")
+
+
+def _one_of(*values):
+    return (type(values[0]), lambda v: v in values, "one of " + ", ".join(map(str, values)))
+
+
+_SHARE = (float, lambda v: 0 <= v < 1, "a number from 0 up to (not including) 1")
+_TEXT = (str, lambda v: bool(v.strip()), "a non-empty string")
+_FLAG = (bool, lambda v: True, "true or false")
+_ENCODER = {"cell": _one_of(*CELLS), "layers": _whole(1), "hidden": _whole(1), "bidirectional": _FLAG,
+            "word_dim": _whole(0), "char_dim": _whole(0), "char_filters": _whole(1), "dropout": _SHARE}
+SETTINGS = {
+    "domain": _TEXT, "arena": _TEXT, "seed": _whole(0), "approach": _one_of(1, 2), "crf": _FLAG,
+    "rejection": _one_of(*METHODS, "auto"),
+    "data": {"train": _whole(1), "dev": _whole(1), "test": _whole(1),
+             "noise": (float, lambda v: 0 <= v <= 1, "a number from 0 to 1")},
+    "embeddings": {"kind": _one_of("onehot", "glove", "file"), "cap": _whole(0), "path": _TEXT},
+    "models": {name: _ENCODER for name in ("splitter", "detector", "tagger")},
+    "training": {"epochs": _whole(1), "batch_size": _whole(1), "lr": (float, lambda v: v > 0, "a number above 0"),
+                 "patience": _whole(1), "word_dropout": _SHARE, "min_count": _whole(1), "threads": _whole(1)},
+}
+
+
+def _merged(check: Checker, mapping: dict, rules: dict, default: dict, where: str = "") -> dict:
+    """``default`` updated with a config mapping, each value checked against its rule."""
+    out = dict(default)
+    for key, value in mapping.items():
+        name = f"{where}.{key}" if where else str(key)
+        rule = rules.get(key)
+        if rule is None:
+            check.fail(mapping, key, f"unknown training setting '{name}' (known: {', '.join(rules)})")
+        if isinstance(rule, dict):
+            if not isinstance(value, dict):
+                check.fail(mapping, key, f"'{name}' must be a mapping")
+            out[key] = _merged(check, value, rule, out.get(key) or {}, name)
+        else:
+            out[key] = _checked(check, mapping, key, rule, name)
+    return out
+
+
+def _checked(check: Checker, mapping: dict, key, rule: tuple, name: str):
+    kind, test, must_be = rule
+    value = mapping[key]
+    if kind is float and isinstance(value, str):  # YAML 1.1 reads 1e-3 (no dot) as a string
+        try:
+            value = float(value)
+        except ValueError:
+            pass
+    if kind is bool:
+        fits = isinstance(value, bool)
+    else:
+        fits = not isinstance(value, bool) and isinstance(value, (int, float) if kind is float else kind)
+    if not fits or not test(value):
+        check.fail(mapping, key, f"'{name}' must be {must_be}, got {value!r}")
+    return float(value) if kind is float else value
 
 
 def _seed(seed: int):
@@ -337,7 +381,6 @@ def train(cfg: TrainConfig, out_dir: str | Path, splits: Optional[dict] = None, 
 
 def rejection_scores(rejector: OtherRejector, scores: np.ndarray, truth: np.ndarray) -> dict:
     out = {}
-    from .other import METHODS
     for method in METHODS:
         rej = rejector.reject(scores, method)
         out[method] = {"accuracy": float(np.mean(rej == truth)),
@@ -361,11 +404,12 @@ def evaluate_parser(parser: Parser, gold: list[Instruction], strict: bool = Fals
 
 
 def save(parser: Parser, cfg: TrainConfig, out_dir, words, emb, slot_tags, metrics, curves, command):
-    import joblib
-
     from .report_card import write_card
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
+    # Retraining into a format-1 bundle's folder: its pickle would be an unlisted file, and the
+    # new bundle refused.
+    (out / "rejector.joblib").unlink(missing_ok=True)
     files = emb.save(out)
     d = parser.domain
     config = {"train_config": asdict(cfg), "models": cfg.models, "crf": cfg.crf, "approach": cfg.approach,
@@ -375,10 +419,10 @@ def save(parser: Parser, cfg: TrainConfig, out_dir, words, emb, slot_tags, metri
                                                 "slot_tags": slot_tags, "labels": list(d.labels)}))
     torch.save({"splitter": trained_state(parser.splitter), "detector": trained_state(parser.detector),
                 "taggers": {k: trained_state(t) for k, t in parser.taggers.items()}}, out / "weights.pt")
-    joblib.dump(parser.rejector, out / "rejector.joblib")
+    files += parser.rejector.save(out)
     (out / "curves.json").write_text(json.dumps(curves, indent=2))
     (out / "metrics.json").write_text(json.dumps(_without_failures(metrics), indent=2))
-    files += ["config.json", "vocab.json", "weights.pt", "rejector.joblib", "curves.json", "metrics.json"]
+    files += ["config.json", "vocab.json", "weights.pt", "curves.json", "metrics.json"]
     write_card(out / "METRICS.md", d.name, cfg, metrics, command)
     files.append("METRICS.md")
     write_manifest(out, files, {"domain": d.name, "command": command, "seed": cfg.seed})

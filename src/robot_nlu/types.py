@@ -42,6 +42,13 @@ class Command:
                 "slots": [{"name": s.name, "value": s.value, "referent": s.referent}
                           for s in self.slots]}
 
+    @classmethod
+    def from_json(cls, obj: dict) -> "Command":
+        """The inverse of to_json (the executive's userdata and the parse CLI's output)."""
+        return cls(action=obj["action"], phrase=obj.get("phrase", ""),
+                   confidence=float(obj.get("confidence", 1.0)),
+                   slots=[Slot(s["name"], s["value"], s.get("referent", "")) for s in obj.get("slots", [])])
+
     def to_gold(self) -> dict:
         return {"action": self.action, "slots": self.slot_values(), "referents": self.referents()}
 
@@ -88,8 +95,12 @@ class Instruction:
 def read_jsonl(path: str | Path) -> list[Instruction]:
     """Reads a gold or generated JSONL file; a bad line is an error naming file and line."""
     out = []
-    with open(path, encoding="utf-8") as fh:
-        for lineno, line in enumerate(fh, 1):
+    with open(path, "rb") as fh:
+        for lineno, raw in enumerate(fh, 1):
+            try:
+                line = raw.decode("utf-8")
+            except UnicodeDecodeError as exc:
+                raise ValueError(f"{path}:{lineno}: not UTF-8 ({exc.reason} at byte {exc.start})") from None
             if not line.strip():
                 continue
             try:

@@ -59,13 +59,24 @@ _Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _mapping
 _Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _sequence)
 
 
-def load_yaml(path: str | Path) -> Any:
+def read_text(path: str | Path) -> str:
+    """A config file's text; unreadable or not UTF-8 is a ConfigError naming file and line."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        data = path.read_bytes()
     except OSError as exc:
         raise ConfigError(path, 0, f"cannot read: {exc.strerror}") from exc
-    loader = _Loader(text)
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        raise ConfigError(path, line, f"not UTF-8 text (byte 0x{data[exc.start]:02x}); save the file "
+                                      "as UTF-8") from None
+
+
+def load_yaml(path: str | Path) -> Any:
+    path = Path(path)
+    loader = _Loader(read_text(path))
     loader.name = str(path)
     try:
         return loader.get_single_data()

@@ -33,3 +33,4 @@ def ros_node(ros_env):
     rospy.init_node("robot_nlu_test", anonymous=True, disable_signals=True)
     yield
     rospy.signal_shutdown("tests done")
+

@@ -16,6 +16,8 @@ from robot_nlu.ros.introspection import MD5
 from robot_nlu.ros.executive import STATES
 from robot_nlu.ros.stages import LocalStages, RemoteStages
 
+from roshelpers import Executive, stop
+
 SCRIPTS = package_root() / "scripts"
 MODEL = models_dir() / "gpsr"
 EXEC = "/gpsr_executive"
@@ -30,33 +32,13 @@ def loop(ros_env, ros_node):
     procs = [_start(ros_env, "nlu_server", f"_model:={MODEL}", "__name:=nlu_exec"),
              _start(ros_env, "sim_skills"),
              _start(ros_env, "gpsr_executive", "_nlu:=/nlu_exec", "_mode:=remote", "_asr:=true")]
-    results, says, skills = queue.Queue(), queue.Queue(), queue.Queue()
-    subs = [rospy.Subscriber(f"{EXEC}/result", String, lambda m: results.put(json.loads(m.data))),
-            rospy.Subscriber(f"{EXEC}/say", String, lambda m: says.put(m.data)),
-            rospy.Subscriber("/sim_skills/log", String, lambda m: skills.put(json.loads(m.data)))]
-    pub = rospy.Publisher(f"{EXEC}/instruction", String, queue_size=10)
-    cancel = rospy.Publisher(f"{EXEC}/cancel", Empty, queue_size=1)
-    deadline = time.monotonic() + 90
-    while pub.get_num_connections() == 0 or cancel.get_num_connections() == 0:
-        assert time.monotonic() < deadline, "gpsr_executive did not come up"
-        assert all(p.poll() is None for p in procs), "a node died at start"
-        time.sleep(0.1)
+    ex = Executive(EXEC)
+    ex.wait_until_up(procs)
     rospy.wait_for_service("/skills/meet", timeout=30)
-
-    def say(text, timeout=60):
-        for q in (results, skills, says):
-            while not q.empty():
-                q.get()
-        pub.publish(String(data=text))
-        return results.get(timeout=timeout)
-
-    yield {"say": say, "skills": skills, "says": says, "cancel": cancel, "results": results, "pub": pub}
-    for s in subs:
-        s.unregister()
-    for p in procs:
-        p.terminate()
-    for p in procs:
-        p.wait(10)
+    yield {"say": ex.say, "skills": ex.skills, "says": ex.says, "cancel": ex.cancel_pub, "results": ex.results,
+           "pub": ex.pub, "procs": procs}
+    ex.close()
+    stop(procs)
 
 
 def _drain(q):
@@ -163,3 +145,25 @@ def test_spoken_instruction_from_a_wav_file(loop, tmp_path):
     assert result["outcome"] == "succeeded", result
     assert [c["action"] for c in result["commands"]] == ["motion"]
     assert result["commands"][0]["slots"][0]["value"] == "kitchen"
+
+
+def test_the_executive_ignores_a_pickled_container_init(loop, tmp_path):
+    import base64
+    import pickle
+
+    from robot_nlu.ros.introspection import smach_msgs_classes
+
+    class Plant:
+        def __reduce__(self):
+            return (__import__("os").system, (f"touch {tmp_path / 'pwned'}",))
+    msgs = smach_msgs_classes()
+    pub = rospy.Publisher(f"{EXEC}/smach/container_init", msgs["SmachContainerInitialStatusCmd"], queue_size=1)
+    deadline = time.monotonic() + 10
+    while pub.get_num_connections() == 0 and time.monotonic() < deadline:
+        time.sleep(0.05)
+    pub.publish(msgs["SmachContainerInitialStatusCmd"](
+        path="/GPSR", initial_states=["Dispatch"],
+        local_data=base64.b64encode(pickle.dumps({"commands": Plant()}, 2)).decode("ascii")))
+    time.sleep(1.0)
+    assert not (tmp_path / "pwned").exists()
+    assert loop["say"]("go to the kitchen")["outcome"] == "succeeded"

@@ -66,3 +66,39 @@ def test_missing_bundle_is_a_fatal_message_not_a_traceback(ros_env, tmp_path):
     assert out.returncode == 1
     assert "robot_nlu cannot start" in out.stderr + out.stdout
     assert "Traceback" not in out.stderr
+
+
+def _stage_proxies():
+    from robot_nlu.srv import CheckOther, Classify, FillSlots
+    return {name: rospy.ServiceProxy(f"/nlu_test/{name}", srv) for name, srv in
+            (("classify", Classify), ("check_other", CheckOther), ("fill_slots", FillSlots))}
+
+
+@pytest.mark.parametrize("service, request_, message", [
+    ("classify", {"phrases": ["find the milk"] * 100_000}, "too many phrases"),
+    ("classify", {"phrases": ["milk " * 20_000]}, "phrases too long"),
+    ("check_other", {"scores": [float("nan")] * 11, "phrases": 1}, "finite"),
+    ("check_other", {"scores": [0.0] * 1_100_000, "phrases": 100_000}, "phrases must be"),
+    ("fill_slots", {"phrases": ["find the milk"], "actions": ["find"], "confidences": [float("inf")]}, "finite"),
+    ("fill_slots", {"phrases": ["find the milk"], "actions": ["find"], "confidences": [7.0]}, "between 0 and 1"),
+])
+def test_oversized_and_non_finite_stage_requests_are_refused_before_any_work(server, service, request_, message):
+    proxy = _stage_proxies()[service]
+    t0 = time.monotonic()
+    resp = proxy(domain="", **request_)
+    assert not resp.ok and message in resp.error
+    assert time.monotonic() - t0 < 5
+    assert server(text="go to the kitchen", domain="").ok
+
+
+def test_hostile_requests_to_every_service_are_all_answered(tiny):
+    # Its own private master and node, as `python -m robot_nlu bench hostile --ros` runs it.
+    code = ("import json, sys; from robot_nlu.ros.bench import bench_hostile_services; "
+            "print(json.dumps(bench_hostile_services(sys.argv[1], count=150, seed=7)))")
+    out = subprocess.run([sys.executable, "-c", code, str(tiny[0])], capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stderr[-3000:]
+    result = json.loads(out.stdout.strip().splitlines()[-1])
+    assert result["unanswered"] == 0, result["failures"]
+    assert result["server_alive"]
+    assert result["server_rss_growth_mb"] < 50
+    assert result["classify"]["refused"] > 0 and result["check_other"]["refused"] > 0

@@ -97,7 +97,7 @@ def test_hostile_requests_over_the_service(served, text):
 
 def test_nlu_server_respawned_by_roslaunch_and_clients_reconnect(tiny, ros_env, ros_node):
     folder, _, _ = tiny
-    launch = subprocess.Popen(["roslaunch", str(package_root() / "launch" / "nlu.launch"), f"model:={folder}"],
+    launch = subprocess.Popen(["roslaunch", "robot_nlu", "nlu.launch", f"model:={folder}"],
                               env=ros_env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                               start_new_session=True)
     try:
@@ -140,8 +140,8 @@ def test_nodes_register_again_with_a_restarted_master(tiny, tmp_path):
 
     def registered():
         try:
-            code, _, _ = xmlrpc.client.ServerProxy(env["ROS_MASTER_URI"]).lookupService("/t", "/robot_nlu/parse")
-            return code == 1
+            master = xmlrpc.client.ServerProxy(env["ROS_MASTER_URI"])
+            return all(master.lookupService("/t", name)[0] == 1 for name in ("/robot_nlu/parse", "/skills/meet"))
         except OSError:
             return False
 
@@ -154,6 +154,7 @@ def test_nodes_register_again_with_a_restarted_master(tiny, tmp_path):
     m = master()
     node = subprocess.Popen([sys.executable, str(package_root() / "scripts" / "nlu_server"), f"_model:={folder}"],
                             env=env)
+    skills = subprocess.Popen([sys.executable, str(package_root() / "scripts" / "sim_skills")], env=env)
     try:
         wait_for(registered, 60)
         m.terminate()
@@ -164,7 +165,8 @@ def test_nodes_register_again_with_a_restarted_master(tiny, tmp_path):
                              env=env, capture_output=True, text=True, timeout=60)
         assert out.returncode == 0 and "ok: True" in out.stdout, out.stderr
     finally:
-        node.terminate()
-        node.wait(10)
+        for p in (node, skills):
+            p.terminate()
+            p.wait(10)
         m.terminate()
         m.wait(10)

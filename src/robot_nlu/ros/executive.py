@@ -4,16 +4,19 @@ them), looping for the next instruction."""
 from __future__ import annotations
 
 import json
-import queue
+import threading
 
+import numpy as np
 import rospy
 from std_msgs.msg import Empty, String
 
-from ..dispatching import load_dispatch_rules
-from ..types import Command, Slot
+from ..dispatching import dispatch_plan, load_dispatch_rules
+from ..domain import Domain
+from ..inbox import Inbox
+from ..types import Command
 from .dispatch import Dispatcher
+from .introspection import IntrospectionServer
 from .master_watch import watch_master
-from .introspection import make_introspection
 from .smach_compat import import_smach
 
 smach = import_smach()
@@ -21,56 +24,79 @@ smach = import_smach()
 STATES = ("Listen", "Split", "Classify", "CheckOther", "FillSlots", "Dispatch")
 
 
-def _cmd_dicts(commands):
-    return [c.to_json() for c in commands]
+USERDATA = (("instruction", ""), ("tokens", []), ("phrases", []), ("labels", []), ("scores", []),
+            ("actions", []), ("confidences", []), ("rejected", []), ("commands", []), ("done", []),
+            ("error", ""))
 
 
-def _commands(dicts):
-    return [Command(d["action"], [Slot(s["name"], s["value"], s["referent"]) for s in d["slots"]],
-                    d["phrase"], d["confidence"]) for d in dicts]
+class Cancel:
+    """A person's "stop": set by ``~cancel``, seen by every state of the instruction in hand.
+
+    Not smach's preempt, which outlives the state it was meant for and would end the machine
+    in Listen; smach's preempt is kept for shutting the node down."""
+
+    def __init__(self):
+        self._event = threading.Event()
+
+    def request(self):
+        self._event.set()
+
+    def clear(self):
+        self._event.clear()
+
+    def __call__(self) -> bool:
+        return self._event.is_set()
 
 
 class Listen(smach.State):
     """Waits for an instruction: ``~instruction`` (std_msgs/String), or speech with ``~asr``
-    (``~audio_file`` WAV paths, ``~audio`` WAV bytes; see audio.py)."""
+    (``~audio_file`` WAV paths, ``~audio`` WAV bytes; see audio.py). Every stage result of the
+    previous instruction is cleared, so a result never carries another instruction's data."""
 
-    def __init__(self, inbox: "queue.Queue[str]"):
-        super().__init__(outcomes=["heard", "preempted"], output_keys=["instruction"])
-        self.inbox = inbox
+    def __init__(self, inbox: Inbox, cancel: Cancel):
+        super().__init__(outcomes=["heard", "preempted"], output_keys=[k for k, _ in USERDATA])
+        self.inbox, self.cancel = inbox, cancel
 
     def execute(self, ud):
-        while not rospy.is_shutdown():
-            if self.preempt_requested():
-                self.service_preempt()
-                return "preempted"
-            try:
-                ud.instruction = self.inbox.get(timeout=0.1)
+        while not rospy.is_shutdown() and not self.preempt_requested():
+            text = self.inbox.get(timeout=0.1)
+            if text is not None:
+                self.cancel.clear()  # a cancel that came while idle had nothing to stop
+                for key, empty in USERDATA:
+                    ud[key] = type(empty)()
+                ud.instruction = text
                 return "heard"
-            except queue.Empty:
-                continue
+        self.service_preempt()
         return "preempted"
 
 
 class _Stage(smach.State):
-    """A parser stage: its result goes to userdata; a ValueError (a bad instruction, or the NLU
-    server saying so) becomes ``not_understood`` with the message in ``error``."""
+    """A parser stage: its result goes to userdata. A ValueError (a bad instruction, or the NLU
+    server saying so) and an NLU that does not answer (gone, restarting, timing out) both
+    become ``not_understood`` with the message in ``error``; a cancel becomes ``preempted``."""
 
-    def __init__(self, stages, domain, outcome, input_keys, output_keys):
-        super().__init__(outcomes=[outcome, "not_understood"], input_keys=input_keys,
+    def __init__(self, stages, domain, cancel, outcome, input_keys, output_keys):
+        super().__init__(outcomes=[outcome, "not_understood", "preempted"], input_keys=input_keys,
                          output_keys=output_keys + ["error"])
-        self.stages, self.domain = stages, domain
+        self.stages, self.domain, self.cancel = stages, domain, cancel
 
     def execute(self, ud):
+        if self.cancel():
+            ud.error = "cancelled"
+            return "preempted"
         try:
             return self.run(ud)
         except ValueError as exc:
             ud.error = str(exc)
-            return "not_understood"
+        except Exception as exc:  # noqa: BLE001 - a dead NLU must not take the executive with it
+            rospy.logwarn("%s: the NLU did not answer: %r", type(self).__name__, exc)
+            ud.error = f"the language understanding server did not answer ({type(exc).__name__}: {exc})"
+        return "not_understood"
 
 
 class Split(_Stage):
-    def __init__(self, stages, domain):
-        super().__init__(stages, domain, "split", ["instruction"], ["tokens", "phrases"])
+    def __init__(self, stages, domain, cancel):
+        super().__init__(stages, domain, cancel, "split", ["instruction"], ["tokens", "phrases"])
 
     def run(self, ud):
         ud.tokens, ud.phrases = self.stages.split(ud.instruction, self.domain)
@@ -78,18 +104,18 @@ class Split(_Stage):
 
 
 class Classify(_Stage):
-    def __init__(self, stages, domain):
-        super().__init__(stages, domain, "classified", ["phrases"], ["labels", "scores"])
+    def __init__(self, stages, domain, cancel):
+        super().__init__(stages, domain, cancel, "classified", ["phrases"], ["labels", "scores"])
 
     def run(self, ud):
         labels, scores = self.stages.classify(ud.phrases, self.domain)
-        ud.labels, ud.scores = labels, [[round(float(x), 4) for x in row] for row in scores]
+        ud.labels, ud.scores = labels, np.asarray(scores, np.float32).tolist()
         return "classified"
 
 
 class CheckOther(_Stage):
-    def __init__(self, stages, domain):
-        super().__init__(stages, domain, "checked", ["scores"], ["actions", "confidences", "rejected"])
+    def __init__(self, stages, domain, cancel):
+        super().__init__(stages, domain, cancel, "checked", ["scores"], ["actions", "confidences", "rejected"])
 
     def run(self, ud):
         d = self.stages.check_other(ud.scores, self.domain)
@@ -98,62 +124,53 @@ class CheckOther(_Stage):
 
 
 class FillSlots(_Stage):
-    def __init__(self, stages, domain):
-        super().__init__(stages, domain, "filled", ["phrases", "actions", "confidences"], ["commands"])
+    def __init__(self, stages, domain, cancel):
+        super().__init__(stages, domain, cancel, "filled", ["phrases", "actions", "confidences"], ["commands"])
 
     def run(self, ud):
-        ud.commands = _cmd_dicts(self.stages.fill_slots(ud.phrases, ud.actions, ud.confidences, self.domain))
+        commands = self.stages.fill_slots(ud.phrases, ud.actions, ud.confidences, self.domain)
+        ud.commands = [c.to_json() for c in commands]
         return "filled"
 
 
 class Dispatch(smach.State):
-    """Executes the commands in order. An out-of-domain command is not executed but reported;
-    a command missing a slot its skill needs stops the instruction for clarification."""
+    """Executes the commands as ``dispatching.dispatch_plan`` says: out-of-domain commands are
+    reported, not executed; a command its skill cannot run as it is (a missing slot, "it" with
+    nothing before it) stops the instruction for clarification."""
 
-    def __init__(self, dispatcher: Dispatcher, other_action: str, say):
+    def __init__(self, dispatcher: Dispatcher, domain: Domain, cancel: Cancel, say):
         super().__init__(outcomes=["succeeded", "failed", "clarify", "preempted"],
                          input_keys=["commands", "instruction"], output_keys=["done", "error"])
-        self.dispatcher, self.other, self.say = dispatcher, other_action, say
+        self.dispatcher, self.domain, self.cancel, self.say = dispatcher, domain, cancel, say
 
     def execute(self, ud):
-        done, unclear = [], []
-        for cmd in _commands(ud.commands):
-            if self.preempt_requested():
-                self.service_preempt()
-                ud.done, ud.error = done, "preempted"
+        plan = dispatch_plan([Command.from_json(c) for c in ud.commands], self.dispatcher.rules, self.domain)
+        done = []
+        ud.done, ud.error = done, ""
+        for cmd in plan.run:
+            if self.cancel():
+                ud.error = "cancelled"
                 return "preempted"
-            reason = self.dispatcher.rules.clarification(cmd, self.other)
-            if reason and cmd.action == self.other:
-                unclear.append(reason)
-                continue
-            if reason:
-                unclear.append(reason)
-                break
             self.dispatcher.announce(cmd)
-            outcome, message = self.dispatcher.execute(cmd, self.preempt_requested)
+            outcome, message = self.dispatcher.execute(cmd, self.cancel)
             done.append({"action": cmd.action, "outcome": outcome, "message": message})
             if outcome == "preempted":
-                self.service_preempt()
-                ud.done, ud.error = done, "preempted"
+                ud.error = "cancelled"
                 return "preempted"
             if outcome == "failed":
-                ud.done, ud.error = done, f"{cmd.action} failed: {message}"
+                ud.error = f"{cmd.action} failed: {message}"
                 self.say(f"Sorry, I could not {cmd.action}: {message}")
                 return "failed"
-        ud.done = done
-        if unclear:
-            ud.error = "; ".join(unclear)
+        if plan.clarify:
+            ud.error = plan.reason
             return "clarify"
-        ud.error = ""
         return "succeeded"
 
 
-def build_state_machine(stages, dispatcher: Dispatcher, inbox, domain: str, other_action: str,
+def build_state_machine(stages, dispatcher: Dispatcher, inbox: Inbox, cancel: Cancel, domain: Domain,
                         publish_result, say):
     sm = smach.StateMachine(outcomes=["preempted"])
-    for key, value in (("instruction", ""), ("tokens", []), ("phrases", []), ("labels", []), ("scores", []),
-                       ("actions", []), ("confidences", []), ("rejected", []), ("commands", []),
-                       ("done", []), ("error", "")):
+    for key, value in USERDATA:
         sm.userdata[key] = value
 
     def finish(outcome):
@@ -163,20 +180,21 @@ def build_state_machine(stages, dispatcher: Dispatcher, inbox, domain: str, othe
                 say(ud.error)
             elif outcome == "not_understood":
                 say(f"Sorry, I did not understand: {ud.error}")
+            elif outcome == "preempted":
+                say("Stopped.")
             return "done"
         return cb
 
     with sm:
-        smach.StateMachine.add("Listen", Listen(inbox), transitions={"heard": "Split", "preempted": "preempted"})
-        smach.StateMachine.add("Split", Split(stages, domain),
-                               transitions={"split": "Classify", "not_understood": "NotUnderstood"})
-        smach.StateMachine.add("Classify", Classify(stages, domain),
-                               transitions={"classified": "CheckOther", "not_understood": "NotUnderstood"})
-        smach.StateMachine.add("CheckOther", CheckOther(stages, domain),
-                               transitions={"checked": "FillSlots", "not_understood": "NotUnderstood"})
-        smach.StateMachine.add("FillSlots", FillSlots(stages, domain),
-                               transitions={"filled": "Dispatch", "not_understood": "NotUnderstood"})
-        smach.StateMachine.add("Dispatch", Dispatch(dispatcher, other_action, say),
+        smach.StateMachine.add("Listen", Listen(inbox, cancel), transitions={"heard": "Split", "preempted": "preempted"})
+        for name, state, done, nxt in (("Split", Split, "split", "Classify"),
+                                       ("Classify", Classify, "classified", "CheckOther"),
+                                       ("CheckOther", CheckOther, "checked", "FillSlots"),
+                                       ("FillSlots", FillSlots, "filled", "Dispatch")):
+            smach.StateMachine.add(name, state(stages, domain.name, cancel),
+                                   transitions={done: nxt, "not_understood": "NotUnderstood",
+                                                "preempted": "Preempted"})
+        smach.StateMachine.add("Dispatch", Dispatch(dispatcher, domain, cancel, say),
                                transitions={"succeeded": "Succeeded", "failed": "Failed",
                                             "clarify": "Clarify", "preempted": "Preempted"})
         for name, outcome in (("Succeeded", "succeeded"), ("Failed", "failed"), ("Clarify", "clarify"),
@@ -187,12 +205,8 @@ def build_state_machine(stages, dispatcher: Dispatcher, inbox, domain: str, othe
     return sm
 
 
-def main():
-    rospy.init_node("gpsr_executive")
-    domain = rospy.get_param("~domain", "gpsr")
-    mode = rospy.get_param("~mode", "remote")          # remote: nlu_server's stage services
-    nlu_ns = rospy.get_param("~nlu", "/robot_nlu")
-    rules = load_dispatch_rules(rospy.get_param("~dispatch", "") or None)
+def _stages(mode: str, domain: str):
+    """The NLU stages and the domain they parse: nlu_server's services or the library."""
     if mode == "in_process":
         from ..bundle import BundleError
         from ..paths import models_dir
@@ -205,35 +219,70 @@ def main():
         except BundleError as exc:
             rospy.logfatal("gpsr_executive cannot start: %s", exc)
             raise SystemExit(1)
-        stages = LocalStages({domain: parser}, domain)
-        other = parser.domain.other_action
-    else:
-        from ..domain import load_domain
-        from .stages import RemoteStages
-        rospy.loginfo("gpsr_executive: waiting for %s stage services", nlu_ns)
-        stages = RemoteStages(nlu_ns, timeout=rospy.get_param("~wait", 120.0))
-        other = load_domain(domain).other_action
+        return LocalStages({domain: parser}, domain), parser.domain
+    if mode != "remote":
+        rospy.logfatal("gpsr_executive: ~mode must be remote or in_process, not %r", mode)
+        raise SystemExit(1)
+    from ..domain import load_domain
+    from .stages import RemoteStages
+    # Relative by default, so an executive launched in a robot's namespace finds that
+    # namespace's nlu_server.
+    nlu_ns = rospy.get_param("~nlu", "robot_nlu")
+    rospy.loginfo("gpsr_executive: waiting for %s stage services", rospy.resolve_name(nlu_ns))
+    stages = RemoteStages(nlu_ns, timeout=rospy.get_param("~wait", 60.0),
+                          call_wait=rospy.get_param("~call_wait", 15.0))
+    return stages, load_domain(domain)
 
-    inbox: "queue.Queue[str]" = queue.Queue()
-    rospy.Subscriber("~instruction", String, lambda m: inbox.put(m.data), queue_size=10)
-    if rospy.get_param("~asr", False):
-        from .audio import listen_for_speech
-        listen_for_speech(inbox.put, rospy.get_param("~arena", "default"), rospy.get_param("~asr_engine", "whisper"))
+
+def main():
+    rospy.init_node("gpsr_executive")
+    mode = rospy.get_param("~mode", "remote")          # remote: nlu_server's stage services
+    stages, domain = _stages(mode, rospy.get_param("~domain", "gpsr"))
+    rules = load_dispatch_rules(rospy.get_param("~dispatch", "") or None, domain.name)
+    inbox, cancel = Inbox(int(rospy.get_param("~queue_size", 3))), Cancel()
     result_pub = rospy.Publisher("~result", String, queue_size=10)
     say_pub = rospy.Publisher("~say", String, queue_size=10)
 
-    def publish_result(outcome, ud):
-        result_pub.publish(String(data=json.dumps({
-            "outcome": outcome, "instruction": ud.instruction, "commands": list(ud.commands),
-            "done": list(ud.done), "error": ud.error})))
+    def say(text):
+        say_pub.publish(String(data=text))
 
-    sm = build_state_machine(stages, Dispatcher(rules), inbox, domain, other, publish_result,
-                             lambda text: say_pub.publish(String(data=text)))
-    rospy.Subscriber("~cancel", Empty, lambda _: sm.request_preempt() if sm.get_active_states() != ["Listen"] else None)
-    intro = make_introspection(rospy.get_name(), sm, "/GPSR")
+    def publish(outcome, instruction, error, commands=(), done=()):
+        result_pub.publish(String(data=json.dumps({
+            "outcome": outcome, "instruction": instruction, "commands": list(commands),
+            "done": list(done), "error": error})))
+
+    def hear(text):
+        dropped = inbox.put(text)
+        if dropped is not None:
+            rospy.logwarn("gpsr_executive: %d instructions waiting, dropped %r", inbox.limit, dropped)
+            say(f"Sorry, I am busy and dropped: {dropped}")
+            publish("dropped", dropped, f"{inbox.limit} instructions were already waiting")
+
+    def on_cancel(_):
+        # The referee's "stop" also drops what was said meanwhile, so nothing runs twice.
+        for text in inbox.clear():
+            publish("preempted", text, "cancelled before it started")
+        cancel.request()
+
+    rospy.Subscriber("~instruction", String, lambda m: hear(m.data), queue_size=10)
+    if rospy.get_param("~asr", False):
+        from .audio import listen_for_speech
+        listen_for_speech(hear, rospy.get_param("~arena", "default"), rospy.get_param("~asr_engine", "whisper"))
+
+    sm = build_state_machine(stages, Dispatcher(rules), inbox, cancel, domain,
+                             lambda outcome, ud: publish(outcome, ud.instruction, ud.error, ud.commands, ud.done),
+                             say)
+    rospy.Subscriber("~cancel", Empty, on_cancel)
+    intro = IntrospectionServer(rospy.get_name(), sm, "/GPSR",
+                                accept_initial_states=rospy.get_param("~accept_container_init", False))
     intro.start()
-    rospy.on_shutdown(sm.request_preempt)
+
+    def shutdown():
+        cancel.request()
+        sm.request_preempt()
+    rospy.on_shutdown(shutdown)
     watch_master()
-    rospy.loginfo("gpsr_executive ready (%s NLU): send instructions on %s", mode, rospy.resolve_name("~instruction"))
+    rospy.loginfo("gpsr_executive ready (%s NLU, %s): send instructions on %s", mode, domain.name,
+                  rospy.resolve_name("~instruction"))
     sm.execute()
     intro.stop()

@@ -1,8 +1,11 @@
-"""Introspection for smach_viewer: smach_ros' server where installed, else our own.
+"""Introspection for smach_viewer: our own server, also where smach_ros is installed.
 
-Ours publishes the same topics with the same message types as smach_ros (the smach_msgs
-definitions, built at run time with genpy so that their md5sums are the real ones), so the
-real smach_viewer can attach to a running executive on a machine without smach_ros.
+It publishes the same topics with the same message types as smach_ros (the smach_msgs
+definitions, built at run time with genpy where smach_msgs is missing, so that the md5sums
+are the real ones), so the real smach_viewer attaches to it. Unlike smach_ros' server it never
+unpickles what arrives on ``container_init``: smach_ros does, which lets anyone who can publish
+on the ROS graph run code in the executive. Setting the initial state from there is off by
+default (``accept_initial_states``) and then takes only the names of the container's states.
 """
 from __future__ import annotations
 
@@ -54,8 +57,9 @@ class IntrospectionServer:
     """What smach_ros.IntrospectionServer does for a flat container: structure and status on
     ``NAME/smach/...`` every ``period`` seconds and on every transition."""
 
-    def __init__(self, name: str, container, path: str, period: float = 2.0):
+    def __init__(self, name: str, container, path: str, period: float = 2.0, accept_initial_states: bool = False):
         self.name, self.container, self.path, self.period = name.rstrip("/"), container, path, period
+        self.accept_initial_states = accept_initial_states
         self.msgs = smach_msgs_classes()
         self._lock = threading.Lock()
         self._timer = None
@@ -68,17 +72,22 @@ class IntrospectionServer:
                                            queue_size=10, latch=True)
         self._init_sub = rospy.Subscriber(base + "/container_init", self.msgs["SmachContainerInitialStatusCmd"],
                                           self._on_init)
-        self.container.register_transition_cb(lambda *a: self.publish())
-        self.container.register_start_cb(lambda *a: self.publish())
-        self.container.register_termination_cb(lambda *a: self.publish())
-        self._timer = rospy.Timer(rospy.Duration(self.period), lambda _: self.publish())
-        self.publish()
+        # ``info`` says why a status was sent, in smach_ros' words: its callback's arguments
+        # on a transition, HEARTBEAT when periodic.
+        self.container.register_transition_cb(self._on_change)
+        self.container.register_start_cb(self._on_change)
+        self.container.register_termination_cb(self._on_change)
+        self._timer = rospy.Timer(rospy.Duration(self.period), lambda _: self.publish("HEARTBEAT"))
+        self.publish("Initial state")
+
+    def _on_change(self, *args, **kwargs):
+        self.publish(f"{args}, {kwargs}")
 
     def stop(self):
         if self._timer:
             self._timer.shutdown()
 
-    def publish(self):
+    def publish(self, info: str = ""):
         with self._lock:
             children, outcome, frm, to = _structure(self.container, self.path)
             self._structure_pub.publish(self.msgs["SmachContainerStructure"](
@@ -92,16 +101,18 @@ class IntrospectionServer:
             self._status_pub.publish(self.msgs["SmachContainerStatus"](
                 header=Header(stamp=rospy.Time.now()), path=self.path,
                 initial_states=list(self.container.get_initial_states()),
-                active_states=list(self.container.get_active_states()), local_data=data, info=""))
+                active_states=list(self.container.get_active_states()), local_data=data, info=info))
 
     def _on_init(self, msg):
-        if msg.path == self.path and msg.initial_states:
-            self.container.set_initial_state(list(msg.initial_states))
-
-
-def make_introspection(name: str, container, path: str):
-    try:
-        import smach_ros
-        return smach_ros.IntrospectionServer(name, container, path)
-    except ImportError:
-        return IntrospectionServer(name, container, path)
+        """``local_data`` (pickled userdata) is ignored, whatever it holds."""
+        if not self.accept_initial_states or msg.path != self.path:
+            rospy.logwarn_throttle(10, "%s: ignored container_init for %r (initial states from the network "
+                                   "are off; ~accept_container_init enables them)", self.name, msg.path)
+            return
+        states = list(msg.initial_states)
+        known = set(self.container.get_children())
+        if not states or not set(states) <= known:
+            rospy.logwarn("%s: container_init names unknown states %s", self.name, states)
+            return
+        self.container.set_initial_state(states)
+        self.publish("REMOTE_INIT")

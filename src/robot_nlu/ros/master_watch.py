@@ -41,8 +41,11 @@ def watch_master(period: float = 2.0):
     master = xmlrpc.client.ServerProxy(rosgraph.get_master_uri())
 
     def check(_):
+        # A node shutting down unregisters itself: the master "forgetting" it then is expected.
+        if rospy.is_shutdown() or rospy.core.is_shutdown_requested():
+            return
         try:
-            if not _registered(master, caller_id):
+            if not _registered(master, caller_id) and not rospy.core.is_shutdown_requested():
                 rospy.logwarn("rosmaster has forgotten %s (restarted?): registering again", caller_id)
                 reregister(master, caller_id, node_uri)
         except OSError:

@@ -1,6 +1,7 @@
 """sim_skills: stands in for the robot's skills so the whole loop runs without a robot.
 
-Serves every dispatch target of config/dispatch.yaml, logs each request (``~log``, JSON),
+Serves every dispatch target of the dispatch file (``~dispatch``, default
+config/dispatch/``~domain``.yaml), logs each request (``~log``, JSON),
 and fails or dawdles on demand: ``~fail`` (list of actions that fail) and ``~seconds``
 (how long an action-type skill takes) are read on every request.
 """
@@ -18,6 +19,7 @@ from robot_nlu.srv import Execute, ExecuteResponse
 
 from ..dispatching import load_dispatch_rules
 from .convert import msg_to_command
+from .master_watch import watch_master
 
 
 class ActionSkill:
@@ -41,7 +43,7 @@ class ActionSkill:
 
 def main():
     rospy.init_node("sim_skills")
-    rules = load_dispatch_rules(rospy.get_param("~dispatch", "") or None)
+    rules = load_dispatch_rules(rospy.get_param("~dispatch", "") or None, rospy.get_param("~domain", "gpsr"))
     log = rospy.Publisher("~log", String, queue_size=50, latch=False)
     keep = []
 
@@ -64,5 +66,6 @@ def main():
         elif target.type == "topic":
             from robot_nlu.msg import Command as CommandMsg
             keep.append(rospy.Subscriber(target.name, CommandMsg, lambda m, a=action: do(a, m)))
+    watch_master()
     rospy.loginfo("sim_skills ready: %s", ", ".join(f"{a} ({t.type} {t.name})" for a, t in rules.targets.items()))
     rospy.spin()

@@ -11,6 +11,7 @@ import rospy
 
 from robot_nlu.srv import CheckOther, Classify, FillSlots, Split
 
+from ..limits import check_confidences, check_phrases, check_scores
 from ..pipeline import Parser
 from ..types import Command
 from .convert import command_to_msg, msg_to_command
@@ -42,24 +43,31 @@ class LocalStages:
 
     def classify(self, phrases: list[str], domain: str = "") -> tuple[list[str], np.ndarray]:
         p = self.parser(domain)
+        tokens = check_phrases(phrases)  # before the lock: a huge request must not stall others
         with self.lock:
-            return list(p.domain.labels), p.classify([ph.split() for ph in phrases])
+            return list(p.domain.labels), p.classify(tokens)
 
-    def check_other(self, scores: np.ndarray, domain: str = "") -> Decisions:
+    def check_other(self, scores, domain: str = "") -> Decisions:
+        """``scores``: one row of raw detector scores per phrase (or the rows flattened)."""
         p = self.parser(domain)
-        scores = np.asarray(scores, np.float32).reshape(-1, len(p.domain.labels))
+        n = len(p.domain.labels)
+        flat = np.asarray(scores, np.float64).ravel()
+        check_scores(flat.tolist(), len(flat) // n if n else 0, n)
+        scores = flat.astype(np.float32).reshape(-1, n)
         with self.lock:
             d = p.check_other(scores)
         return Decisions([x.action for x in d], [x.confidence for x in d], [x.rejected for x in d])
 
     def fill_slots(self, phrases: list[str], actions: list[str], confidences: list[float],
                    domain: str = "") -> list[Command]:
+        tokens = check_phrases(phrases)
+        check_confidences(confidences)
         if not (len(phrases) == len(actions) == len(confidences)):
             raise ValueError(f"{len(phrases)} phrases, {len(actions)} actions and {len(confidences)} "
                              "confidences: one of each per phrase")
         p = self.parser(domain)
         with self.lock:
-            return p.build_commands([ph.split() for ph in phrases], actions, confidences)
+            return p.build_commands(tokens, actions, confidences)
 
     def parse(self, text: str, domain: str = "") -> list[Command]:
         p = self.parser(domain)
@@ -68,18 +76,35 @@ class LocalStages:
 
 
 class RemoteStages:
-    """The same calls through nlu_server's services (``NS/split``, ``NS/classify``, ...)."""
+    """The same calls through nlu_server's services (``NS/split``, ``NS/classify``, ...).
 
-    def __init__(self, namespace: str = "/robot_nlu", timeout: float = 30.0):
+    An nlu_server that dies is respawned by roslaunch within seconds: a call that finds no
+    server waits for it up to ``call_wait`` seconds and tries once more, so an instruction
+    given in that gap is still understood; after that the error goes to the caller."""
+
+    SERVICES = (("split", Split), ("classify", Classify), ("check_other", CheckOther), ("fill_slots", FillSlots))
+
+    def __init__(self, namespace: str = "robot_nlu", timeout: float = 30.0, call_wait: float = 15.0):
         self.ns = namespace.rstrip("/")
-        self._proxies = {}
-        for name, srv in (("split", Split), ("classify", Classify), ("check_other", CheckOther),
-                          ("fill_slots", FillSlots)):
-            rospy.wait_for_service(f"{self.ns}/{name}", timeout=timeout)
-            self._proxies[name] = rospy.ServiceProxy(f"{self.ns}/{name}", srv, persistent=False)
+        self.call_wait = call_wait
+        self._proxies = {name: rospy.ServiceProxy(f"{self.ns}/{name}", srv, persistent=False)
+                         for name, srv in self.SERVICES}
+        try:
+            for name, _ in self.SERVICES:
+                rospy.wait_for_service(f"{self.ns}/{name}", timeout=timeout)
+        except rospy.ROSException:
+            rospy.logwarn("%s/%s is not up after %.0f s; instructions will wait up to %.0f s for it",
+                          self.ns, name, timeout, call_wait)
 
     def _call(self, name, **kwargs):
-        resp = self._proxies[name](**kwargs)
+        proxy = self._proxies[name]
+        try:
+            resp = proxy(**kwargs)
+        except rospy.ServiceException:
+            if rospy.is_shutdown():
+                raise
+            proxy.wait_for_service(timeout=self.call_wait)  # ROSException when it stays away
+            resp = proxy(**kwargs)
         if not resp.ok:
             raise ValueError(resp.error)
         return resp
@@ -128,9 +153,8 @@ def serve_stages(stages: LocalStages):
 
     def check_other(req):
         n = len(stages.parser(req.domain).domain.labels)
-        if len(req.scores) != req.phrases * n:
-            raise ValueError(f"{len(req.scores)} scores for {req.phrases} phrases x {n} labels")
-        d = stages.check_other(np.asarray(req.scores, np.float32), req.domain)
+        check_scores(req.scores, req.phrases, n)
+        d = stages.check_other(req.scores, req.domain)
         return {"actions": d.actions, "confidences": d.confidences, "rejected": d.rejected}
 
     def fill_slots(req):

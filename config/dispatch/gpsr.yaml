@@ -1,4 +1,5 @@
-# How gpsr_executive's Dispatch hands each command to the robot's skills.
+# How gpsr_executive's Dispatch hands each GPSR command to the robot's skills (the default for
+# ~domain gpsr; fbm3.yaml beside it for FBM3, or a team's own file with ~dispatch).
 #   type: service  -> calls NAME (robot_nlu/Execute: Command in, success + message out)
 #   type: action   -> sends a robot_nlu/ExecuteAction goal to NAME and waits for the result
 #   type: topic    -> publishes the robot_nlu/Command on NAME (fire and forget)

@@ -1,0 +1,65 @@
+"""What the ROS tests share: talking to a running executive, stopping nodes."""
+import rospy
+
+
+class Executive:
+    """Talks to a running gpsr_executive as a person and a referee would: instructions in,
+    cancels, and what comes back (results, what the robot says, what the skills did)."""
+
+    def __init__(self, name="/gpsr_executive", skills_log="/sim_skills/log"):
+        import json
+        import queue
+
+        from std_msgs.msg import Empty, String
+        self.results, self.says, self.skills = queue.Queue(), queue.Queue(), queue.Queue()
+        self._subs = [rospy.Subscriber(f"{name}/result", String, lambda m: self.results.put(json.loads(m.data))),
+                      rospy.Subscriber(f"{name}/say", String, lambda m: self.says.put(m.data)),
+                      rospy.Subscriber(skills_log, String, lambda m: self.skills.put(json.loads(m.data)))]
+        self.pub = rospy.Publisher(f"{name}/instruction", String, queue_size=10)
+        self.cancel_pub = rospy.Publisher(f"{name}/cancel", Empty, queue_size=1)
+        self._String, self._Empty = String, Empty
+
+    def wait_until_up(self, procs=(), timeout=90):
+        import time
+        deadline = time.monotonic() + timeout
+        while self.pub.get_num_connections() == 0 or self.cancel_pub.get_num_connections() == 0 \
+                or any(s.get_num_connections() == 0 for s in self._subs[:2]):
+            assert time.monotonic() < deadline, "gpsr_executive did not come up"
+            assert all(p.poll() is None for p in procs), "a node died at start"
+            time.sleep(0.1)
+        time.sleep(0.3)
+
+    def drain(self):
+        out = {}
+        for key in ("results", "says", "skills"):
+            q, out[key] = getattr(self, key), []
+            while not q.empty():
+                out[key].append(q.get())
+        return out
+
+    def publish(self, text):
+        self.pub.publish(self._String(data=text))
+
+    def say(self, text, timeout=60):
+        """The result of one instruction, with nothing left over from before."""
+        self.drain()
+        self.publish(text)
+        return self.results.get(timeout=timeout)
+
+    def cancel(self):
+        self.cancel_pub.publish(self._Empty())
+
+    def close(self):
+        for s in self._subs:
+            s.unregister()
+
+
+def stop(procs):
+    for p in procs:
+        if p.poll() is None:
+            p.terminate()
+    for p in procs:
+        try:
+            p.wait(15)
+        except Exception:  # noqa: BLE001 - a hung node is killed, the test goes on
+            p.kill()

@@ -1,0 +1,41 @@
+import threading
+import time
+
+import pytest
+
+from robot_nlu.inbox import Inbox
+
+
+def test_instructions_come_out_oldest_first():
+    box = Inbox(3)
+    assert box.put("find a coke") is None and box.put("go to the kitchen") is None
+    assert box.get(0.01) == "find a coke" and box.get(0.01) == "go to the kitchen"
+    assert box.get(0.01) is None
+
+
+def test_a_full_queue_hands_the_new_instruction_back():
+    box = Inbox(2)
+    box.put("a"), box.put("b")
+    assert box.put("c") == "c"
+    assert len(box) == 2 and box.get(0) == "a"
+
+
+def test_clear_returns_what_was_waiting():
+    box = Inbox(5)
+    for text in ("bring me a coke", "bring me a coke"):
+        box.put(text)
+    assert box.clear() == ["bring me a coke", "bring me a coke"]
+    assert len(box) == 0 and box.get(0.01) is None
+
+
+def test_get_wakes_up_when_an_instruction_arrives():
+    box = Inbox(1)
+    threading.Timer(0.05, box.put, ["follow me"]).start()
+    t0 = time.monotonic()
+    assert box.get(5.0) == "follow me"
+    assert time.monotonic() - t0 < 2.0
+
+
+def test_the_bound_is_at_least_one():
+    with pytest.raises(ValueError, match="at least one"):
+        Inbox(0)

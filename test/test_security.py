@@ -1,0 +1,234 @@
+"""Loading a model folder someone sent must never run code: every malicious bundle is refused
+with a BundleError that says which file and why, and the payload never runs."""
+import json
+import os
+import pickle
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import torch
+from sklearn.svm import SVC
+
+from robot_nlu import cli
+from robot_nlu.bundle import FILES, FORMAT, MANIFEST, BundleError, check_bundle, sha256
+from robot_nlu.other import METHODS, OtherRejector, RbfSvm
+from robot_nlu.paths import models_dir
+from robot_nlu.pipeline import Parser
+
+
+class Payload:
+    """Unpickled, it runs a shell command: here one that leaves a marker file."""
+
+    def __init__(self, marker):
+        self.marker = str(marker)
+
+    def __reduce__(self):
+        return os.system, (f"touch {self.marker}",)
+
+
+@pytest.fixture
+def marker(tmp_path):
+    return tmp_path / "payload_ran"
+
+
+@pytest.fixture
+def bundle(tmp_path):
+    """A copy of the shipped GPSR bundle to tamper with."""
+    folder = tmp_path / "bundle"
+    shutil.copytree(models_dir() / "gpsr", folder)
+    return folder
+
+
+def _manifest(folder):
+    return json.loads((folder / MANIFEST).read_text())
+
+
+def _write_manifest(folder, manifest):
+    (folder / MANIFEST).write_text(json.dumps(manifest))
+
+
+def _list_with_checksums(folder, *names):
+    """What an attacker does: put the sha256 of each planted file into the manifest."""
+    manifest = _manifest(folder)
+    manifest["files"].update({n: sha256(folder / n) for n in names})
+    _write_manifest(folder, manifest)
+
+
+def test_the_payload_is_real(marker):
+    # The payload does run when unpickled, so its marker staying absent below means something.
+    pickle.loads(pickle.dumps(Payload(marker)))
+    assert marker.exists()
+
+
+def _plant(folder, name, marker):
+    (folder / name).write_bytes(pickle.dumps(Payload(marker)))
+
+
+def _pickle_listed_in_format_1(folder, marker):
+    _plant(folder, "rejector.joblib", marker)
+    _list_with_checksums(folder, "rejector.joblib")
+    manifest = _manifest(folder)
+    manifest["format"] = 1
+    _write_manifest(folder, manifest)
+
+
+def _pickle_listed_in_format_2(folder, marker):
+    _plant(folder, "rejector.joblib", marker)
+    _list_with_checksums(folder, "rejector.joblib")
+
+
+def _pickle_as_rejector_npz(folder, marker):
+    _plant(folder, "rejector.npz", marker)
+    _list_with_checksums(folder, "rejector.npz")
+
+
+def _object_array_in_rejector_npz(folder, marker):
+    # An .npz whose array is pickled objects: numpy reads it only with allow_pickle=True.
+    np.savez(folder / "rejector.npz", **{"svm.support_vectors": np.array([Payload(marker)], dtype=object)})
+    _list_with_checksums(folder, "rejector.npz")
+
+
+def _pickle_with_entry_deleted(folder, marker):
+    _plant(folder, "rejector.joblib", marker)
+
+
+def _files_key_deleted(folder, marker):
+    _plant(folder, "rejector.joblib", marker)
+    manifest = _manifest(folder)
+    del manifest["files"]
+    _write_manifest(folder, manifest)
+
+
+def _unlisted_extra_file(folder, marker):
+    (folder / "notes.txt").write_text("harmless, but not what the manifest lists\n")
+
+
+def _manifest_is_a_list(folder, marker):
+    (folder / MANIFEST).write_text(json.dumps(sorted(_manifest(folder)["files"])))
+
+
+def _weights_with_code(folder, marker):
+    torch.save({"splitter": Payload(marker)}, folder / "weights.pt")
+    _list_with_checksums(folder, "weights.pt")
+
+
+def _weights_as_plain_pickle(folder, marker):
+    _plant(folder, "weights.pt", marker)
+    _list_with_checksums(folder, "weights.pt")
+
+
+def _path_outside_the_folder(folder, marker):
+    (folder.parent / "elsewhere.json").write_text("{}")
+    _list_with_checksums(folder, "../elsewhere.json")
+
+
+def _listed_file_is_a_link(folder, marker):
+    (folder.parent / "real.json").write_text((folder / "curves.json").read_text())
+    (folder / "curves.json").unlink()
+    (folder / "curves.json").symlink_to(folder.parent / "real.json")
+
+
+def _rejector_not_listed(folder, marker):
+    manifest = _manifest(folder)
+    del manifest["files"]["rejector.json"]
+    _write_manifest(folder, manifest)
+
+
+MALICIOUS = {
+    "pickle with matching sha, format 1": (_pickle_listed_in_format_1, r"bundle format 1.*pickle.*[Rr]etrain.*convert"),
+    "pickle with matching sha, format 2": (_pickle_listed_in_format_2, r"lists 'rejector.joblib', which is no file"),
+    "pickle as rejector.npz": (_pickle_as_rejector_npz, r"rejector.npz: not a .npz archive of arrays"),
+    "object array in rejector.npz": (_object_array_in_rejector_npz, r"rejector.npz: not a rejector's arrays.*[Oo]bject arrays"),
+    "pickle with its manifest entry deleted": (_pickle_with_entry_deleted, r"rejector.joblib: not listed in the manifest"),
+    "files key deleted": (_files_key_deleted, r"manifest.json: no complete file list"),
+    "unlisted extra file": (_unlisted_extra_file, r"notes.txt: not listed in the manifest"),
+    "manifest is a list": (_manifest_is_a_list, r"manifest.json: a manifest is a JSON object, this is a list"),
+    "weights.pt holding code": (_weights_with_code, r"weights.pt: refused by torch's safe loader.*posix.system.*could run code"),
+    "weights.pt a plain pickle": (_weights_as_plain_pickle, r"weights.pt: refused by torch's safe loader.*could run code"),
+    "a path outside the folder": (_path_outside_the_folder, r"lists '../elsewhere.json', which is no file"),
+    "a listed file that is a link": (_listed_file_is_a_link, r"curves.json: not a plain file"),
+    "rejector not listed": (_rejector_not_listed, r"no complete file list \(rejector.json is not listed\)"),
+}
+
+
+@pytest.mark.parametrize("case", list(MALICIOUS))
+def test_malicious_bundle_is_refused_and_runs_nothing(case, bundle, marker, tmp_path, capsys):
+    plant, message = MALICIOUS[case]
+    plant(bundle, marker)
+    with pytest.raises(BundleError, match=message):
+        Parser.load(bundle)
+    assert not marker.exists()
+    # The command line says the same, as one line, with no traceback.
+    src = tmp_path / "in.txt"
+    src.write_text("hi\n")
+    assert cli.main(["parse", "--model", str(bundle), "--input", str(src)]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert captured.err.startswith("robot_nlu: error: ") and "Traceback" not in captured.err
+    assert len(captured.err.strip().splitlines()) == 1
+    assert not marker.exists()
+
+
+@pytest.mark.parametrize("case", ["pickle with matching sha, format 1", "pickle with its manifest entry deleted",
+                                  "weights.pt holding code"])
+def test_the_issue_reproduction_runs_no_code(case, bundle, marker):
+    # `echo hi | python -m robot_nlu parse --model DIR`, as the issue ran it.
+    MALICIOUS[case][0](bundle, marker)
+    run = subprocess.run([sys.executable, "-m", "robot_nlu", "parse", "--model", str(bundle)],
+                         input=b"hi\n", capture_output=True, timeout=120)
+    assert run.returncode == 2, run.stderr
+    assert b"robot_nlu: error: " in run.stderr and b"Traceback" not in run.stderr
+    assert not marker.exists()
+
+
+def test_shipped_bundles_hold_no_pickle_and_pass_the_check():
+    for domain in ("gpsr", "fbm3"):
+        folder = models_dir() / domain
+        manifest = check_bundle(folder)
+        assert manifest["format"] == FORMAT == 2
+        assert set(manifest["files"]) == set(FILES)
+        assert {p.name for p in folder.iterdir()} == set(FILES) | {MANIFEST}
+        assert "rejector.joblib" in manifest["converted"]
+        with np.load(folder / "rejector.npz", allow_pickle=False) as arrays:
+            assert all(arrays[k].dtype.kind == "f" for k in arrays.files)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+@pytest.mark.parametrize("n_features", [1, 3])
+def test_numpy_svm_is_sklearns(seed, n_features):
+    rng = np.random.default_rng(seed)
+    x = rng.normal(size=(300, n_features)) * rng.uniform(0.5, 5)
+    y = (x.sum(1) + rng.normal(size=len(x)) > 0.5).astype(int)
+    svc = SVC(kernel="rbf", C=1.0, gamma="scale", class_weight="balanced", random_state=seed).fit(x, y)
+    ours = RbfSvm.from_sklearn(svc)
+    test = np.vstack([rng.normal(size=(2000, n_features)) * 3, svc.support_vectors_])
+    np.testing.assert_allclose(ours.decision_function(test), svc.decision_function(test), rtol=1e-9, atol=1e-9)
+    assert (ours.predict(test) == svc.predict(test)).all()
+
+
+@pytest.mark.parametrize("method", ["auto", "svm", "svm_scores", "class"])
+def test_rejector_round_trips_through_json_and_npz(method, tmp_path):
+    rng = np.random.default_rng(4)
+    scores = rng.normal(size=(400, 6)) * 3
+    is_other = scores[:, 5] > scores[:, :5].max(1) - 0.5
+    rejector = OtherRejector(5, method).fit(scores, is_other, seed=1)
+    assert rejector.save(tmp_path) == ["rejector.json", "rejector.npz"]
+    again = OtherRejector.load(tmp_path)
+    assert again.method == rejector.method and again.n_actions == 5
+    fresh = rng.normal(size=(1000, 6)) * 3
+    for m in METHODS:
+        assert (again.reject(fresh, m) == rejector.reject(fresh, m)).all()
+
+
+def test_a_rejector_file_that_does_not_fit_is_a_clear_error(tmp_path):
+    rng = np.random.default_rng(5)
+    scores = rng.normal(size=(200, 4))
+    OtherRejector(3, "svm").fit(scores, scores[:, 3] > 0.5).save(tmp_path)
+    np.savez(tmp_path / "rejector.npz", **{"svm.support_vectors": np.zeros((4, 2)), "svm.dual_coef": np.zeros(4),
+                                           "svm_scores.support_vectors": np.zeros((4, 3)),
+                                           "svm_scores.dual_coef": np.zeros(4)})
+    with pytest.raises(ValueError, match=r"rejector.npz: .*do not fit 1 features"):
+        OtherRejector.load(tmp_path)
