@@ -55,6 +55,7 @@ $(VENV)/.installed: $(PY) requirements.txt requirements-smach.txt setup.py
 
 $(DEVEL)/setup.bash: $(VENV)/.installed package.xml CMakeLists.txt $(wildcard msg/*.msg srv/*.srv action/*.action scripts/* test/rostest/*)
 	rm -rf build/ws  # the old layout, which linked the package into itself
+	mkdir -p $(BUILD)
 	source $(VENV)/bin/activate
 	{ cmake -S . -B $(BUILD) -DCATKIN_DEVEL_PREFIX=$(CURDIR)/$(DEVEL) -DPYTHON_EXECUTABLE=$(CURDIR)/$(PY) \
 	    -DCATKIN_ENABLE_TESTING=ON && cmake --build $(BUILD); } >build/catkin.log 2>&1 \

@@ -2,9 +2,10 @@
 import pytest
 import torch
 
+from robot_nlu.nlu.parser import Parser
 from robot_nlu.paths import config_dir
-from robot_nlu.pipeline import Parser
-from robot_nlu.training import TrainConfig, train
+from robot_nlu.training.config import TrainConfig
+from robot_nlu.training.train import train
 
 
 @pytest.fixture(scope="session")
@@ -12,6 +13,6 @@ def tiny(tmp_path_factory):
     torch.set_num_threads(1)
     out = tmp_path_factory.mktemp("tiny") / "gpsr"
     cfg = TrainConfig.load(config_dir() / "train" / "tiny.yaml", domain="gpsr")
-    cfg.training["threads"] = 1
+    cfg.training.threads = 1
     metrics = train(cfg, out, progress=False, command="test")
     return out, metrics, Parser.load(out)

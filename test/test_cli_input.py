@@ -8,11 +8,13 @@ import sys
 
 import pytest
 
-from robot_nlu import bench, cli
-from robot_nlu.arena import load_arena
+from robot_nlu import cli
+from robot_nlu.data.arena import load_arena
+from robot_nlu.data.yamlfile import ConfigError
+from robot_nlu.evaluation import bench
+from robot_nlu.nlu.lines import parse_line
 from robot_nlu.paths import config_dir, models_dir
-from robot_nlu.training import TrainConfig
-from robot_nlu.yamlfile import ConfigError
+from robot_nlu.training.config import TrainConfig
 
 GPSR = str(models_dir() / "gpsr")
 ARENA_REQUIRED_ONLY = ("names: [ann, bob]\nrooms: [kitchen]\nplacements: [table]\n"
@@ -69,9 +71,9 @@ def test_a_line_the_parser_fails_on_keeps_its_line(monkeypatch, capsys):
             if text == "boom":
                 raise RuntimeError("a bug")
             return []
-    assert cli.parse_line(Flaky(), "boom")[1] == {"text": "boom", "commands": [],
+    assert parse_line(Flaky(), "boom")[1] == {"text": "boom", "commands": [],
                                                   "error": "internal error: RuntimeError: a bug"}
-    assert cli.parse_line(Flaky(), "fine")[1] == {"text": "fine", "commands": []}
+    assert parse_line(Flaky(), "fine")[1] == {"text": "fine", "commands": []}
 
 
 @pytest.mark.parametrize("env", [bench.STRICT_ENV, bench.UTF8_ENV], ids=["strict", "c_utf8"])
@@ -195,15 +197,15 @@ def test_training_config_with_a_wrong_value(case, tmp_path, capsys):
 def test_shipped_training_configs_still_load():
     for name in ("gpsr", "fbm3", "tiny"):
         cfg = TrainConfig.load(config_dir() / "train" / f"{name}.yaml")
-        assert cfg.training["epochs"] >= 1 and cfg.models["tagger"]["hidden"] >= 1
+        assert cfg.training.epochs >= 1 and cfg.models["tagger"].hidden >= 1
     path = config_dir() / "train" / "tiny.yaml"
-    assert TrainConfig.load(path).training["lr"] == 0.005
+    assert TrainConfig.load(path).training.lr == 0.005
 
 
 def test_yaml_exponent_without_a_dot_is_still_a_learning_rate(tmp_path):
     path = tmp_path / "train.yaml"
     path.write_text("training: {lr: 1e-3}\n")  # YAML 1.1 reads this as a string
-    assert TrainConfig.load(path).training["lr"] == 0.001
+    assert TrainConfig.load(path).training.lr == 0.001
 
 
 def test_train_overrides_on_the_command_line_are_checked_too(capsys):

@@ -1,9 +1,9 @@
 """Domains and arenas are data; a broken file names its file, line and problem."""
 import pytest
 
-from robot_nlu.arena import load_arena
-from robot_nlu.domain import load_domain
-from robot_nlu.yamlfile import ConfigError
+from robot_nlu.data.arena import load_arena
+from robot_nlu.data.domain import load_domain
+from robot_nlu.data.yamlfile import ConfigError
 
 DATA = __import__("pathlib").Path(__file__).parent / "data"
 

@@ -1,9 +1,9 @@
 import pytest
 
-from robot_nlu.dispatching import dispatch_plan, load_dispatch_rules
-from robot_nlu.domain import load_domain
-from robot_nlu.types import Command, Slot
-from robot_nlu.yamlfile import ConfigError
+from robot_nlu.data.domain import load_domain
+from robot_nlu.data.records import Command, Slot
+from robot_nlu.data.yamlfile import ConfigError
+from robot_nlu.executive.dispatching import dispatch_plan, load_dispatch_rules
 
 GPSR = load_domain("gpsr")
 

@@ -2,10 +2,9 @@
 import numpy as np
 import pytest
 
-from robot_nlu import embedding_training as et
-from robot_nlu.embeddings import UNK, Embeddings, Vocabulary, load_embeddings, load_glove
-from robot_nlu.models import Featurizer
-from robot_nlu.embeddings import char_vocabulary
+from robot_nlu.nlu.embeddings import UNK, Embeddings, Vocabulary, char_vocabulary, load_embeddings, load_glove
+from robot_nlu.nlu.models import Featurizer
+from robot_nlu.training import word_vectors as et
 
 SENTENCES = [s.split() for s in [
     "bring the coke to the kitchen", "bring the milk to the bedroom", "take the coke from the table",

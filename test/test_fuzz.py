@@ -3,7 +3,7 @@ ValueError escapes, and every answer is well-formed."""
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from robot_nlu.types import Command
+from robot_nlu.data.records import Command
 
 WORDS = st.sampled_from(["go", "to", "the", "kitchen", "and", "bring", "me", "it", "coke", "then", "find",
                          "robot", "please", "'", "''", "--", ";", "DROP TABLE", "$(rm -rf /)", "\x00", "é", "日本"])

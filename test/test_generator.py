@@ -1,13 +1,13 @@
 """The generator annotates what it generates; these check that the annotation is right."""
 import pytest
 
-from robot_nlu.arena import load_arena
-from robot_nlu.domain import load_domain
-from robot_nlu.generator.dataset import DatasetConfig, build_splits, generate, statistics
-from robot_nlu.generator.grammar import load_grammar
-from robot_nlu.generator.sampler import Sampler, SamplerConfig
-from robot_nlu.text import tokenize
-from robot_nlu.yamlfile import ConfigError
+from robot_nlu.data.arena import load_arena
+from robot_nlu.data.domain import load_domain
+from robot_nlu.data.generator.dataset import DatasetConfig, build_splits, generate, statistics
+from robot_nlu.data.generator.grammar import load_grammar
+from robot_nlu.data.generator.sampler import Sampler, SamplerConfig
+from robot_nlu.data.text import tokenize
+from robot_nlu.data.yamlfile import ConfigError
 
 
 @pytest.fixture(scope="module", params=["gpsr", "fbm3"])

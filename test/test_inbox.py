@@ -3,7 +3,7 @@ import time
 
 import pytest
 
-from robot_nlu.inbox import Inbox
+from robot_nlu.executive.inbox import Inbox
 
 
 def test_instructions_come_out_oldest_first():

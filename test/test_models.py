@@ -2,23 +2,24 @@
 import io
 import json
 import shutil
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
 import torch
 
 from robot_nlu import cli
-from robot_nlu.bundle import FILES, FORMAT, BundleError
-from robot_nlu.models import iob_transitions, viterbi
-from robot_nlu.pipeline import Parser, slots_from_tags
+from robot_nlu.nlu.bundle import FILES, FORMAT, BundleError
+from robot_nlu.nlu.models import iob_transitions, viterbi
+from robot_nlu.nlu.parser import Parser, slots_from_tags
 
 
 def test_tiny_model_learns_well_above_chance(tiny):
     _, metrics, _ = tiny
-    test = metrics["sets"]["test_iid"]
-    assert test["action_accuracy"] > 0.6      # chance is 1/11
-    assert test["slot_f1"] > 0.5
-    assert test["split_accuracy"] > 0.5
+    test = metrics.sets["test_iid"]
+    assert test.action_accuracy > 0.6      # chance is 1/11
+    assert test.slot_f1 > 0.5
+    assert test.split_accuracy > 0.5
 
 
 def test_bundle_round_trips(tiny, tmp_path):
@@ -50,6 +51,7 @@ def test_clearly_out_of_domain_phrases_are_rejected(tiny):
     assert [c.action for c in commands] == ["other"] and commands[0].slots == []
 
 
+@pytest.mark.golden
 @pytest.mark.parametrize("method", ["svm", "class"])
 def test_shipped_model_rejects_out_of_domain_and_keeps_commands(method):
     from robot_nlu.paths import models_dir
@@ -67,7 +69,9 @@ def test_bad_input_is_a_clear_error_not_a_crash(tiny):
                          (" ".join(["go"] * 400), "too long"), (None, "must be text")]:
         with pytest.raises(ValueError, match=message):
             parser.parse(bad)
-    assert parser.parse("日本語のテキスト") is not None  # other scripts: parsed (as other), not a crash
+    # Other scripts: parsed (each word a token), not a crash.
+    commands = parser.parse("日本語のテキスト")
+    assert commands and " ".join(c.phrase for c in commands).split() == parser.tokens("日本語のテキスト")
 
 
 def test_parse_cli_keeps_one_line_per_input_line(tiny, tmp_path, monkeypatch, capsys):
@@ -82,7 +86,8 @@ def test_parse_cli_keeps_one_line_per_input_line(tiny, tmp_path, monkeypatch, ca
     assert rows[0]["text"] == "go to the kitchen" and rows[0]["commands"]
     monkeypatch.setattr("sys.stdin", io.TextIOWrapper(io.BytesIO(b"go to the kitchen\n")))
     assert cli.main(["parse", "--model", str(folder), "--format", "cfr"]) == 0
-    assert "(" in capsys.readouterr().out
+    from robot_nlu.speech.fbm3 import cfr
+    assert capsys.readouterr().out == cfr(tiny[2].parse("go to the kitchen")) + "\n"
 
 
 def test_broken_bundles_are_refused_clearly(tiny, tmp_path):
@@ -142,10 +147,11 @@ def test_one_command_trains_a_bundle_for_a_teams_arena(tmp_path, capsys):
 
 def test_approach_two_taggers_get_the_shared_taggers_update_budget():
     from robot_nlu.paths import config_dir
-    from robot_nlu.training import TrainConfig, Trainer
+    from robot_nlu.training.config import DataConfig, TrainConfig
+    from robot_nlu.training.trainer import Trainer
     cfg = TrainConfig.load(config_dir() / "train" / "tiny.yaml", domain="gpsr")
-    cfg.data = {"train": 200, "dev": 40, "test": 20, "noise": 0.0}
-    cfg.training.update(epochs=1, patience=1, threads=1)
+    cfg.data = DataConfig(train=200, dev=40, test=20, noise=0.0)
+    cfg.training = replace(cfg.training, epochs=1, patience=1, threads=1)
     trainer = Trainer(cfg, progress=False)
     taggers, curves = trainer.train_taggers(2, False, {"hidden": 8, "char_dim": 0})
     # Each action has about a tenth of the phrases, so a tenth of an epoch's updates per epoch:

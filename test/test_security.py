@@ -13,10 +13,10 @@ import torch
 from sklearn.svm import SVC
 
 from robot_nlu import cli
-from robot_nlu.bundle import FILES, FORMAT, MANIFEST, BundleError, check_bundle, sha256
-from robot_nlu.other import METHODS, OtherRejector, RbfSvm
+from robot_nlu.nlu.bundle import FILES, FORMAT, MANIFEST, BundleError, check_bundle, sha256
+from robot_nlu.nlu.parser import Parser
+from robot_nlu.nlu.rejection import METHODS, OtherRejector, RbfSvm
 from robot_nlu.paths import models_dir
-from robot_nlu.pipeline import Parser
 
 
 class Payload:

@@ -4,10 +4,10 @@ import wave
 import numpy as np
 import pytest
 
-from robot_nlu import fbm3
-from robot_nlu.asr import WhisperASR, synthesize, wav_bytes_to_array, word_error_rate
+from robot_nlu.nlu.parser import Parser
 from robot_nlu.paths import models_dir
-from robot_nlu.pipeline import Parser
+from robot_nlu.speech import fbm3
+from robot_nlu.speech.asr import WhisperASR, synthesize, wav_bytes_to_array, word_error_rate
 
 
 @pytest.fixture(scope="module")
@@ -16,6 +16,7 @@ def asr():
     return WhisperASR(prompt="kitchen, bedroom, coke, mary", threads=1)
 
 
+@pytest.mark.golden
 def test_synthesised_command_through_asr_and_parser(asr, tmp_path):
     wav = synthesize("go to the kitchen and bring me a coke", tmp_path / "c.wav")
     heard = asr.transcribe(wav)
@@ -33,6 +34,7 @@ def _silent(path, seconds=1.0):
         w.writeframes(np.zeros(int(16000 * seconds), np.int16).tobytes())
 
 
+@pytest.mark.golden
 def test_fbm3_runner_writes_a_line_for_good_empty_and_corrupt_files(asr, tmp_path):
     audio = tmp_path / "audio"
     audio.mkdir()
@@ -52,22 +54,40 @@ def test_fbm3_runner_writes_a_line_for_good_empty_and_corrupt_files(asr, tmp_pat
 
 
 def test_wav_bytes_are_resampled_to_16k_mono(tmp_path):
+    # One second of 440 Hz at 8 kHz, louder on the left: mono is the mean, the pitch stays.
+    t = np.arange(8000) / 8000
+    tone = np.sin(2 * np.pi * 440 * t)
+    stereo = np.stack([0.6 * tone, 0.2 * tone], axis=1)
     path = tmp_path / "s.wav"
     with wave.open(str(path), "wb") as w:
         w.setnchannels(2)
         w.setsampwidth(2)
         w.setframerate(8000)
-        w.writeframes(np.zeros((8000, 2), np.int16).tobytes())
-    assert wav_bytes_to_array(path.read_bytes()).shape == (16000,)
+        w.writeframes((stereo * 32767).astype(np.int16).tobytes())
+    audio = wav_bytes_to_array(path.read_bytes())
+    assert audio.shape == (16000,) and audio.dtype == np.float32
+    assert abs(float(np.abs(audio).max()) - 0.4) < 0.01
+    assert int(np.argmax(np.abs(np.fft.rfft(audio)))) == 440  # 1 s of audio: bin k is k Hz
+
+
+@pytest.mark.parametrize("data", [b"", b"RIFF\x00\x00garbage", b"not audio at all"])
+def test_unreadable_audio_is_a_value_error_for_every_engine_input(tmp_path, data):
+    from robot_nlu.speech.asr import load_audio
+    with pytest.raises(ValueError):
+        load_audio(data)
+    (tmp_path / "x.wav").write_bytes(data)
+    with pytest.raises(ValueError, match="x.wav"):
+        load_audio(tmp_path / "x.wav")
 
 
 def test_pocketsphinx_is_the_light_option_with_an_nbest_list(tmp_path):
     pytest.importorskip("pocketsphinx", reason="the light speech option needs pocketsphinx")
-    from robot_nlu.asr import make_asr
+    from robot_nlu.speech.asr import make_asr
     asr = make_asr("pocketsphinx")
-    heard = asr.transcribe(synthesize("go to the kitchen", tmp_path / "k.wav"))
-    assert isinstance(heard.text, str) and heard.audio_seconds > 0.5
-    assert heard.alternatives and all(isinstance(a, str) for a in heard.alternatives)
+    heard = asr.transcribe(synthesize("find the apple", tmp_path / "k.wav"))
+    assert heard.audio_seconds > 0.5 and heard.seconds > 0
+    # Poor on synthetic voices as its first guess, but the n-best list holds the words.
+    assert "find the apple" in heard.alternatives and len(set(heard.alternatives)) > 1
     assert asr.transcribe(np.zeros(16000, np.float32)).text == ""
     with pytest.raises(ValueError):
         asr.transcribe(tmp_path / "missing.wav")

@@ -1,10 +1,10 @@
 """Splitting into commands and resolving references between them."""
 import pytest
 
-from robot_nlu.domain import load_domain
-from robot_nlu.references import resolve
-from robot_nlu.splitting import DependencySplitter
-from robot_nlu.types import Command, Slot
+from robot_nlu.data.domain import load_domain
+from robot_nlu.data.records import Command, Slot
+from robot_nlu.nlu.references import resolve
+from robot_nlu.nlu.splitting import DependencySplitter
 
 
 @pytest.fixture(scope="module")
@@ -30,9 +30,10 @@ def test_dependency_splitter(dependency, text, expected):
     assert phrases(dependency, text) == expected
 
 
+@pytest.mark.golden
 def test_shipped_learned_splitter_handles_commas_connectives_and_run_ons():
+    from robot_nlu.nlu.parser import Parser
     from robot_nlu.paths import models_dir
-    from robot_nlu.pipeline import Parser
     parser = Parser.load(models_dir() / "gpsr")
     for text, n in [("go to the kitchen and find a coke", 2),
                     ("go to the kitchen, find the milk and bring it to me", 3),

@@ -1,4 +1,4 @@
-from robot_nlu.text import normalize, tokenize
+from robot_nlu.data.text import normalize, tokenize
 
 
 def test_spoken_style_lowercase_no_punctuation_numbers_in_words():

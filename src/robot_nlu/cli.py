@@ -6,23 +6,22 @@ import json
 import sys
 import time
 from pathlib import Path
-from typing import Iterator
 
-from .yamlfile import ConfigError
+from robot_nlu.data.yamlfile import ConfigError
 
 
 def _grammar_and_arena(args):
-    from .arena import load_arena
-    from .domain import load_domain
-    from .generator.grammar import load_grammar
+    from robot_nlu.data.arena import load_arena
+    from robot_nlu.data.domain import load_domain
+    from robot_nlu.data.generator.grammar import load_grammar
     domain = load_domain(args.domain)
     return load_grammar(domain, getattr(args, "grammar", None)), load_arena(args.arena)
 
 
 def cmd_generate(args) -> int:
-    from .generator.dataset import format_statistics, generate, statistics
-    from .generator.sampler import SamplerConfig
-    from .types import write_jsonl
+    from robot_nlu.data.generator.dataset import format_statistics, generate, statistics
+    from robot_nlu.data.generator.sampler import SamplerConfig
+    from robot_nlu.data.records import write_jsonl
     grammar, arena = _grammar_and_arena(args)
     t0 = time.perf_counter()
     data = generate(grammar, arena, args.count, args.seed, SamplerConfig(noise_rate=args.noise),
@@ -40,8 +39,9 @@ def cmd_generate(args) -> int:
 
 
 def cmd_dataset(args) -> int:
-    from .generator.dataset import DatasetConfig, build_splits, format_statistics, statistics, write_splits
-    from .generator.sampler import SamplerConfig
+    from robot_nlu.data.generator.dataset import (DatasetConfig, build_splits, format_statistics, statistics,
+                                                  write_splits)
+    from robot_nlu.data.generator.sampler import SamplerConfig
     grammar, arena = _grammar_and_arena(args)
     cfg = DatasetConfig(train=args.train, dev=args.dev, test=args.test, seed=args.seed,
                         sampler=SamplerConfig(noise_rate=args.noise))
@@ -53,45 +53,49 @@ def cmd_dataset(args) -> int:
 
 
 def _default_model(domain: str) -> str:
-    from .paths import models_dir
+    from robot_nlu.paths import models_dir
     return str(models_dir() / domain)
 
 
 def cmd_train(args) -> int:
-    from .paths import config_dir
-    from .training import TrainConfig, train
-    from .types import read_jsonl
+    from dataclasses import replace
+
+    from robot_nlu.data.records import read_jsonl
+    from robot_nlu.paths import config_dir
+    from robot_nlu.training.config import TrainConfig
+    from robot_nlu.training.train import train
     config = args.config or str(config_dir() / "train" / f"{args.domain or 'gpsr'}.yaml")
     cfg = TrainConfig.load(config, domain=args.domain, arena=args.arena, seed=args.seed)
     if args.train_size:
-        cfg.data = {**cfg.data, "train": args.train_size}
+        cfg.data = replace(cfg.data, train=args.train_size)
     if args.epochs:
-        cfg.training = {**cfg.training, "epochs": args.epochs}
+        cfg.training = replace(cfg.training, epochs=args.epochs)
     gold = {Path(f).stem: read_jsonl(f) for f in args.eval or []}
     command = args.record_command or "python -m robot_nlu " + " ".join(args.argv)
     metrics = train(cfg, args.out, progress=not args.quiet, command=command, evaluate_on=gold)
-    print(f"trained {cfg.domain} in {metrics['train_seconds']} s -> {args.out}")
-    print(_score_table(metrics["sets"]))
+    print(f"trained {cfg.domain} in {metrics.train_seconds} s -> {args.out}")
+    print(_score_table(metrics.sets))
     return 0
 
 
+_SCORE_COLUMNS = ("instr EM", "action", "cmd EM", "slot F1", "OOD rej", "referent", "split")  # headline() order
+
+
 def _score_table(sets: dict) -> str:
-    cols = [("instruction_exact_match", "instr EM"), ("action_accuracy", "action"),
-            ("command_exact_match", "cmd EM"), ("slot_f1", "slot F1"), ("ood_rejection", "OOD rej"),
-            ("referent_accuracy", "referent"), ("split_accuracy", "split")]
+    """One row of headline scores per named set of ``Metrics``."""
     width = max([len(n) for n in sets] + [4])
-    lines = [f"{'set':<{width}} {'n':>5} " + " ".join(f"{c[1]:>9}" for c in cols)]
+    lines = [f"{'set':<{width}} {'n':>5} " + " ".join(f"{c:>9}" for c in _SCORE_COLUMNS)]
     for name, m in sets.items():
-        vals = " ".join(f"{m[k]:>9.3f}" if isinstance(m[k], float) else f"{'n/a':>9}" for k, _ in cols)
-        lines.append(f"{name:<{width}} {m['instructions']:>5} {vals}")
+        vals = " ".join(f"{'n/a':>9}" if v is None else f"{v:>9.3f}" for v in m.headline())
+        lines.append(f"{name:<{width}} {m.instructions:>5} {vals}")
     return "\n".join(lines)
 
 
 def cmd_evaluate(args) -> int:
-    from .pipeline import Parser
-    from .runtime import tune_for_parsing
-    from .training import evaluate_parser
-    from .types import read_jsonl
+    from robot_nlu.data.records import read_jsonl
+    from robot_nlu.evaluation.harness import evaluate_parser
+    from robot_nlu.nlu.parser import Parser
+    from robot_nlu.nlu.runtime import tune_for_parsing
     tune_for_parsing(1)
     parser = Parser.load(args.model)
     results = {}
@@ -100,57 +104,31 @@ def cmd_evaluate(args) -> int:
     print(_score_table(results))
     for name, m in results.items():
         print(f"\n== {name}: per slot")
-        for slot, s in m["per_slot"].items():
-            print(f"  {slot:<14} precision {s['precision']:.3f} recall {s['recall']:.3f} support {s['support']}")
+        for slot, s in m.per_slot.items():
+            print(f"  {slot:<14} precision {s.precision:.3f} recall {s.recall:.3f} support {s.support}")
         print(f"== {name}: action confusion (gold -> predicted)")
-        for pair, count in m["confusion"].items():
-            gold_a, pred_a = pair.split(" -> ")
+        for (gold_a, pred_a), count in m.confusion.items():
             if gold_a != pred_a:
-                print(f"  {pair}: {count}")
-        print(f"== {name}: {len(m['failures'])} failing instructions" + (" (first 25)" if len(m['failures']) > 25 else ""))
-        for f in m["failures"][:25]:
-            print(f"  {f['id']}: {f['text']}\n    gold: {_cfr(f['gold'])}\n    pred: {_cfr(f['predicted'])}")
+                print(f"  {gold_a} -> {pred_a}: {count}")
+        print(f"== {name}: {len(m.failures)} failing instructions" + (" (first 25)" if len(m.failures) > 25 else ""))
+        for f in m.failures[:25]:
+            print(f"  {f.id}: {f.text}\n    gold: {_cfr(f.gold)}\n    pred: {_cfr(f.predicted)}")
     if args.json:
-        Path(args.json).write_text(json.dumps(results, indent=2))
+        Path(args.json).write_text(json.dumps({name: m.to_json() for name, m in results.items()}, indent=2))
     return 0
 
 
 def _cfr(gold_commands: list) -> str:
-    from .fbm3 import cfr
-    from .types import Command
+    from robot_nlu.data.records import Command
+    from robot_nlu.speech.fbm3 import cfr
     return cfr([Command.from_gold(c) for c in gold_commands])
 
 
-# ensure_ascii=False keeps the text readable but leaves these as they are, and str.splitlines()
-# (and JavaScript) end a line at each: escaped, every output line is one line to any reader.
-_LINE_BREAKS = {0x85: "\\u0085", 0x2028: "\\u2028", 0x2029: "\\u2029"}
-
-
-def input_lines(binary) -> Iterator[str]:
-    r"""The lines of a byte stream as one instruction each: only b"\n" ends a line (a bare \r is
-    whitespace inside it; the \r of \r\n is dropped), and bytes that are not UTF-8 become
-    U+FFFD, whatever the locale."""
-    for raw in binary:
-        raw = raw[:-1] if raw.endswith(b"\n") else raw
-        raw = raw[:-1] if raw.endswith(b"\r") else raw
-        yield raw.decode("utf-8", errors="replace")
-
-
-def parse_line(parser, text: str) -> tuple[list, dict]:
-    """(commands, JSON object) of one line; a line that cannot be parsed still gets its object."""
-    try:
-        commands = parser.parse(text)
-        return commands, {"text": text, "commands": [c.to_json() for c in commands]}
-    except ValueError as exc:
-        return [], {"text": text, "commands": [], "error": str(exc)}
-    except Exception as exc:  # a bug met on one line must not cost the lines after it
-        return [], {"text": text, "commands": [], "error": f"internal error: {type(exc).__name__}: {exc}"}
-
-
 def cmd_parse(args) -> int:
-    from .fbm3 import cfr
-    from .pipeline import Parser
-    from .runtime import tune_for_parsing
+    from robot_nlu.nlu.lines import input_lines, json_line, parse_line
+    from robot_nlu.nlu.parser import Parser
+    from robot_nlu.nlu.runtime import tune_for_parsing
+    from robot_nlu.speech.fbm3 import cfr
     if sys.stdin is None and not args.input:
         raise ValueError("no input: stdin is closed; give --input FILE")
     source = open(args.input, "rb") if args.input else sys.stdin.buffer  # before the slow load
@@ -162,15 +140,14 @@ def cmd_parse(args) -> int:
             sys.stdout.reconfigure(encoding="utf-8", errors="replace")
         for text in input_lines(source):
             commands, out = parse_line(parser, text)
-            line = cfr(commands) if args.format == "cfr" else json.dumps(out, ensure_ascii=False).translate(_LINE_BREAKS)
-            sys.stdout.write(line + "\n")
+            sys.stdout.write((cfr(commands) if args.format == "cfr" else json_line(out)) + "\n")
             sys.stdout.flush()
     return 0
 
 
 def cmd_bench(args) -> int:
-    from . import bench
-    count = args.count or (10000 if args.what == "hostile" else 100000)
+    from robot_nlu.evaluation import bench
+    count = args.count or {"hostile": 10000, "hostile-ros": 2000}.get(args.what, 100000)
     if args.what == "generator":
         result = bench.bench_generator(count, args.domain)
     elif args.what == "hostile":
@@ -183,18 +160,21 @@ def cmd_bench(args) -> int:
     elif args.what == "speech":
         result = bench.bench_speech(args.gold or [], {"gpsr": _default_model("gpsr"), "fbm3": _default_model("fbm3")},
                                     limit=args.limit, engine=args.engine)
+    elif args.what == "hostile-ros":
+        from robot_nlu.ros.service_bench import bench_hostile_services
+        result = bench_hostile_services(args.model or _default_model(args.domain), count, args.seed)
     elif args.what == "soak":
-        from .ros.bench import bench_soak
+        from robot_nlu.ros.service_bench import bench_soak
         result = bench_soak(args.model or _default_model(args.domain), count)
     else:
-        from .ros.bench import bench_ros
+        from robot_nlu.ros.service_bench import bench_ros
         result = bench_ros(args.model or _default_model(args.domain), args.repeats)
     bench.print_json(result, args.json)
     return 0
 
 
 def cmd_embeddings(args) -> int:
-    from . import embedding_training as et
+    from robot_nlu.training import word_vectors as et
     if args.action == "train":
         t0 = time.perf_counter()
         sentences = et.corpus(args.generated, args.seed)
@@ -215,16 +195,16 @@ def cmd_embeddings(args) -> int:
     for kind, path in [("onehot", None), ("glove", None)] + [("file", p) for p in args.paths or []]:
         emb, seconds = et.timed_load(kind, path)
         rows[path or kind] = {"load_seconds": round(seconds, 3), **et.intrinsic(emb)}
-    from .bench import print_json
+    from robot_nlu.evaluation.bench import print_json
     print_json(rows, args.json)
     return 0
 
 
 def cmd_fbm3(args) -> int:
-    from . import fbm3
-    from .arena import load_arena
-    from .asr import arena_bias, make_asr
-    from .pipeline import Parser
+    from robot_nlu.data.arena import load_arena
+    from robot_nlu.nlu.parser import Parser
+    from robot_nlu.speech import fbm3
+    from robot_nlu.speech.asr import arena_bias, make_asr
     parser = Parser.load(args.model or _default_model("fbm3"))
     asr = make_asr(args.engine, prompt=arena_bias(load_arena(args.arena)))
     n = fbm3.run(parser, asr, args.audio, args.out, progress=not args.quiet)
@@ -233,7 +213,7 @@ def cmd_fbm3(args) -> int:
 
 
 def cmd_report(args) -> int:
-    from .report import run_report
+    from robot_nlu.evaluation.report import run_report
     out = args.out or ("reports/quick" if not args.full else "reports")
     results = run_report(out, quick=not args.full, domains=tuple(args.domains), progress=not args.quiet,
                          peers=not args.no_peers, command="python -m robot_nlu " + " ".join(sys.argv[1:]))
@@ -242,7 +222,7 @@ def cmd_report(args) -> int:
 
 
 def cmd_demo(args) -> int:
-    from .demo import run_demo
+    from robot_nlu.ros.demo import run_demo
     return run_demo(args)
 
 
@@ -311,12 +291,14 @@ def build_parser() -> argparse.ArgumentParser:
     r.set_defaults(func=cmd_parse)
 
     b = sub.add_parser("bench", help="benchmarks that print numbers (also as JSON with --json)")
-    b.add_argument("what", choices=("generator", "latency", "split", "speech", "ros", "soak", "hostile"))
+    b.add_argument("what", choices=("generator", "latency", "split", "speech", "ros", "soak", "hostile",
+                                        "hostile-ros"))
     b.add_argument("--limit", type=int, default=0, help="speech: at most this many sentences per gold file")
     b.add_argument("--engine", choices=("whisper", "pocketsphinx"), default="whisper", help="speech: recogniser")
     b.add_argument("--domain", default="gpsr")
     b.add_argument("--model")
-    b.add_argument("--count", type=int, help="generator: instructions, soak: parses (100000); hostile: lines (10000)")
+    b.add_argument("--count", type=int, help="generator: instructions, soak: parses (100000); hostile: lines (10000); "
+                                              "hostile-ros: requests per service (2000)")
     b.add_argument("--seed", type=int, default=0, help="hostile: seed of the lines")
     b.add_argument("--repeats", type=int, default=300)
     b.add_argument("--threads", type=int, default=1, help="torch threads for in-process parsing")

@@ -4,25 +4,20 @@ import subprocess
 import rospy
 import yaml
 
+from robot_nlu.data.records import Command, Slot
 from robot_nlu.msg import Command as CommandMsg
 from robot_nlu.msg import Slot as SlotMsg
 from robot_nlu.ros.convert import command_to_msg, msg_to_command, parse_handler
 from robot_nlu.srv import Parse, ParseRequest
-from robot_nlu.types import Command, Slot
 
 
-def test_generated_message_fields_and_types():
-    assert SlotMsg._type == "robot_nlu/Slot"
-    assert list(zip(SlotMsg.__slots__, SlotMsg._slot_types)) == [
-        ("name", "string"), ("value", "string"), ("referent", "string")]
-    assert list(zip(CommandMsg.__slots__, CommandMsg._slot_types)) == [
-        ("phrase", "string"), ("action", "string"), ("confidence", "float32"),
-        ("slots", "robot_nlu/Slot[]")]
-    assert Parse._type == "robot_nlu/Parse"
-    assert list(zip(Parse._request_class.__slots__, Parse._request_class._slot_types)) == [
-        ("text", "string"), ("domain", "string")]
-    assert list(zip(Parse._response_class.__slots__, Parse._response_class._slot_types)) == [
-        ("commands", "robot_nlu/Command[]"), ("ok", "bool"), ("error", "string")]
+def test_the_messages_carry_every_field_of_the_library_records():
+    """A field added to Slot or Command must reach ROS clients: the messages and the records
+    are written in two places (msg/*.msg, data/records.py) and must not drift apart."""
+    import dataclasses
+    assert [f.name for f in dataclasses.fields(Slot)] == list(SlotMsg.__slots__)
+    assert {f.name for f in dataclasses.fields(Command)} == set(CommandMsg.__slots__)
+    assert dict(zip(CommandMsg.__slots__, CommandMsg._slot_types))["slots"] == "robot_nlu/Slot[]"
 
 
 def test_command_round_trips_through_its_message():

@@ -1,6 +1,4 @@
 """The whole loop on a private master: nlu_server, gpsr_executive and sim_skills."""
-import json
-import queue
 import subprocess
 import sys
 import time
@@ -8,15 +6,15 @@ import time
 import numpy as np
 import pytest
 import rospy
+from roshelpers import Executive, stop
 from std_msgs.msg import Empty, String
 
+from robot_nlu.nlu.parser import Parser
 from robot_nlu.paths import models_dir, package_root
-from robot_nlu.pipeline import Parser
-from robot_nlu.ros.introspection import MD5
 from robot_nlu.ros.executive import STATES
+from robot_nlu.ros.introspection import MD5
+from robot_nlu.ros.master import start_nlu_server
 from robot_nlu.ros.stages import LocalStages, RemoteStages
-
-from roshelpers import Executive, stop
 
 SCRIPTS = package_root() / "scripts"
 MODEL = models_dir() / "gpsr"
@@ -29,7 +27,7 @@ def _start(ros_env, name, *args):
 
 @pytest.fixture(scope="module")
 def loop(ros_env, ros_node):
-    procs = [_start(ros_env, "nlu_server", f"_model:={MODEL}", "__name:=nlu_exec"),
+    procs = [start_nlu_server(ros_env, MODEL, "__name:=nlu_exec"),
              _start(ros_env, "sim_skills"),
              _start(ros_env, "gpsr_executive", "_nlu:=/nlu_exec", "_mode:=remote", "_asr:=true")]
     ex = Executive(EXEC)
@@ -48,6 +46,7 @@ def _drain(q):
     return out
 
 
+@pytest.mark.golden
 def test_instruction_runs_end_to_end_through_the_skills(loop):
     rospy.set_param("/sim_skills/fail", [])
     rospy.set_param("/sim_skills/seconds", 0.0)
@@ -115,10 +114,11 @@ def test_introspection_topics_carry_the_states_and_transitions(loop):
     assert {"Split", "Classify", "CheckOther", "FillSlots", "Dispatch"} <= seen
 
 
-def test_in_process_and_remote_stages_give_identical_commands(loop):
-    from robot_nlu.runtime import tune_for_parsing
+def test_stages_local_and_remote_give_what_parser_parse_gives(loop):
+    from robot_nlu.nlu.runtime import tune_for_parsing
     tune_for_parsing(1)  # as nlu_server runs: the same kernels, so the same floating point
-    local = LocalStages({"gpsr": Parser.load(MODEL)}, "gpsr")
+    parser = Parser.load(MODEL)
+    local = LocalStages({"gpsr": parser}, "gpsr")
     remote = RemoteStages("/nlu_exec", timeout=10)
     for text in ["go to the kitchen, find the milk and bring it to me", "meet sophia at the sofa and guide her",
                  "turn off the radio and follow me"]:
@@ -130,10 +130,12 @@ def test_in_process_and_remote_stages_give_identical_commands(loop):
             results.append(([c.to_json() for c in stages.fill_slots(phrases, d.actions, d.confidences)],
                             np.round(scores, 3).tolist()))
         assert results[0] == results[1], text
+        assert results[0][0] == [c.to_json() for c in parser.parse(text)], text
 
 
+@pytest.mark.golden
 def test_spoken_instruction_from_a_wav_file(loop, tmp_path):
-    from robot_nlu.asr import synthesize
+    from robot_nlu.speech.asr import synthesize
     wav = synthesize("go to the kitchen", tmp_path / "say.wav")
     audio = rospy.Publisher(f"{EXEC}/audio_file", String, queue_size=1)
     deadline = time.monotonic() + 30

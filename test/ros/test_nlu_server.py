@@ -9,6 +9,7 @@ import rospy
 from std_msgs.msg import String
 
 from robot_nlu.paths import package_root
+from robot_nlu.ros.master import start_nlu_server
 from robot_nlu.srv import Parse
 
 SCRIPT = str(package_root() / "scripts" / "nlu_server")
@@ -17,7 +18,7 @@ SCRIPT = str(package_root() / "scripts" / "nlu_server")
 @pytest.fixture(scope="module")
 def server(tiny, ros_env, ros_node):
     folder, _, _ = tiny
-    proc = subprocess.Popen([sys.executable, SCRIPT, f"_model:={folder}", "__name:=nlu_test"], env=ros_env)
+    proc = start_nlu_server(ros_env, folder, "__name:=nlu_test")
     try:
         rospy.wait_for_service("/nlu_test/parse", timeout=60)
         yield rospy.ServiceProxy("/nlu_test/parse", Parse, persistent=True)
@@ -75,10 +76,13 @@ def _stage_proxies():
 
 
 @pytest.mark.parametrize("service, request_, message", [
-    ("classify", {"phrases": ["find the milk"] * 100_000}, "too many phrases"),
-    ("classify", {"phrases": ["milk " * 20_000]}, "phrases too long"),
+    ("classify", {"phrases": ["find the milk"] * 100_000}, "request too large"),
+    ("classify", {"phrases": ["find the milk"] * 40}, "too many phrases"),
+    ("classify", {"phrases": ["milk " * 20_000]}, "request too large"),
+    ("classify", {"phrases": ["milk " * 160]}, "phrases too long"),
     ("check_other", {"scores": [float("nan")] * 11, "phrases": 1}, "finite"),
-    ("check_other", {"scores": [0.0] * 1_100_000, "phrases": 100_000}, "phrases must be"),
+    ("check_other", {"scores": [0.0] * 1_100_000, "phrases": 100_000}, "request too large"),
+    ("check_other", {"scores": [0.0] * 440, "phrases": 40}, "phrases must be"),
     ("fill_slots", {"phrases": ["find the milk"], "actions": ["find"], "confidences": [float("inf")]}, "finite"),
     ("fill_slots", {"phrases": ["find the milk"], "actions": ["find"], "confidences": [7.0]}, "between 0 and 1"),
 ])
@@ -93,7 +97,7 @@ def test_oversized_and_non_finite_stage_requests_are_refused_before_any_work(ser
 
 def test_hostile_requests_to_every_service_are_all_answered(tiny):
     # Its own private master and node, as `python -m robot_nlu bench hostile --ros` runs it.
-    code = ("import json, sys; from robot_nlu.ros.bench import bench_hostile_services; "
+    code = ("import json, sys; from robot_nlu.ros.service_bench import bench_hostile_services; "
             "print(json.dumps(bench_hostile_services(sys.argv[1], count=150, seed=7)))")
     out = subprocess.run([sys.executable, "-c", code, str(tiny[0])], capture_output=True, text=True, timeout=600)
     assert out.returncode == 0, out.stderr[-3000:]

@@ -12,6 +12,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from robot_nlu.paths import package_root
+from robot_nlu.ros.master import start_nlu_server
 from robot_nlu.srv import Parse
 
 TEXTS = ["go to the kitchen", "find the milk and bring it to me", "follow me", "meet jane at the door",
@@ -21,8 +22,7 @@ TEXTS = ["go to the kitchen", "find the milk and bring it to me", "follow me", "
 @pytest.fixture(scope="module")
 def served(tiny, ros_env, ros_node):
     folder, _, parser = tiny
-    proc = subprocess.Popen([sys.executable, str(package_root() / "scripts" / "nlu_server"),
-                             f"_model:={folder}", "__name:=nlu_rel"], env=ros_env)
+    proc = start_nlu_server(ros_env, folder, "__name:=nlu_rel")
     rospy.wait_for_service("/nlu_rel/parse", timeout=60)
     yield parser
     proc.terminate()
@@ -152,8 +152,7 @@ def test_nodes_register_again_with_a_restarted_master(tiny, tmp_path):
             time.sleep(0.2)
 
     m = master()
-    node = subprocess.Popen([sys.executable, str(package_root() / "scripts" / "nlu_server"), f"_model:={folder}"],
-                            env=env)
+    node = start_nlu_server(env, folder)
     skills = subprocess.Popen([sys.executable, str(package_root() / "scripts" / "sim_skills")], env=env)
     try:
         wait_for(registered, 60)

@@ -7,9 +7,10 @@ import time
 
 import pytest
 import rospy
+from roshelpers import Executive, stop
 
 from robot_nlu.paths import models_dir, package_root
-from roshelpers import Executive, stop
+from robot_nlu.ros.master import start_nlu_server
 
 SCRIPTS = package_root() / "scripts"
 MODEL = models_dir() / "gpsr"
@@ -20,7 +21,7 @@ def _node(ros_env, name, *args, **kw):
 
 
 def _nlu(ros_env):
-    proc = _node(ros_env, "nlu_server", f"_model:={MODEL}", "__name:=nlu_life")
+    proc = start_nlu_server(ros_env, MODEL, "__name:=nlu_life")
     rospy.wait_for_service("/nlu_life/fill_slots", timeout=60)
     return proc
 

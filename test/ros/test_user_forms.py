@@ -6,9 +6,9 @@ import time
 
 import pytest
 import rospy
+from roshelpers import Executive
 
 from robot_nlu.srv import Parse
-from roshelpers import Executive
 
 
 def _launch(ros_env, *args):
@@ -42,6 +42,7 @@ def test_rosrun_finds_the_node_without_walking_a_loop(ros_env, ros_node):
     assert "loop detected" not in out and "non-unique" not in out, out
 
 
+@pytest.mark.golden
 def test_roslaunch_demo_for_fbm3_dispatches_frames(ros_env, ros_node):
     proc = _launch(ros_env, "roslaunch", "robot_nlu", "demo.launch", "domain:=fbm3")
     ex = Executive()

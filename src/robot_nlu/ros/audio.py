@@ -20,8 +20,8 @@ def listen_for_speech(on_text, arena: str = "default", engine: str = "whisper"):
     """Subscribes ``~audio_file`` (std_msgs/String: a WAV path) and ``~audio``
     (audio_common_msgs/AudioData holding one complete 16-bit WAV utterance); what is heard goes
     to ``on_text`` -- an empty string when nothing could be recognised, so it is reported."""
-    from ..arena import load_arena
-    from ..asr import arena_bias, make_asr
+    from robot_nlu.data.arena import load_arena
+    from robot_nlu.speech.asr import arena_bias, make_asr
     asr = make_asr(engine, prompt=arena_bias(load_arena(arena)))
 
     def heard(audio):

@@ -6,11 +6,41 @@ from typing import Callable, Sequence
 
 import rospy
 
+from robot_nlu.data.records import Command, Slot
 from robot_nlu.msg import Command as CommandMsg
 from robot_nlu.msg import Slot as SlotMsg
+from robot_nlu.nlu.limits import MAX_REQUEST_BYTES
 from robot_nlu.srv import ParseResponse
 
-from ..types import Command, Slot
+
+def bounded(service_class, max_bytes: int = MAX_REQUEST_BYTES):
+    """``service_class`` whose requests bigger than ``max_bytes`` are not unpacked: they arrive
+    empty with ``oversized`` set to their size, so the handler can refuse them with a message
+    (rospy has no limit of its own, and unpacks a request before any handler sees it)."""
+    base = service_class._request_class
+
+    class Request(base):
+        __slots__ = ("oversized",)
+
+        def __init__(self, *args, **kwds):
+            super().__init__(*args, **kwds)
+            self.oversized = 0
+
+        def deserialize(self, buff):
+            if len(buff) > max_bytes:
+                self.oversized = len(buff)
+                return self
+            return super().deserialize(buff)
+
+    return type(service_class.__name__, (), {"_type": service_class._type, "_md5sum": service_class._md5sum,
+                                              "_request_class": Request,
+                                              "_response_class": service_class._response_class})
+
+
+def too_big(request) -> str:
+    """The refusal for an oversized request ("" for one within the limit)."""
+    size = getattr(request, "oversized", 0)
+    return f"request too large: {size} bytes (limit {MAX_REQUEST_BYTES})" if size else ""
 
 
 def command_to_msg(command: Command) -> CommandMsg:
@@ -45,6 +75,8 @@ def safe_parse(parse: Callable[[str, str], Sequence[Command]], text: str, domain
 def parse_handler(parse: Callable[[str, str], Sequence[Command]]):
     """A robot_nlu/Parse service handler over ``parse(text, domain)``."""
     def handle(req):
+        if too_big(req):
+            return ParseResponse(commands=[], ok=False, error=too_big(req))
         commands, ok, error = safe_parse(parse, req.text, req.domain)
         return ParseResponse(commands=[command_to_msg(c) for c in commands], ok=ok, error=error)
     return handle

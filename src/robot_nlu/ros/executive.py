@@ -10,18 +10,21 @@ import numpy as np
 import rospy
 from std_msgs.msg import Empty, String
 
-from ..dispatching import dispatch_plan, load_dispatch_rules
-from ..domain import Domain
-from ..inbox import Inbox
-from ..types import Command
-from .dispatch import Dispatcher
-from .introspection import IntrospectionServer
-from .master_watch import watch_master
-from .smach_compat import import_smach
+from robot_nlu.data.domain import Domain
+from robot_nlu.data.records import Command
+from robot_nlu.executive.dispatching import dispatch_plan, load_dispatch_rules
+from robot_nlu.executive.inbox import Inbox
+from robot_nlu.executive.outcomes import Outcome, spoken
+from robot_nlu.ros.introspection import IntrospectionServer
+from robot_nlu.ros.master_watch import watch_master
+from robot_nlu.ros.skill_client import Dispatcher
+from robot_nlu.ros.smach_compat import import_smach
 
 smach = import_smach()
 
 STATES = ("Listen", "Split", "Classify", "CheckOther", "FillSlots", "Dispatch")
+DISPATCH_OUTCOMES = (Outcome.SUCCEEDED, Outcome.FAILED, Outcome.CLARIFY, Outcome.PREEMPTED)
+FINAL_STATES = DISPATCH_OUTCOMES + (Outcome.NOT_UNDERSTOOD,)
 
 
 USERDATA = (("instruction", ""), ("tokens", []), ("phrases", []), ("labels", []), ("scores", []),
@@ -67,7 +70,7 @@ class Listen(smach.State):
                 ud.instruction = text
                 return "heard"
         self.service_preempt()
-        return "preempted"
+        return Outcome.PREEMPTED.value
 
 
 class _Stage(smach.State):
@@ -76,14 +79,14 @@ class _Stage(smach.State):
     become ``not_understood`` with the message in ``error``; a cancel becomes ``preempted``."""
 
     def __init__(self, stages, domain, cancel, outcome, input_keys, output_keys):
-        super().__init__(outcomes=[outcome, "not_understood", "preempted"], input_keys=input_keys,
+        super().__init__(outcomes=[outcome, Outcome.NOT_UNDERSTOOD.value, Outcome.PREEMPTED.value], input_keys=input_keys,
                          output_keys=output_keys + ["error"])
         self.stages, self.domain, self.cancel = stages, domain, cancel
 
     def execute(self, ud):
         if self.cancel():
             ud.error = "cancelled"
-            return "preempted"
+            return Outcome.PREEMPTED.value
         try:
             return self.run(ud)
         except ValueError as exc:
@@ -91,7 +94,7 @@ class _Stage(smach.State):
         except Exception as exc:  # noqa: BLE001 - a dead NLU must not take the executive with it
             rospy.logwarn("%s: the NLU did not answer: %r", type(self).__name__, exc)
             ud.error = f"the language understanding server did not answer ({type(exc).__name__}: {exc})"
-        return "not_understood"
+        return Outcome.NOT_UNDERSTOOD.value
 
 
 class Split(_Stage):
@@ -139,7 +142,7 @@ class Dispatch(smach.State):
     nothing before it) stops the instruction for clarification."""
 
     def __init__(self, dispatcher: Dispatcher, domain: Domain, cancel: Cancel, say):
-        super().__init__(outcomes=["succeeded", "failed", "clarify", "preempted"],
+        super().__init__(outcomes=[o.value for o in DISPATCH_OUTCOMES],
                          input_keys=["commands", "instruction"], output_keys=["done", "error"])
         self.dispatcher, self.domain, self.cancel, self.say = dispatcher, domain, cancel, say
 
@@ -150,21 +153,21 @@ class Dispatch(smach.State):
         for cmd in plan.run:
             if self.cancel():
                 ud.error = "cancelled"
-                return "preempted"
+                return Outcome.PREEMPTED.value
             self.dispatcher.announce(cmd)
             outcome, message = self.dispatcher.execute(cmd, self.cancel)
             done.append({"action": cmd.action, "outcome": outcome, "message": message})
-            if outcome == "preempted":
+            if outcome == Outcome.PREEMPTED:
                 ud.error = "cancelled"
-                return "preempted"
-            if outcome == "failed":
+                return Outcome.PREEMPTED.value
+            if outcome == Outcome.FAILED:
                 ud.error = f"{cmd.action} failed: {message}"
                 self.say(f"Sorry, I could not {cmd.action}: {message}")
-                return "failed"
+                return Outcome.FAILED.value
         if plan.clarify:
             ud.error = plan.reason
-            return "clarify"
-        return "succeeded"
+            return Outcome.CLARIFY.value
+        return Outcome.SUCCEEDED.value
 
 
 def build_state_machine(stages, dispatcher: Dispatcher, inbox: Inbox, cancel: Cancel, domain: Domain,
@@ -173,15 +176,12 @@ def build_state_machine(stages, dispatcher: Dispatcher, inbox: Inbox, cancel: Ca
     for key, value in USERDATA:
         sm.userdata[key] = value
 
-    def finish(outcome):
+    def finish(outcome: Outcome):
         def cb(ud):
             publish_result(outcome, ud)
-            if outcome == "clarify":
-                say(ud.error)
-            elif outcome == "not_understood":
-                say(f"Sorry, I did not understand: {ud.error}")
-            elif outcome == "preempted":
-                say("Stopped.")
+            words = spoken(outcome, ud.error)
+            if words:
+                say(words)
             return "done"
         return cb
 
@@ -192,15 +192,13 @@ def build_state_machine(stages, dispatcher: Dispatcher, inbox: Inbox, cancel: Ca
                                        ("CheckOther", CheckOther, "checked", "FillSlots"),
                                        ("FillSlots", FillSlots, "filled", "Dispatch")):
             smach.StateMachine.add(name, state(stages, domain.name, cancel),
-                                   transitions={done: nxt, "not_understood": "NotUnderstood",
-                                                "preempted": "Preempted"})
+                                   transitions={done: nxt, Outcome.NOT_UNDERSTOOD.value: Outcome.NOT_UNDERSTOOD.state,
+                                                Outcome.PREEMPTED.value: Outcome.PREEMPTED.state})
         smach.StateMachine.add("Dispatch", Dispatch(dispatcher, domain, cancel, say),
-                               transitions={"succeeded": "Succeeded", "failed": "Failed",
-                                            "clarify": "Clarify", "preempted": "Preempted"})
-        for name, outcome in (("Succeeded", "succeeded"), ("Failed", "failed"), ("Clarify", "clarify"),
-                              ("NotUnderstood", "not_understood"), ("Preempted", "preempted")):
-            smach.StateMachine.add(name, smach.CBState(finish(outcome), outcomes=["done"],
-                                                       input_keys=["error", "done", "commands", "instruction"]),
+                               transitions={o.value: o.state for o in DISPATCH_OUTCOMES})
+        for outcome in FINAL_STATES:
+            smach.StateMachine.add(outcome.state, smach.CBState(finish(outcome), outcomes=["done"],
+                                                                input_keys=["error", "done", "commands", "instruction"]),
                                    transitions={"done": "Listen"})
     return sm
 
@@ -208,11 +206,11 @@ def build_state_machine(stages, dispatcher: Dispatcher, inbox: Inbox, cancel: Ca
 def _stages(mode: str, domain: str):
     """The NLU stages and the domain they parse: nlu_server's services or the library."""
     if mode == "in_process":
-        from ..bundle import BundleError
-        from ..paths import models_dir
-        from ..pipeline import Parser
-        from ..runtime import tune_for_parsing
-        from .stages import LocalStages
+        from robot_nlu.nlu.bundle import BundleError
+        from robot_nlu.nlu.parser import Parser
+        from robot_nlu.nlu.runtime import tune_for_parsing
+        from robot_nlu.paths import models_dir
+        from robot_nlu.ros.stages import LocalStages
         tune_for_parsing(rospy.get_param("~threads", 1))
         try:
             parser = Parser.load(rospy.get_param("~model", "") or str(models_dir() / domain))
@@ -223,8 +221,9 @@ def _stages(mode: str, domain: str):
     if mode != "remote":
         rospy.logfatal("gpsr_executive: ~mode must be remote or in_process, not %r", mode)
         raise SystemExit(1)
-    from ..domain import load_domain
-    from .stages import RemoteStages
+    from robot_nlu.data.domain import load_domain
+    from robot_nlu.ros.stages import RemoteStages
+
     # Relative by default, so an executive launched in a robot's namespace finds that
     # namespace's nlu_server.
     nlu_ns = rospy.get_param("~nlu", "robot_nlu")
@@ -246,9 +245,9 @@ def main():
     def say(text):
         say_pub.publish(String(data=text))
 
-    def publish(outcome, instruction, error, commands=(), done=()):
+    def publish(outcome: Outcome, instruction, error, commands=(), done=()):
         result_pub.publish(String(data=json.dumps({
-            "outcome": outcome, "instruction": instruction, "commands": list(commands),
+            "outcome": outcome.value, "instruction": instruction, "commands": list(commands),
             "done": list(done), "error": error})))
 
     def hear(text):
@@ -256,17 +255,17 @@ def main():
         if dropped is not None:
             rospy.logwarn("gpsr_executive: %d instructions waiting, dropped %r", inbox.limit, dropped)
             say(f"Sorry, I am busy and dropped: {dropped}")
-            publish("dropped", dropped, f"{inbox.limit} instructions were already waiting")
+            publish(Outcome.DROPPED, dropped, f"{inbox.limit} instructions were already waiting")
 
     def on_cancel(_):
         # The referee's "stop" also drops what was said meanwhile, so nothing runs twice.
         for text in inbox.clear():
-            publish("preempted", text, "cancelled before it started")
+            publish(Outcome.PREEMPTED, text, "cancelled before it started")
         cancel.request()
 
     rospy.Subscriber("~instruction", String, lambda m: hear(m.data), queue_size=10)
     if rospy.get_param("~asr", False):
-        from .audio import listen_for_speech
+        from robot_nlu.ros.audio import listen_for_speech
         listen_for_speech(hear, rospy.get_param("~arena", "default"), rospy.get_param("~asr_engine", "whisper"))
 
     sm = build_state_machine(stages, Dispatcher(rules), inbox, cancel, domain,

@@ -42,10 +42,8 @@ def smach_msgs_classes() -> dict:
         return out
 
 
-def _structure(container, path):
-    children, frm, to, outcome = [], [], [], []
-    for label in container.get_children():
-        children.append(label)
+def _structure(container):
+    children, frm, to, outcome = list(container.get_children()), [], [], []
     for (o, f, t) in container.get_internal_edges():
         outcome.append(o)
         frm.append(f)
@@ -89,7 +87,7 @@ class IntrospectionServer:
 
     def publish(self, info: str = ""):
         with self._lock:
-            children, outcome, frm, to = _structure(self.container, self.path)
+            children, outcome, frm, to = _structure(self.container)
             self._structure_pub.publish(self.msgs["SmachContainerStructure"](
                 header=Header(stamp=rospy.Time.now()), path=self.path, children=children,
                 internal_outcomes=outcome, outcomes_from=frm, outcomes_to=to,

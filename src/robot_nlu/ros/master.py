@@ -56,3 +56,26 @@ def private_master(timeout: float = 10.0):
         except subprocess.TimeoutExpired:
             proc.kill()
         shutil.rmtree(home, ignore_errors=True)
+
+
+@contextlib.contextmanager
+def private_node(name: str):
+    """A private master with this process a node on it; yields the environment that points
+    there (for the processes the caller starts). rospy allows one node per process."""
+    import rospy
+    with private_master() as env:
+        os.environ.update(env)
+        rospy.init_node(name, anonymous=True, disable_signals=True)
+        try:
+            yield env
+        finally:
+            rospy.signal_shutdown(f"{name} done")
+
+
+def start_nlu_server(env: dict, model, *args: str) -> subprocess.Popen:
+    """``nlu_server`` with ``model`` as a child process on ``env``'s master."""
+    import sys
+
+    from robot_nlu.paths import package_root
+    return subprocess.Popen([sys.executable, str(package_root() / "scripts" / "nlu_server"), f"_model:={model}", *args],
+                            env=env)

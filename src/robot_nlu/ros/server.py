@@ -6,18 +6,18 @@ import json
 import rospy
 from std_msgs.msg import String
 
+from robot_nlu.nlu.bundle import BundleError
+from robot_nlu.nlu.parser import Parser
+from robot_nlu.nlu.runtime import limit_malloc_arenas, tune_for_parsing
+from robot_nlu.paths import models_dir
+from robot_nlu.ros.convert import bounded, parse_handler, safe_parse
+from robot_nlu.ros.master_watch import watch_master
+from robot_nlu.ros.stages import LocalStages, serve_stages
 from robot_nlu.srv import Parse
-
-from ..bundle import BundleError
-from ..paths import models_dir
-from ..pipeline import Parser
-from ..runtime import tune_for_parsing
-from .master_watch import watch_master
-from .convert import parse_handler, safe_parse
-from .stages import LocalStages, serve_stages
 
 
 def main():
+    limit_malloc_arenas()
     rospy.init_node("robot_nlu")
     domain = rospy.get_param("~domain", "gpsr")
     model = rospy.get_param("~model", "") or str(models_dir() / domain)
@@ -29,7 +29,7 @@ def main():
         rospy.logfatal("robot_nlu cannot start: %s", exc)
         raise SystemExit(1)
     stages = LocalStages(parsers, domain)
-    rospy.Service("~parse", Parse, parse_handler(stages.parse))
+    rospy.Service("~parse", bounded(Parse), parse_handler(stages.parse))
     serve_stages(stages)
     pub = rospy.Publisher("~commands", String, queue_size=10)
 

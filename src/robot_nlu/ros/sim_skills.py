@@ -14,12 +14,11 @@ import actionlib
 import rospy
 from std_msgs.msg import String
 
+from robot_nlu.executive.dispatching import load_dispatch_rules
 from robot_nlu.msg import ExecuteAction, ExecuteResult
+from robot_nlu.ros.convert import msg_to_command
+from robot_nlu.ros.master_watch import watch_master
 from robot_nlu.srv import Execute, ExecuteResponse
-
-from ..dispatching import load_dispatch_rules
-from .convert import msg_to_command
-from .master_watch import watch_master
 
 
 class ActionSkill:

@@ -1,20 +1,20 @@
 """The parser's stages as the executive sees them: in-process (the library) or remote
-(nlu_server's stage services). Both take and return the same plain values, so the state
-machine does not care where the NLU runs."""
+(nlu_server's stage services). Both are ``Stages``: they take and return the same plain
+values (phrases as token lists), so the state machine does not care where the NLU runs."""
 from __future__ import annotations
 
 import threading
 from dataclasses import dataclass
+from typing import List, Protocol, Sequence, Tuple
 
 import numpy as np
 import rospy
 
+from robot_nlu.data.records import Command
+from robot_nlu.nlu.limits import check_confidences, check_phrases, check_scores, check_tokens
+from robot_nlu.nlu.parser import Parser
+from robot_nlu.ros.convert import bounded, command_to_msg, msg_to_command, too_big
 from robot_nlu.srv import CheckOther, Classify, FillSlots, Split
-
-from ..limits import check_confidences, check_phrases, check_scores
-from ..pipeline import Parser
-from ..types import Command
-from .convert import command_to_msg, msg_to_command
 
 
 @dataclass
@@ -22,6 +22,24 @@ class Decisions:
     actions: list[str]
     confidences: list[float]
     rejected: list[bool]
+
+
+Phrases = List[List[str]]
+
+
+class Stages(Protocol):
+    def split(self, text: str, domain: str = "") -> Tuple[List[str], Phrases]:
+        """The instruction's tokens, and its phrases (one per command) as token lists."""
+
+    def classify(self, phrases: Phrases, domain: str = "") -> Tuple[List[str], np.ndarray]:
+        """The labels, and one row of raw detector scores per phrase."""
+
+    def check_other(self, scores, domain: str = "") -> "Decisions":
+        """Each phrase's action, or the out-of-domain label, from its raw scores."""
+
+    def fill_slots(self, phrases: Phrases, actions: Sequence[str], confidences: Sequence[float],
+                   domain: str = "") -> List[Command]:
+        """The commands, slots tagged and references resolved."""
 
 
 class LocalStages:
@@ -35,15 +53,15 @@ class LocalStages:
             raise ValueError(f"unknown domain {domain!r} (this server has: {', '.join(sorted(self.parsers))})")
         return self.parsers[domain]
 
-    def split(self, text: str, domain: str = "") -> tuple[list[str], list[str]]:
+    def split(self, text: str, domain: str = "") -> tuple[list[str], Phrases]:
         p = self.parser(domain)
         with self.lock:
             tokens = p.tokens(text)
-            return tokens, [" ".join(tokens[a:b]) for a, b in p.split(tokens)]
+            return tokens, [tokens[a:b] for a, b in p.split(tokens)]
 
-    def classify(self, phrases: list[str], domain: str = "") -> tuple[list[str], np.ndarray]:
+    def classify(self, phrases: Phrases, domain: str = "") -> tuple[list[str], np.ndarray]:
         p = self.parser(domain)
-        tokens = check_phrases(phrases)  # before the lock: a huge request must not stall others
+        tokens = check_tokens(phrases)  # before the lock: a huge request must not stall others
         with self.lock:
             return list(p.domain.labels), p.classify(tokens)
 
@@ -58,9 +76,9 @@ class LocalStages:
             d = p.check_other(scores)
         return Decisions([x.action for x in d], [x.confidence for x in d], [x.rejected for x in d])
 
-    def fill_slots(self, phrases: list[str], actions: list[str], confidences: list[float],
+    def fill_slots(self, phrases: Phrases, actions: Sequence[str], confidences: Sequence[float],
                    domain: str = "") -> list[Command]:
-        tokens = check_phrases(phrases)
+        tokens = check_tokens(phrases)
         check_confidences(confidences)
         if not (len(phrases) == len(actions) == len(confidences)):
             raise ValueError(f"{len(phrases)} phrases, {len(actions)} actions and {len(confidences)} "
@@ -111,10 +129,10 @@ class RemoteStages:
 
     def split(self, text, domain=""):
         r = self._call("split", text=text, domain=domain)
-        return list(r.tokens), list(r.phrases)
+        return list(r.tokens), [p.split() for p in r.phrases]
 
     def classify(self, phrases, domain=""):
-        r = self._call("classify", phrases=list(phrases), domain=domain)
+        r = self._call("classify", phrases=[" ".join(p) for p in phrases], domain=domain)
         return list(r.labels), np.asarray(r.scores, np.float32).reshape(len(phrases), len(r.labels))
 
     def check_other(self, scores, domain=""):
@@ -123,7 +141,7 @@ class RemoteStages:
         return Decisions(list(r.actions), list(r.confidences), list(r.rejected))
 
     def fill_slots(self, phrases, actions, confidences, domain=""):
-        r = self._call("fill_slots", phrases=list(phrases), actions=list(actions),
+        r = self._call("fill_slots", phrases=[" ".join(p) for p in phrases], actions=list(actions),
                        confidences=list(confidences), domain=domain)
         return [msg_to_command(c) for c in r.commands]
 
@@ -134,6 +152,8 @@ def serve_stages(stages: LocalStages):
 
     def guarded(fn, response, empty):
         def handle(req):
+            if too_big(req):
+                return response(ok=False, error=too_big(req), **empty)
             try:
                 return response(ok=True, error="", **fn(req))
             except ValueError as exc:
@@ -145,10 +165,10 @@ def serve_stages(stages: LocalStages):
 
     def split(req):
         tokens, phrases = stages.split(req.text, req.domain)
-        return {"tokens": tokens, "phrases": phrases}
+        return {"tokens": tokens, "phrases": [" ".join(p) for p in phrases]}
 
     def classify(req):
-        labels, scores = stages.classify(list(req.phrases), req.domain)
+        labels, scores = stages.classify(check_phrases(req.phrases), req.domain)
         return {"labels": labels, "scores": scores.ravel().tolist()}
 
     def check_other(req):
@@ -158,13 +178,13 @@ def serve_stages(stages: LocalStages):
         return {"actions": d.actions, "confidences": d.confidences, "rejected": d.rejected}
 
     def fill_slots(req):
-        cmds = stages.fill_slots(list(req.phrases), list(req.actions), list(req.confidences), req.domain)
+        cmds = stages.fill_slots(check_phrases(req.phrases), list(req.actions), list(req.confidences), req.domain)
         return {"commands": [command_to_msg(c) for c in cmds]}
 
     return [
-        rospy.Service("~split", Split, guarded(split, SplitResponse, {"tokens": [], "phrases": []})),
-        rospy.Service("~classify", Classify, guarded(classify, ClassifyResponse, {"labels": [], "scores": []})),
-        rospy.Service("~check_other", CheckOther, guarded(check_other, CheckOtherResponse,
+        rospy.Service("~split", bounded(Split), guarded(split, SplitResponse, {"tokens": [], "phrases": []})),
+        rospy.Service("~classify", bounded(Classify), guarded(classify, ClassifyResponse, {"labels": [], "scores": []})),
+        rospy.Service("~check_other", bounded(CheckOther), guarded(check_other, CheckOtherResponse,
                                                           {"actions": [], "confidences": [], "rejected": []})),
-        rospy.Service("~fill_slots", FillSlots, guarded(fill_slots, FillSlotsResponse, {"commands": []})),
+        rospy.Service("~fill_slots", bounded(FillSlots), guarded(fill_slots, FillSlotsResponse, {"commands": []})),
     ]

@@ -1,0 +1,109 @@
+"""A domain's command grammar, loaded from YAML and checked against the domain and arena lists."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from robot_nlu.data.domain import Domain
+from robot_nlu.data.generator import template
+from robot_nlu.data.yamlfile import load_mapping
+from robot_nlu.paths import config_dir
+
+# The ``$name`` lists every arena provides (see Arena.lists).
+ARENA_LISTS = ("name", "room", "placement", "location", "place", "object", "category",
+               "category_singular", "gesture", "pose", "clothes", "tell", "question")
+
+
+@dataclass(frozen=True)
+class Template:
+    id: str                      # "take/3", "other/0": what held-out template splits name
+    action: str
+    node: tuple
+    needs: frozenset             # pronoun kinds that need an antecedent
+    slots: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Grammar:
+    domain: Domain
+    lexicon: dict[str, tuple]
+    commands: dict[str, tuple[Template, ...]]   # action -> templates
+    other: tuple[Template, ...]
+    connectives: tuple[str, ...]
+    prefixes: tuple[str, ...]
+    fillers: tuple[str, ...]
+
+    def templates(self) -> list[Template]:
+        return [t for ts in self.commands.values() for t in ts] + list(self.other)
+
+
+def load_grammar(domain: Domain, path: str | Path | None = None) -> Grammar:
+    path = Path(path) if path else config_dir() / "grammars" / f"{domain.name}.yaml"
+    data, check = load_mapping(path, "a grammar file")
+    if data.get("domain") != domain.name:
+        check.fail(data, "domain" if "domain" in data else None,
+                   f"grammar is for domain {data.get('domain')!r}, not {domain.name!r}")
+
+    def parse(container, key, text):
+        if not isinstance(text, str):
+            check.fail(container, key, f"a template must be a string, got {text!r}")
+        try:
+            return template.parse(text)
+        except template.TemplateError as exc:
+            check.fail(container, key, str(exc))
+
+    lex_data = check.mapping(data, "lexicon")
+    lexicon = {}
+    for name, alts in lex_data.items():
+        alts = alts if isinstance(alts, list) else [alts]
+        lexicon[name] = template.Alt(tuple(parse(lex_data, name, a) for a in alts))
+    known = set(lexicon) | set(ARENA_LISTS)
+
+    def make(container, key, text, action, tid):
+        node = parse(container, key, text)
+        slots, needs, inside = [], set(), {}
+        for n in template.walk(node):
+            if isinstance(n, template.Ref) and n.name not in known:
+                check.fail(container, key, f"unknown list ${n.name} (neither in the lexicon nor an arena list)")
+            if isinstance(n, template.SlotNode):
+                if n.name not in domain.slots:
+                    check.fail(container, key, f"unknown slot '{n.name}' for domain {domain.name}")
+                if action != domain.other_action and not domain.allows(action, n.name):
+                    check.fail(container, key, f"action '{action}' may not carry slot '{n.name}'")
+                slots.append(n.name)
+                for m in template.walk(n.inner):
+                    if isinstance(m, template.Pro):
+                        inside[id(m)] = n.name
+            if isinstance(n, template.Pro):
+                needs.add(n.kind)
+        for n in template.walk(node):
+            if isinstance(n, template.Pro) and id(n) not in inside:
+                check.fail(container, key, f"pronoun @{n.kind} must stand inside a slot")
+        return Template(tid, action, node, frozenset(needs), tuple(slots))
+
+    cmd_data = check.mapping(data, "commands")
+    commands = {}
+    for action, texts in cmd_data.items():
+        if action not in domain.actions:
+            check.fail(cmd_data, action, f"'{action}' is not an action of domain {domain.name}")
+        if not isinstance(texts, list) or not texts:
+            check.fail(cmd_data, action, f"action '{action}' needs a list of templates")
+        commands[action] = tuple(make(texts, i, t, action, f"{action}/{i}") for i, t in enumerate(texts))
+    for action in domain.actions:
+        if action not in commands:
+            check.fail(cmd_data, None, f"no templates for action '{action}'")
+    other_texts = data.get("other")
+    if not isinstance(other_texts, list) or not other_texts:
+        check.fail(data, "other" if "other" in data else None, "'other' needs a list of templates")
+    other = tuple(make(other_texts, i, t, domain.other_action, f"other/{i}")
+                  for i, t in enumerate(other_texts))
+    for n in (n for t in other for n in template.walk(t.node)):
+        if isinstance(n, template.Pro):
+            check.fail(other_texts, 0, "out-of-domain templates may not use pronouns")
+    words = {}
+    for k in ("connectives", "prefixes", "fillers"):
+        items = data.get(k, [""])
+        if not isinstance(items, list) or not all(isinstance(x, str) for x in items):
+            check.fail(data, k if k in data else None, f"'{k}' must be a list of strings (\"\" allowed)")
+        words[k] = tuple(items) or ("",)
+    return Grammar(domain=domain, lexicon=lexicon, commands=commands, other=other, **words)

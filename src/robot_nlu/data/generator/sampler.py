@@ -1,0 +1,200 @@
+"""Sampling annotated instructions from a grammar and an arena.
+
+Every instruction comes with its tokens, one IOB tag per token, the token span of each
+command's phrase, one action per phrase and the referent of every pronoun, so nothing is
+annotated by hand.
+"""
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass, field
+from typing import Callable, Optional
+
+from robot_nlu.data.arena import Arena
+from robot_nlu.data.generator.grammar import Grammar, Template
+from robot_nlu.data.generator.template import Alt, Node, Pro, Ref, Seq, SlotNode, Word
+from robot_nlu.data.iob import runs
+from robot_nlu.data.records import Command, Instruction, Slot
+from robot_nlu.data.text import tokenize
+from robot_nlu.data.words import ARTICLES, PRONOUNS, SPEAKER
+
+# The pronouns the generator says, weighted as people use them (of words.PRONOUNS).
+SAID_PRONOUNS = {"object": ("it", "it", "it", "them"), "person": ("him", "her", "them"), "place": ("there",)}
+# Short words a recogniser confuses or loses; swapped among themselves as ASR-like noise.
+CONFUSABLE = ("the", "a", "to", "in", "on", "and", "an", "at", "of", "for")
+
+
+@dataclass
+class _Expansion:
+    """What expanding one template collects: its slots' word ranges and its pronouns' referents."""
+    antecedents: dict                                # pronoun kind -> the latest value of that kind
+    slots: list = field(default_factory=list)        # (slot, first word, end word)
+    referents: dict = field(default_factory=dict)    # slot -> what its pronoun points at
+
+
+@dataclass(frozen=True)
+class SamplerConfig:
+    min_commands: int = 1
+    max_commands: int = 4
+    command_weights: tuple = (0.34, 0.33, 0.23, 0.10)  # for 1, 2, 3, 4 commands
+    other_rate: float = 0.12        # share of commands that are out-of-domain / context
+    reference_rate: float = 0.5     # chance a later command refers back, when it can
+    prefix_rate: float = 0.15
+    filler_rate: float = 0.05       # hesitation between commands
+    noise_rate: float = 0.0         # ASR-like drop/swap of short words outside slots
+    comma_rate: float = 0.3         # written-style commas between commands
+    run_on_rate: float = 0.15       # ASR-style: no connective words nor commas at all
+
+
+class Sampler:
+    def __init__(self, grammar: Grammar, arena: Arena, seed: int = 0,
+                 config: SamplerConfig = SamplerConfig(),
+                 template_filter: Optional[Callable[[Template], bool]] = None):
+        self.grammar, self.arena, self.config = grammar, arena, config
+        self.rng = random.Random(seed)
+        self.keyword_style = grammar.domain.span_style == "keyword"
+        keep = template_filter or (lambda t: True)
+        self.commands = {a: [t for t in ts if keep(t)] for a, ts in grammar.commands.items()}
+        self.commands = {a: ts for a, ts in self.commands.items() if ts}
+        self.plain = {a: [t for t in ts if not t.needs] for a, ts in self.commands.items()}
+        self.plain = {a: ts for a, ts in self.plain.items() if ts}
+        self.other = [t for t in grammar.other if keep(t)] or list(grammar.other)
+        self.lists = {k: [tuple(v.split()) for v in vs] for k, vs in arena.lists().items() if vs}
+        self._tokens_of: dict[str, list[str]] = {}
+        self.slot_kinds = {slot: kind for kind, slots in grammar.domain.antecedents.items()
+                           for slot in slots}
+
+    # ---- one template -------------------------------------------------------------------
+    def _expand(self, node: Node, out: list, slot: Optional[str], state: "_Expansion"):
+        # Ordered by how often each kind occurs in a template.
+        if isinstance(node, Word):
+            out.append((node.text, slot))
+        elif isinstance(node, Seq):
+            for child in node.items:
+                self._expand(child, out, slot, state)
+        elif isinstance(node, Alt):
+            self._expand(self.rng.choice(node.options), out, slot, state)
+        elif isinstance(node, Ref):
+            lex = self.grammar.lexicon.get(node.name)
+            if lex is not None:
+                self._expand(lex, out, slot, state)
+            else:
+                for word in self.rng.choice(self.lists[node.name]):
+                    out.append((word, slot))
+        elif isinstance(node, SlotNode):
+            start = len(out)
+            self._expand(node.inner, out, node.name, state)
+            state.slots.append((node.name, start, len(out)))
+        elif isinstance(node, Pro):
+            out.append((self.rng.choice(SAID_PRONOUNS[node.kind]), slot))
+            state.referents[slot] = state.antecedents[node.kind]
+
+    def _words(self, template: Template, antecedents: dict):
+        state = _Expansion(antecedents)
+        raw: list = []
+        self._expand(template.node, raw, None, state)
+        # Normalise word by word so each token keeps the slot its word came from.
+        words, slot_of = [], []
+        spans = {}
+        index_map = []
+        for word, slot in raw:
+            index_map.append(len(words))
+            toks = self._tokens_of.get(word)
+            if toks is None:
+                toks = self._tokens_of[word] = tokenize(word)
+            for t in toks:
+                words.append(t)
+                slot_of.append(slot)
+        index_map.append(len(words))
+        values = []
+        for name, a, b in state.slots:
+            a, b = index_map[a], index_map[b]
+            if self.keyword_style:
+                while a < b and words[a] in ARTICLES:
+                    slot_of[a] = None
+                    a += 1
+            if a < b:
+                spans[a] = name
+                values.append((name, a, b))
+        tags = []
+        for i, slot in enumerate(slot_of):
+            tags.append("O" if slot is None else ("B-" if i in spans else "I-") + slot)
+        return words, tags, values, state.referents
+
+    # ---- one instruction ----------------------------------------------------------------
+    def _choose(self, first: bool, antecedents: dict) -> Template:
+        cfg, rng = self.config, self.rng
+        if rng.random() < cfg.other_rate:
+            return rng.choice(self.other)
+        action = rng.choice(list(self.commands))
+        if not first and rng.random() < cfg.reference_rate:
+            linked = [t for t in self.commands[action] if t.needs and t.needs <= antecedents.keys()]
+            if linked:
+                return rng.choice(linked)
+        return rng.choice(self.plain.get(action) or self.plain[rng.choice(list(self.plain))])
+
+    def _noise(self, words: list, tags: list):
+        rate = self.config.noise_rate
+        out_w, out_t = [], []
+        for w, t in zip(words, tags):
+            if t == "O" and len(w) <= 3 and self.rng.random() < rate:
+                if self.rng.random() < 0.5:
+                    continue
+                w = self.rng.choice(CONFUSABLE)
+            out_w.append(w)
+            out_t.append(t)
+        return out_w, out_t
+
+    def instruction(self, ident: str = "") -> Instruction:
+        cfg, rng, domain = self.config, self.rng, self.grammar.domain
+        count = rng.choices(range(cfg.min_commands, cfg.max_commands + 1),
+                            weights=cfg.command_weights[:cfg.max_commands - cfg.min_commands + 1])[0]
+        tokens, tags, spans, commands, text_parts, mentions = [], [], [], [], [], []
+        antecedents: dict[str, str] = {}
+        run_on = rng.random() < cfg.run_on_rate
+        if rng.random() < cfg.prefix_rate:
+            prefix = rng.choice(self.grammar.prefixes)
+            text_parts.append(prefix)
+            tokens += tokenize(prefix)
+            tags += ["O"] * (len(tokens) - len(tags))
+        for i in range(count):
+            if i and not run_on:
+                joint = rng.choice(self.grammar.connectives)
+                if rng.random() < cfg.filler_rate:
+                    joint = f"{joint} {rng.choice(self.grammar.fillers)}"
+                if rng.random() < cfg.comma_rate and not joint.startswith(","):
+                    joint = ", " + joint
+                text_parts.append(joint)
+                jt = tokenize(joint)
+                tokens += jt
+                tags += ["O"] * len(jt)
+            template = self._choose(i == 0, antecedents)
+            words, wtags, values, referents = self._words(template, antecedents)
+            if cfg.noise_rate:
+                words, wtags = self._noise(words, wtags)
+                values = runs(wtags)  # noise may have dropped or swapped tagged words
+            start = len(tokens)
+            tokens += words
+            tags += wtags
+            spans.append((start, len(tokens)))
+            text_parts.append(" ".join(words))
+            slots = []
+            for name, a, b in values:
+                value = " ".join(words[a:b])
+                ref = referents.get(name, "")
+                if template.action != domain.other_action:
+                    slots.append(Slot(name, value, ref))
+                else:
+                    mentions.append((start + a, start + b, name))
+                # A later pronoun refers to the most recent mention, pronouns resolved through.
+                kind = self.slot_kinds.get(name)
+                if kind and value not in PRONOUNS[kind] and value not in SPEAKER:
+                    antecedents[kind] = value
+                elif kind and ref:
+                    antecedents[kind] = ref
+            if template.action == domain.other_action:
+                tags[start:] = ["O"] * (len(tokens) - start)
+            commands.append(Command(template.action, slots, phrase=" ".join(words)))
+        text = " ".join(p for p in text_parts if p).replace(" ,", ",")
+        return Instruction(text=" ".join(text.split()), commands=commands, id=ident,
+                           tokens=tokens, tags=tags, spans=spans, mentions=mentions)

@@ -1,0 +1,342 @@
+"""Benchmarks that print numbers (speed and accuracy targets are checked here, not in tests)."""
+from __future__ import annotations
+
+import json
+import os
+import random
+import resource
+import statistics
+import time
+from pathlib import Path
+
+INSTRUCTIONS = {
+    1: ["go to the kitchen", "bring me a coke from the fridge", "find alex in the office"],
+    2: ["go to the living room and find the remote", "meet sophia at the sofa and guide her to the exit",
+        "grab the banana and put it on the counter"],
+    3: ["go to the kitchen, find the milk and bring it to me",
+        "go to the hallway, meet noah and follow him",
+        "find the cereal in the pantry, take it and deliver it to ava at the table"],
+    4: ["go to the kitchen, find a coke, grasp it and bring it to mary",
+        "navigate to the bedroom, look for the book, pick it up and place it on the desk",
+        "go to the entrance, meet lucas, guide him to the kitchen and answer his question"],
+}
+
+
+def _pct(values, q):
+    values = sorted(values)
+    return values[min(len(values) - 1, int(round(q * (len(values) - 1))))]
+
+
+def _summary(ms: list[float]) -> dict:
+    return {"p50_ms": round(statistics.median(ms), 3), "p99_ms": round(_pct(ms, 0.99), 3),
+            "mean_ms": round(statistics.fmean(ms), 3), "n": len(ms)}
+
+
+def rss_mb() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
+def bench_generator(count: int = 100000, domain: str = "gpsr", seed: int = 0) -> dict:
+    from robot_nlu.data.arena import load_arena
+    from robot_nlu.data.domain import load_domain
+    from robot_nlu.data.generator.dataset import generate
+    from robot_nlu.data.generator.dataset import statistics as stats
+    from robot_nlu.data.generator.grammar import load_grammar
+    grammar = load_grammar(load_domain(domain))
+    arena = load_arena("default")
+    t0 = time.perf_counter()
+    data = generate(grammar, arena, count, seed)
+    seconds = time.perf_counter() - t0
+    s = stats(data)
+    return {"domain": domain, "instructions": count, "seconds": round(seconds, 2),
+            "per_second": round(count / seconds), "unique_share": round(s["unique_share"], 4),
+            "actions": s["actions"], "slots": s["slots"]}
+
+
+def _latencies(parse, repeats: int) -> dict:
+    out = {}
+    for n, texts in INSTRUCTIONS.items():
+        for t in texts:
+            parse(t)  # warm-up
+        ms = []
+        for i in range(repeats):
+            t = texts[i % len(texts)]
+            s = time.perf_counter()
+            parse(t)
+            ms.append((time.perf_counter() - s) * 1000)
+        out[f"{n}_commands"] = _summary(ms)
+    return out
+
+
+def _card_training_seconds(model: str):
+    """The default model's training time, as its metrics card recorded it."""
+    try:
+        return json.loads((Path(model) / "metrics.json").read_text()).get("train_seconds")
+    except (OSError, ValueError):
+        return None
+
+
+def bench_latency(model: str, repeats: int = 200, threads: int = 1, peers: bool = False,
+                  tuned: bool = True) -> dict:
+    """In-process parse latency; with ``peers``, the spaCy and CRF peers (trained here on
+    generated data) are timed in the same run and reported as ratios to ours."""
+    import torch
+
+    from robot_nlu.nlu.parser import Parser
+    from robot_nlu.nlu.runtime import tune_for_parsing
+    if tuned:
+        tune_for_parsing(threads)
+    else:
+        torch.set_num_threads(threads)
+    t0 = time.perf_counter()
+    parser = Parser.load(model)
+    load_s = time.perf_counter() - t0
+    out = {"model": model, "threads": threads, "tuned": tuned, "load_seconds": round(load_s, 3),
+           "training_seconds": _card_training_seconds(model)}
+    out.update(_latencies(parser.parse, repeats))
+    out["rss_mb"] = round(rss_mb(), 1)
+    if peers:
+        from robot_nlu.evaluation.peers import CrfPeer, SpacyPeer
+        from robot_nlu.training.config import DataConfig, EmbeddingsConfig, TrainConfig
+        from robot_nlu.training.trainer import Trainer
+        cfg = TrainConfig(domain=parser.domain.name, data=DataConfig(train=2000, dev=100, test=100),
+                          embeddings=EmbeddingsConfig(kind="onehot", cap=0))
+        tr = Trainer(cfg, progress=False)
+        for peer in (CrfPeer(parser).fit(tr.phrases["train"], tr.slot_tags),
+                     SpacyPeer(parser).fit(tr.phrases["train"], tr.slot_tags, epochs=4)):
+            lat = _latencies(peer.parse, repeats)
+            out[f"peer {peer.name}"] = {k: {**v, "ratio_to_ours_p50": round(v["p50_ms"] / out[k]["p50_ms"], 2)}
+                                        for k, v in lat.items()}
+    return out
+
+
+def bench_split(model: str, gold_files: list[str], generated: int = 600, seed: int = 99) -> dict:
+    """Split accuracy and end-to-end scores of the learned and the dependency splitter."""
+    from robot_nlu.data.arena import load_arena
+    from robot_nlu.data.generator.dataset import generate
+    from robot_nlu.data.generator.grammar import load_grammar
+    from robot_nlu.data.records import read_jsonl
+    from robot_nlu.evaluation.harness import evaluate_parser
+    from robot_nlu.nlu.parser import Parser
+    from robot_nlu.nlu.splitting import DependencySplitter
+    parser = Parser.load(model)
+    sets = {"generated": generate(load_grammar(parser.domain), load_arena("default").split(0.2, 1)[1],
+                                  generated, seed, prefix="bench")}
+    for f in gold_files:
+        sets[Path(f).stem] = read_jsonl(f)
+    dependency = DependencySplitter()
+    out = {}
+    for name, splitter in (("learned", None), ("dependency", dependency)):
+        parser.use_splitter(splitter)
+        for set_name, gold in sets.items():
+            t0 = time.perf_counter()
+            m = evaluate_parser(parser, gold)
+            out[f"{name}/{set_name}"] = {
+                "split_accuracy": round(m.split_accuracy, 4),
+                "instruction_exact_match": round(m.instruction_exact_match, 4),
+                "referent_accuracy": None if m.referent_accuracy is None else round(m.referent_accuracy, 4),
+                "ms_per_instruction": round((time.perf_counter() - t0) * 1000 / len(gold), 2)}
+    parser.use_splitter(None)
+    return out
+
+
+def print_json(result: dict, out: str | None = None) -> None:
+    text = json.dumps(result, indent=2)
+    print(text)
+    if out:
+        Path(out).parent.mkdir(parents=True, exist_ok=True)
+        Path(out).write_text(text + "\n")
+
+
+VOICES = (("en-us", 150, 0.0), ("en-gb", 170, 0.0), ("en-us", 130, 0.01))
+
+
+def bench_speech(gold_files: list[str], models: dict[str, str], limit: int = 0, voices=VOICES,
+                 engine: str = "whisper") -> dict:
+    """Synthesise gold sentences with espeak-ng, transcribe them, and score WER, real-time
+    factor and the parser on the transcripts next to the parser on the text."""
+    import tempfile
+    from dataclasses import replace
+
+    from robot_nlu.data.arena import load_arena
+    from robot_nlu.data.records import read_jsonl
+    from robot_nlu.evaluation.harness import evaluate_parser
+    from robot_nlu.nlu.parser import Parser
+    from robot_nlu.speech.asr import arena_bias, make_asr, synthesize, word_error_rate
+    asr = make_asr(engine, prompt=arena_bias(load_arena("default")))
+    out = {"engine": asr.name, "voices": [list(v) for v in voices]}
+    with tempfile.TemporaryDirectory() as tmp:
+        for gold_file in gold_files:
+            gold = read_jsonl(gold_file)[: limit or None]
+            domain = "fbm3" if gold and gold[0].commands and gold[0].commands[0].action.isupper() else "gpsr"
+            parser = Parser.load(models[domain])
+            refs, hyps, rtf, heard = [], [], [], []
+            for k, ins in enumerate(gold):
+                voice, speed, noise = voices[k % len(voices)]
+                wav = synthesize(ins.text, Path(tmp) / f"{k}.wav", voice=voice, speed=speed, noise=noise, seed=k)
+                t = asr.transcribe(wav)
+                refs.append(ins.text)
+                hyps.append(t.text)
+                rtf.append(t.real_time_factor)
+                heard.append(replace(ins, text=t.text or " "))
+            out[Path(gold_file).stem] = {
+                "sentences": len(gold), "wer": round(word_error_rate(refs, hyps), 4),
+                "real_time_factor_median": round(statistics.median(rtf), 4),
+                "text": evaluate_parser(parser, gold).summary(),
+                "speech": evaluate_parser(parser, heard).summary(),
+                "examples": [{"said": r, "heard": h} for r, h in list(zip(refs, hyps))[:5]]}
+    return out
+
+
+# ---- hostile input through the parse command --------------------------------------------------
+_CONTROL = bytes([b for b in range(0x20) if b != 0x0A] + [0x7F])
+_NOT_UTF8 = (b"\xff", b"\xfe", b"\x80", b"\xc3\x28", b"\xe2\x82", b"\xf0\x28\x8c\xbc", b"\xc0\xaf",
+             b"\xed\xa0\x80", b"\xf8\x88\x80\x80\x80")
+_ODD_CHARS = (0x85, 0x2028, 0x2029, 0xFEFF, 0x200B, 0x202E, 0x0301, 0xFFFD, 0x1F600)
+
+
+def hostile_lines(count: int, seed: int = 0) -> tuple[list[bytes], dict]:
+    r"""(lines without their b"\n", how many of each kind): what has broken `parse` before."""
+    rng = random.Random(seed)
+    commands = [t for texts in INSTRUCTIONS.values() for t in texts]
+
+    def command() -> bytes:
+        return rng.choice(commands).encode()
+
+    def unicode_text() -> bytes:
+        ranges = ((0x20, 0x7E), (0xA0, 0x2FFF), (0x3000, 0xD7FF), (0xE000, 0x10FFFF))
+        chars = [chr(rng.choice(_ODD_CHARS)) if rng.random() < 0.1 else chr(rng.randint(*rng.choice(ranges)))
+                 for _ in range(rng.randint(1, 80))]
+        return "".join(chars).encode("utf-8")
+
+    def inserted(piece: bytes) -> bytes:
+        text = command()
+        i = rng.randint(0, len(text))
+        return text[:i] + piece + text[i:]
+
+    kinds = {  # name: (weight, make)
+        "command": (10, command),
+        "random_unicode": (15, unicode_text),
+        "bare_cr": (10, lambda: b"\r".join(rng.choice(commands).encode() for _ in range(rng.randint(2, 3)))),
+        "crlf": (5, lambda: command() + b"\r"),
+        "nul_and_control": (10, lambda: inserted(bytes(rng.choice(_CONTROL) for _ in range(rng.randint(1, 8))))),
+        "only_control": (5, lambda: bytes(rng.choice(_CONTROL) for _ in range(rng.randint(1, 20)))),
+        "invalid_utf8": (10, lambda: inserted(rng.choice(_NOT_UTF8))),
+        "random_bytes": (5, lambda: bytes(rng.choice([b for b in range(256) if b != 0x0A])
+                                         for _ in range(rng.randint(1, 60)))),
+        "lone_surrogate_escaped": (5, lambda: inserted(rng.choice((b"\\ud800", b"\\udfff", b"\\ud83d")))),
+        "lone_surrogate_bytes": (5, lambda: inserted(chr(rng.randint(0xD800, 0xDFFF)).encode("utf-8", "surrogatepass"))),
+        "empty": (5, lambda: b""),
+        "whitespace": (3, lambda: bytes(rng.choice(b" \t\r\x0b\x0c") for _ in range(rng.randint(1, 10)))),
+        "bom": (2, lambda: b"\xef\xbb\xbf" + command()),
+        "many_words": (3, lambda: b" ".join([b"go to the kitchen"] * rng.randint(30, 60))),
+        "very_long": (2, lambda: (command() + b" ") * rng.randint(100, 3000)),
+    }
+    names = list(kinds)
+    weights = [kinds[n][0] for n in names]
+    lines, made = [], dict.fromkeys(names, 0)
+    for _ in range(count):
+        name = rng.choices(names, weights)[0]
+        lines.append(kinds[name][1]())
+        made[name] += 1
+    assert not any(b"\n" in line for line in lines)
+    return lines, made
+
+
+def _expected_text(raw: bytes) -> str:
+    # What `parse` must echo: the line less the \r of a \r\n, invalid UTF-8 as U+FFFD.
+    return (raw[:-1] if raw.endswith(b"\r") else raw).decode("utf-8", errors="replace")
+
+
+def check_parse_output(lines: list[bytes], out: bytes) -> dict:
+    """How far the output of `parse` is from one valid UTF-8 JSON line per input line."""
+    rows = out.split(b"\n")
+    if rows and rows[-1] == b"":
+        rows.pop()
+    counts = dict.fromkeys(("invalid_utf8", "invalid_json", "text_mismatch", "internal_errors", "error_lines"), 0)
+    for raw, row in zip(lines, rows):
+        try:
+            text = row.decode("utf-8")
+        except UnicodeDecodeError:
+            counts["invalid_utf8"] += 1
+            continue
+        try:
+            obj = json.loads(text)
+        except ValueError:
+            counts["invalid_json"] += 1
+            continue
+        if not isinstance(obj, dict) or obj.get("text") != _expected_text(raw) or not isinstance(obj.get("commands"), list):
+            counts["text_mismatch"] += 1
+        error = obj.get("error", "") if isinstance(obj, dict) else ""
+        counts["error_lines"] += bool(error)
+        counts["internal_errors"] += error.startswith("internal error")
+    splitlines = len(out.decode("utf-8", errors="replace").splitlines())
+    return {"output_lines": len(rows), "one_line_per_input": len(rows) == len(lines) and splitlines == len(lines),
+            "lines_by_str_splitlines": splitlines, **counts}
+
+
+# A strict stdio encoding (as under a strict locale), and the C.UTF-8 locale.
+STRICT_ENV = {"LC_ALL": "C", "LANG": "C", "PYTHONCOERCECLOCALE": "0", "PYTHONUTF8": "0",
+              "PYTHONIOENCODING": "ascii:strict"}
+UTF8_ENV = {"LC_ALL": "C.UTF-8", "LANG": "C.UTF-8"}
+
+
+def _parse_process(model: str, extra: list[str], env: dict, stdin, stderr):
+    import subprocess
+    import sys
+    return subprocess.Popen([sys.executable, "-m", "robot_nlu", "parse", "--model", model, *extra],
+                            stdin=stdin, stdout=subprocess.PIPE, stderr=stderr,
+                            env={**os.environ, **env})
+
+
+def _parse_run_summary(lines, out: bytes, rc: int, stderr_file, ms: list[float], seconds: float, env) -> dict:
+    stderr_file.seek(0)
+    err = stderr_file.read().decode("utf-8", errors="replace")
+    return {"env": " ".join(f"{k}={v}" for k, v in env.items()), "exit_code": rc,
+            "tracebacks": err.count("Traceback"), "stderr_tail": err[-300:], "seconds": round(seconds, 2),
+            **check_parse_output(lines, out),
+            "per_line_ms": _summary(ms) if ms else None}
+
+
+def bench_hostile(model: str, count: int = 10000, seed: int = 0) -> dict:
+    """Hostile lines through ``parse --input FILE`` (strict stdio encoding) and through stdin
+    (C.UTF-8), each in a subprocess as a user runs it. Per-line time: from --input, the gaps
+    between output lines; through stdin, a line written and its answer read, one at a time."""
+    import subprocess
+    import tempfile
+    lines, made = hostile_lines(count, seed)
+    out = {"model": model, "lines": count, "seed": seed, "kinds": made,
+           "input_bytes": sum(len(line) + 1 for line in lines)}
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "hostile.txt"
+        path.write_bytes(b"".join(line + b"\n" for line in lines))
+        with tempfile.TemporaryFile() as err:
+            t0 = time.perf_counter()
+            rows, stamps = [], []
+            with _parse_process(model, ["--input", str(path)], STRICT_ENV, subprocess.DEVNULL, err) as proc:
+                for row in proc.stdout:
+                    rows.append(row)
+                    stamps.append(time.perf_counter())
+            rc = proc.returncode
+            gaps = [(b - a) * 1000 for a, b in zip(stamps, stamps[1:])]
+            out["input_file"] = _parse_run_summary(lines, b"".join(rows), rc, err, gaps,
+                                                   time.perf_counter() - t0, STRICT_ENV)
+        with tempfile.TemporaryFile() as err:
+            t0 = time.perf_counter()
+            rows, ms = [], []
+            with _parse_process(model, [], UTF8_ENV, subprocess.PIPE, err) as proc:
+                for line in lines:
+                    s = time.perf_counter()
+                    proc.stdin.write(line + b"\n")
+                    proc.stdin.flush()
+                    row = proc.stdout.readline()
+                    if not row:  # the process ended early: what is missing counts against it
+                        break
+                    ms.append((time.perf_counter() - s) * 1000)
+                    rows.append(row)
+                proc.stdin.close()
+                rows.append(proc.stdout.read())
+            rc = proc.returncode
+            out["stdin"] = _parse_run_summary(lines, b"".join(rows), rc, err, ms[1:],
+                                              time.perf_counter() - t0, UTF8_ENV)
+    return out

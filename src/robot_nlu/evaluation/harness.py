@@ -1,0 +1,24 @@
+"""A parser run over gold instructions end to end and scored: the one place that drives a
+model for the metrics, so that metrics.py stays about commands only."""
+from __future__ import annotations
+
+from typing import Sequence
+
+from robot_nlu.data.records import Instruction
+from robot_nlu.evaluation.metrics import Metrics, evaluate, scoring_for
+
+
+def evaluate_parser(parser, gold: Sequence[Instruction], strict: bool = False) -> Metrics:
+    """``parser``: our Parser or anything with its ``tokens``, ``split``, ``parse_spans`` and
+    ``domain`` (the peers). An instruction it refuses counts as predicting nothing."""
+    preds, spans = [], []
+    for ins in gold:
+        try:
+            toks = parser.tokens(ins.text)
+            sp = parser.split(toks)
+            preds.append(parser.parse_spans(toks, sp))
+            spans.append(sp)
+        except ValueError:
+            preds.append([])
+            spans.append([])
+    return evaluate(gold, preds, scoring_for(parser.domain, strict), spans)

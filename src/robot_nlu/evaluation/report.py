@@ -1,0 +1,312 @@
+"""`python -m robot_nlu report`: the paper's experiments rerun on our data, next to the paper's
+numbers and to peers trained on the same data, as a markdown report with PNG plots.
+
+Each table trains single networks (action detector or slot tagger) on generated phrases and
+scores them on the generated test split's phrases (gold phrase boundaries, as the paper
+measured): action accuracy over the domain's actions plus ``other``, slot F1 with seqeval.
+"""
+from __future__ import annotations
+
+import json
+import statistics
+import sys
+import time
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+# The paper's published headline results (best configurations), the bar to beat.
+PAPER = {"gpsr": {"action": 0.93, "slots": 0.95}, "fbm3": {"action": 0.98, "slots": 0.76}}
+
+
+@dataclass(frozen=True)
+class Size:
+    train: int
+    dev: int
+    test: int
+    hidden: int
+    epochs: int
+    repeats: int
+    w2v_generated: int
+    lr: float = 0.002
+    w2v_epochs: int = 5
+
+
+QUICK = Size(train=500, dev=80, test=120, hidden=32, epochs=3, repeats=2, w2v_generated=3000, lr=0.01, w2v_epochs=2)
+# The paper's sizes (BLSTM 1x500, DBLSTM 2x250 / 2x500); two seeds per cell fit about an hour here.
+FULL = Size(train=2000, dev=250, test=450, hidden=500, epochs=5, repeats=2, w2v_generated=20000, lr=0.003)
+
+VIEWS = {  # the paper's input comparison: one-hot alone, or pretrained vectors alone
+    "one-hot": ("onehot", {"word_dim": 64, "char_dim": 0}),
+    "word2vec (ours)": ("file", {"word_dim": 0, "char_dim": 0}),
+    "GloVe 6B": ("glove", {"word_dim": 0, "char_dim": 0}),
+    "GloVe + learned + chars (our default)": ("glove", {"word_dim": 64, "char_dim": 16}),
+}
+
+
+def _archs(h: int) -> dict:
+    return {"LSTM": {"cell": "lstm", "layers": 1, "hidden": h, "bidirectional": False},
+            "DLSTM": {"cell": "lstm", "layers": 2, "hidden": h, "bidirectional": False},
+            "BLSTM": {"cell": "lstm", "layers": 1, "hidden": h, "bidirectional": True},
+            f"DBLSTM 2x{h // 2}": {"cell": "lstm", "layers": 2, "hidden": h // 2, "bidirectional": True},
+            f"DBLSTM 2x{h}": {"cell": "lstm", "layers": 2, "hidden": h, "bidirectional": True}}
+
+
+def _mean_sd(values):
+    return (statistics.fmean(values), statistics.pstdev(values) if len(values) > 1 else 0.0)
+
+
+class Experiments:
+    def __init__(self, domain: str, size: Size, vectors_dir: Path, progress: bool):
+        from robot_nlu.data.arena import load_arena
+        from robot_nlu.data.domain import load_domain
+        from robot_nlu.training.config import DataConfig, TrainConfig, TrainingConfig
+        from robot_nlu.training.examples import make_splits
+        self.domain, self.size, self.progress = domain, size, progress
+        self.cfg = TrainConfig(domain=domain, data=DataConfig(train=size.train, dev=size.dev, test=size.test),
+                               training=TrainingConfig(epochs=size.epochs, lr=size.lr))
+        self.splits = make_splits(self.cfg, load_domain(domain), load_arena("default"))
+        self.vectors_dir = vectors_dir
+        self._trainers, self._vectors = {}, {}
+
+    def trainer(self, kind: str, seed: int):
+        from robot_nlu.training.config import EmbeddingsConfig
+        from robot_nlu.training.trainer import Trainer
+        key = (kind, seed)
+        if key not in self._trainers:
+            path = str(self.vectors_dir) if kind == "file" else None
+            cfg = replace(self.cfg, seed=seed, embeddings=EmbeddingsConfig(kind=kind, path=path))
+            tr = Trainer(cfg, self.splits, progress=False, embeddings=self._vectors.get(kind))
+            self._vectors[kind] = tr.emb  # the same data, so the same table: load it once
+            self._trainers[key] = tr
+        return self._trainers[key]
+
+    def _measured(self, kind: str, override: dict, task: str, approach: int, splits: tuple) -> dict:
+        """Each split's scores, one per seed, of the network ``task`` names."""
+        values: dict = {split: [] for split in splits}
+        for r in range(self.size.repeats):
+            tr = self.trainer(kind, 1 + r)
+            if task == "action":
+                model, _ = tr.train_detector(override)
+                measure = lambda split: tr.action_accuracy(model, tr.phrases[split])  # noqa: E731
+            else:
+                taggers, _ = tr.train_taggers(approach, False, override)
+                measure = lambda split: tr.slot_f1(taggers, tr.phrases[split])  # noqa: E731
+            for split in splits:
+                values[split].append(measure(split))
+            if self.progress:
+                print(f"  {self.domain} {task} {kind} {override} approach {approach}: {values[splits[0]][-1]:.4f}",
+                      file=sys.stderr)
+        return values
+
+    def score(self, kind: str, override: dict, task: str, approach: int = 1) -> tuple[float, float]:
+        """Mean and spread over seeds on the test phrases."""
+        return _mean_sd(self._measured(kind, override, task, approach, ("test",))["test"])
+
+    def score_with_held_out_vocabulary(self, kind: str, override: dict, task: str) -> tuple[tuple, tuple]:
+        """Mean and spread over seeds on all test phrases, then on the held-out-vocabulary ones."""
+        values = self._measured(kind, override, task, 1, ("test", "test_vocab"))
+        return _mean_sd(values["test"]), _mean_sd(values["test_vocab"])
+
+
+def train_report_vectors(out: Path, size: Size) -> dict:
+    from robot_nlu.training import word_vectors as et
+    t0 = time.perf_counter()
+    sentences = et.corpus(size.w2v_generated, seed=5)
+    emb = et.train_word2vec(sentences, dim=50, epochs=size.w2v_epochs)
+    out.mkdir(parents=True, exist_ok=True)
+    emb.save(out)
+    return {"seconds": round(time.perf_counter() - t0, 1), **et.sentences_stats(sentences), **et.intrinsic(emb)}
+
+
+def run_report(out_dir: str | Path, quick: bool = True, domains=("gpsr", "fbm3"), progress: bool = True,
+               peers: bool = True, size: Size | None = None, command: str = "") -> dict:
+    size = size or (QUICK if quick else FULL)
+    command = command or "python -m robot_nlu report" + ("" if quick else " --full")
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    t_start = time.perf_counter()
+    results: dict = {"mode": "quick" if quick else "full", "command": command, "size": size.__dict__,
+                     "tables": {}, "peers": {}}
+    results["word2vec"] = train_report_vectors(out / "vectors" / "word2vec", size)
+    h = size.hidden
+    blstm = _archs(h)["BLSTM"]
+    for domain in domains:
+        ex = Experiments(domain, size, out / "vectors" / "word2vec", progress)
+        t = results["tables"].setdefault(domain, {})
+        t["vectors"], t["oov"] = {}, {}
+        for name, (kind, view) in VIEWS.items():
+            for task in ("action", "slots"):
+                every, held_out = ex.score_with_held_out_vocabulary(kind, {**blstm, **view}, task)
+                t["vectors"].setdefault(name, {})[task] = every
+                t["oov"].setdefault(name, {})[task] = held_out
+        glove_only = VIEWS["GloVe 6B"][1]
+        t["approach"] = {f"approach {a}": {"slots": ex.score("glove", {**blstm, **glove_only}, "slots", a)}
+                         for a in (1, 2)}
+        uni = {"layers": 1, "hidden": h, "bidirectional": False, **glove_only}
+        t["cell"] = {cell.upper(): {task: ex.score("glove", {**uni, "cell": cell}, task) for task in ("action", "slots")}
+                     for cell in ("rnn", "lstm")}
+        t["architecture"] = {name: {task: ex.score("glove", {**arch, **glove_only}, task) for task in ("action", "slots")}
+                             for name, arch in _archs(h).items()}
+        if peers:
+            results["peers"][domain] = run_peers(ex, size, out / "models", command)
+    results["seconds"] = round(time.perf_counter() - t_start, 1)
+    (out / "results.json").write_text(json.dumps(results, indent=2))
+    write_markdown(out, results)
+    return results
+
+
+def run_peers(ex: Experiments, size: Size, work: Path, command: str) -> dict:
+    """Our default pipeline and the peers, all trained on the report's training split; the
+    shipped model (trained on its own, larger split) is listed for reference."""
+    from robot_nlu.data.records import read_jsonl
+    from robot_nlu.evaluation.harness import evaluate_parser
+    from robot_nlu.evaluation.peers import CrfPeer, SpacyPeer, phrase_level
+    from robot_nlu.nlu.parser import Parser
+    from robot_nlu.paths import config_dir, models_dir, package_root
+    from robot_nlu.training.config import TrainConfig
+    from robot_nlu.training.train import train
+    tr = ex.trainer("glove", 1)
+    cfg = TrainConfig.load(config_dir() / "train" / f"{ex.domain}.yaml", data=ex.cfg.data, seed=ex.cfg.seed)
+    t0 = time.perf_counter()
+    train(cfg, work / ex.domain, splits=ex.splits, progress=False, command=command)
+    ours = Parser.load(work / ex.domain)
+    candidates = [("robot_nlu (default config, same data)", ours, time.perf_counter() - t0)]
+    for peer_cls in (CrfPeer, SpacyPeer):
+        t0 = time.perf_counter()
+        kwargs = {"epochs": max(2, size.epochs * 2)} if peer_cls is SpacyPeer else {}
+        peer = peer_cls(ours).fit(tr.phrases["train"], tr.slot_tags, **kwargs)
+        candidates.append((peer.name, peer, time.perf_counter() - t0))
+    shipped = models_dir() / ex.domain
+    if shipped.exists():
+        candidates.append(("robot_nlu (shipped model, its own larger split)", Parser.load(shipped), None))
+    gold_sets = {"generated test": ex.splits["test"]}
+    shared = package_root() / "data" / ("gpsr_dev.jsonl" if ex.domain == "gpsr" else "fbm3_huric_rockin1.jsonl")
+    if shared.exists():
+        gold_sets[shared.stem] = read_jsonl(shared)
+    out = {}
+    for name, model, train_s in candidates:
+        row = {"train_seconds": None if train_s is None else round(train_s, 1),
+               "phrase_level": phrase_level(model, tr.phrases["test"], tr.slot_tags)}
+        for set_name, gold in gold_sets.items():
+            row[set_name] = evaluate_parser(model, gold).summary()
+        texts = ["go to the kitchen, find the milk and bring it to me"] * 50
+        t0 = time.perf_counter()
+        for text in texts:
+            model.parse(text)
+        row["latency_ms"] = round((time.perf_counter() - t0) * 1000 / len(texts), 2)
+        out[name] = row
+    return out
+
+
+def _f(v, spread: bool = False) -> str:
+    """A score; a (mean, spread) pair shows its spread when there were several seeds, even
+    when they agreed."""
+    if v is None:
+        return "—"
+    if isinstance(v, (list, tuple)):
+        mean, sd = v
+        return f"{mean:.3f}" + (f" ± {sd:.3f}" if spread else "")
+    return f"{v:.3f}"
+
+
+def _plot(path: Path, title: str, rows: dict, tasks: tuple) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    names = list(rows)
+    fig, ax = plt.subplots(figsize=(max(5, 1.4 * len(names)), 3.2))
+    width = 0.8 / len(tasks)
+    for k, task in enumerate(tasks):
+        means = [rows[n].get(task, (0, 0))[0] for n in names]
+        sds = [rows[n].get(task, (0, 0))[1] for n in names]
+        ax.bar([i + k * width for i in range(len(names))], means, width, yerr=sds, label=task, capsize=3)
+    ax.set_xticks([i + width * (len(tasks) - 1) / 2 for i in range(len(names))])
+    ax.set_xticklabels(names, rotation=20, ha="right", fontsize=8)
+    ax.set_ylim(0, 1.05)
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+TABLE_TITLES = {
+    "vectors": "Word vectors, BLSTM 1x{h} (paper tables 1 and 2)",
+    "oov": "The same models on the held-out-vocabulary third only (names, places, objects never seen in training): the out-of-vocabulary policy at work",
+    "approach": "Slot filling: approach 1 (one tagger) vs approach 2 (one per action), GloVe BLSTM 1x{h} (table 3)",
+    "cell": "RNN vs LSTM, unidirectional 1x{h}, GloVe (tables 4 and 7)",
+    "architecture": "LSTM / DLSTM / BLSTM / DBLSTM, GloVe (tables 5, 6, 8 and 9)",
+}
+
+
+def _best_line(domain: str, tables: dict) -> str:
+    """Our best cell per task across the paper's tables (not the held-out-vocabulary view)."""
+    best = {}
+    for key, rows in tables.items():
+        if key == "oov":
+            continue
+        for name, r in rows.items():
+            for task, (mean, _) in r.items():
+                if mean > best.get(task, (-1.0, ""))[0]:
+                    best[task] = (mean, f"{name}, {key} table")
+    return "Best here: " + "; ".join(
+        f"{'action' if t == 'action' else 'slots'} {m:.3f} ({where}) against the paper's {PAPER[domain][t]:.2f}"
+        for t, (m, where) in sorted(best.items())) + "."
+
+
+def write_markdown(out: Path, results: dict) -> None:
+    size = results["size"]
+    h = size["hidden"]
+    lines = ["# robot_nlu: the paper's experiments on our data", "",
+             f"Mode **{results['mode']}**: {size['train']} generated training instructions, {size['dev']} dev, "
+             f"{size['test']} test (a third each in-distribution, held-out vocabulary, held-out templates); "
+             f"hidden size {h}; up to {size['epochs']} epochs with early stopping on dev; "
+             f"{size['repeats']} seed(s) per cell (mean ± population standard deviation over seeds where more than one). "
+             f"Run time {results['seconds']} s on this 2-core machine.", "",
+             "Scores are on the generated **test split's phrases** with gold phrase boundaries: action accuracy "
+             "over the domain's actions plus `other`, slot F1 with seqeval. The paper's numbers are its "
+             "published headline results (best configuration: GPSR action 0.93 / slots 0.95, FBM3 action 0.98 / "
+             "slots 0.76), measured on the paper's own test sets; its per-row numbers are not in our material, so each table shows the published best beside ours.",
+             "", "Approach 2 trains one tagger per action; each gets the shared tagger's number of updates "
+             "and patience (its epochs scaled by how much smaller its share of the phrases is), so the "
+             "comparison is between designs, not training budgets.", "",
+             f"Produced by `{results.get('command', 'python -m robot_nlu report')}`.", "",
+             f"word2vec (ours, skip-gram k=15, window 2, subsampling 1e-3, 50-d; the paper's 1e-5 "
+             f"suits a Wikipedia-sized corpus and leaves our command words untrained) trained on "
+             f"{results['word2vec'].get('sentences')} sentences in {results['word2vec'].get('seconds')} s: "
+             f"WordSim-353 Spearman {_f(results['word2vec'].get('wordsim353_spearman'))}, "
+             f"analogies {_f(results['word2vec'].get('analogy_accuracy'))}.", ""]
+    for domain, tables in results["tables"].items():
+        lines += [f"## {domain.upper()}", "", _best_line(domain, tables), ""]
+        for key, rows in tables.items():
+            title = TABLE_TITLES[key].format(h=h)
+            tasks = tuple(t for t in ("action", "slots") if any(t in r for r in rows.values()))
+            lines += [f"### {title}", "", "| configuration | " + " | ".join(
+                "action accuracy" if t == "action" else "slot F1" for t in tasks) + " |",
+                "|---" * (1 + len(tasks)) + "|"]
+            for name, r in rows.items():
+                lines.append(f"| {name} | " + " | ".join(_f(r[t], size["repeats"] > 1) for t in tasks) + " |")
+            lines += ["", "Paper, best configuration as published: " + ", ".join(
+                f"{'action' if t == 'action' else 'slots'} {PAPER[domain][t]:.2f}" for t in tasks) + "."]
+            png = f"{domain}_{key}.png"
+            _plot(out / png, f"{domain.upper()}: {title}", rows, tasks)
+            lines += ["", f"![{title}]({png})", ""]
+        peers = results["peers"].get(domain)
+        if peers:
+            sets = [k for k in next(iter(peers.values())) if k not in ("train_seconds", "phrase_level", "latency_ms")]
+            lines += ["### Peers trained on the same data, scored by the same evaluator", "",
+                      "Trained on the report's training split; end to end with the same splitter (ours, "
+                      "from the same-data model) and reference resolution for everyone; phrase level as above "
+                      "(ours: the action after the `other` check). The shipped model was trained on its own "
+                      "larger split, which may share instructions with this generated test: for reference only.", "",
+                      "| system | phrase action | phrase slot F1 | " + " | ".join(
+                          f"{s}: instr EM / action / slot F1" for s in sets) + " | parse ms | train s |",
+                      "|---" * (5 + len(sets)) + "|"]
+            for name, row in peers.items():
+                pl = row["phrase_level"] or {}
+                cells = [_f(pl.get("action_accuracy")), _f(pl.get("slot_f1"))]
+                cells += [" / ".join(_f(row[s][k]) for k in ("instruction_exact_match", "action_accuracy", "slot_f1"))
+                          for s in sets]
+                lines.append(f"| {name} | " + " | ".join(cells) + f" | {row['latency_ms']} | {'—' if row['train_seconds'] is None else row['train_seconds']} |")
+            lines.append("")
+    (out / "README.md").write_text("\n".join(lines) + "\n")

@@ -1,0 +1,109 @@
+"""Dispatch rules (config/dispatch/DOMAIN.yaml): where each action goes and what it cannot do
+without, and the plan for one instruction's commands.
+
+Pure data and decisions, so the executive's choice between executing a command and asking
+for clarification is testable without ROS.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Optional, Sequence
+
+from robot_nlu.data.domain import Domain
+from robot_nlu.data.records import Command
+from robot_nlu.data.yamlfile import ConfigError, load_mapping
+from robot_nlu.nlu.references import unresolved
+from robot_nlu.paths import config_dir
+
+TARGET_TYPES = ("service", "action", "topic")
+
+
+@dataclass(frozen=True)
+class Target:
+    type: str
+    name: str
+    requires: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class DispatchRules:
+    targets: dict[str, Target]
+    timeout: float = 60.0
+    announce: str = ""
+
+    def clarification(self, command: Command, domain: Domain) -> Optional[str]:
+        """Why this command must not be executed as it is, or None when it can be."""
+        if command.action == domain.other_action:
+            return f"I cannot do that: \"{command.phrase}\""
+        target = self.targets.get(command.action)
+        if target is None:
+            return f"I have no skill for {command.action}: \"{command.phrase}\""
+        have = {s.name for s in command.slots if s.value}
+        missing = [r for r in target.requires if r not in have]
+        if missing:
+            return f"I did not understand the {' and '.join(missing)} in \"{command.phrase}\""
+        pointing = unresolved(command, domain)
+        if pointing:
+            words = " and ".join(f'"{s.value}"' for s in pointing)
+            return f"I do not know what {words} means in \"{command.phrase}\""
+        return None
+
+
+@dataclass(frozen=True)
+class Plan:
+    """What Dispatch does with one instruction's commands: ``run`` in order, then ``clarify``
+    (why the rest, or an out-of-domain part, was not done; empty when all is clear)."""
+    run: list = field(default_factory=list)
+    clarify: list = field(default_factory=list)
+
+    @property
+    def reason(self) -> str:
+        return "; ".join(self.clarify)
+
+
+def dispatch_plan(commands: Sequence[Command], rules: DispatchRules, domain: Domain) -> Plan:
+    """Out-of-domain commands are skipped and reported; the first command a skill cannot run
+    as it is (missing slot, unresolved "it", no skill) stops the instruction there, since the
+    commands after it usually build on it ("find it and bring it to me")."""
+    run, clarify = [], []
+    for command in commands:
+        reason = rules.clarification(command, domain)
+        if reason is None:
+            run.append(command)
+            continue
+        clarify.append(reason)
+        if command.action != domain.other_action:
+            break
+    return Plan(run, clarify)
+
+
+def default_dispatch_file(domain: str) -> Path:
+    return config_dir() / "dispatch" / f"{domain}.yaml"
+
+
+def load_dispatch_rules(path: str | Path | None = None, domain: str = "gpsr") -> DispatchRules:
+    """A dispatch file, or the shipped one for ``domain`` (config/dispatch/DOMAIN.yaml)."""
+    if not path and not default_dispatch_file(domain).is_file():
+        raise ConfigError(default_dispatch_file(domain), 0,
+                          f"no dispatch rules for domain {domain!r}: pass a dispatch file (~dispatch)")
+    path = Path(path) if path else default_dispatch_file(domain)
+    data, check = load_mapping(path, "a dispatch file")
+    actions = check.mapping(data, "actions")
+    targets = {}
+    for action, spec in actions.items():
+        if not isinstance(spec, dict):
+            check.fail(actions, action, f"'{action}' must be a mapping with type and name")
+        if spec.get("type") not in TARGET_TYPES:
+            check.fail(spec, "type" if "type" in spec else None,
+                       f"'{action}': type must be one of {', '.join(TARGET_TYPES)}")
+        if not isinstance(spec.get("name"), str) or not spec["name"]:
+            check.fail(spec, "name" if "name" in spec else None, f"'{action}': needs a name")
+        requires = spec.get("requires", [])
+        if not isinstance(requires, list):
+            check.fail(spec, "requires", f"'{action}': requires must be a list of slot names")
+        targets[str(action)] = Target(spec["type"], spec["name"], tuple(requires))
+    timeout = data.get("timeout", 60.0)
+    if not isinstance(timeout, (int, float)) or timeout <= 0:
+        check.fail(data, "timeout", "timeout must be a positive number of seconds")
+    return DispatchRules(targets, float(timeout), str(data.get("announce", "") or ""))

@@ -1,0 +1,247 @@
+"""A trained model on disk: files, a manifest with their checksums, and a format version.
+
+Loading checks all of it first, so a missing, truncated or foreign bundle is refused with a
+message that says which file and what is wrong, before any model is built.
+
+Model folders are passed between teams, and the manifest is an unsigned hash beside the files:
+it proves a file is intact, not that whoever made it is honest. So a bundle is safe to load by
+what it can hold, not by its checksums: since format 2 only JSON, numpy arrays read without
+pickle and torch weights read with ``weights_only=True``, and nothing the manifest does not
+list (format 1 held a pickled rejector, which runs code when loaded).
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import pickle
+import platform
+import re
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import torch
+
+from robot_nlu.data.domain import Domain
+from robot_nlu.nlu.embeddings import Embeddings, Vocabulary
+from robot_nlu.nlu.models import (ActionDetector, Encoder, EncoderConfig, Featurizer, Tagger, frozen_table,
+                                  load_trained_state, trained_state)
+from robot_nlu.nlu.rejection import OtherRejector
+
+if TYPE_CHECKING:
+    from robot_nlu.nlu.parser import Parser
+
+FORMAT = 2
+MANIFEST = "manifest.json"
+# What the loader reads, then what it never reads but training writes for people.
+LOADED = ("config.json", "vocab.json", "pretrained.npy", "pretrained.json", "weights.pt",
+          "rejector.json", "rejector.npz")
+FILES = LOADED + ("curves.json", "metrics.json", "METRICS.md")
+_SHA256 = re.compile(r"^[0-9a-f]{64}$")
+
+
+class BundleError(ValueError):
+    pass
+
+
+def sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def library_versions() -> dict:
+    import numpy
+    import sklearn
+
+    from robot_nlu import __version__
+    return {"robot_nlu": __version__, "python": platform.python_version(), "torch": torch.__version__,
+            "numpy": numpy.__version__, "scikit-learn": sklearn.__version__}
+
+
+def manifest_files(folder: Path, files) -> dict:
+    """The manifest's ``files``: each name and its sha256."""
+    unknown = sorted(set(files) - set(FILES))
+    if unknown:  # the loader would refuse the bundle, so refuse to write it
+        raise ValueError(f"not files of a format-{FORMAT} bundle: {', '.join(unknown)}")
+    return {name: sha256(folder / name) for name in sorted(files)}
+
+
+def write_manifest(folder: str | Path, files: list[str], info: dict) -> dict:
+    folder = Path(folder)
+    manifest = {"format": FORMAT, "created": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+                "versions": library_versions(), **info, "files": manifest_files(folder, files)}
+    (folder / MANIFEST).write_text(json.dumps(manifest, indent=2) + "\n")
+    return manifest
+
+
+def _read_manifest(folder: Path) -> dict:
+    path = folder / MANIFEST
+    try:
+        manifest = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise BundleError(f"{path}: missing; {folder} is not a robot_nlu model bundle") from None
+    except (OSError, ValueError) as exc:
+        raise BundleError(f"{path}: unreadable manifest ({exc})") from None
+    if not isinstance(manifest, dict):
+        raise BundleError(f"{path}: a manifest is a JSON object, this is a {type(manifest).__name__}")
+    version = manifest.get("format")
+    if version == 1:
+        raise BundleError(f"{path}: bundle format 1, whose rejector is a pickle (rejector.joblib) that "
+                          f"can run code when loaded; this robot_nlu reads only format {FORMAT}. Retrain "
+                          "with `python -m robot_nlu train`, or, if you trust whoever made it, convert "
+                          "it: load rejector.joblib, save it with OtherRejector.save, delete it and "
+                          "rewrite the manifest")
+    if version != FORMAT:
+        raise BundleError(f"{path}: bundle format {version!r}, this robot_nlu reads "
+                          f"format {FORMAT}; retrain with `python -m robot_nlu train`")
+    files = manifest.get("files")
+    if not isinstance(files, dict) or not all(isinstance(d, str) and _SHA256.match(d) for d in files.values()):
+        raise BundleError(f"{path}: no complete file list ('files' must map every file of the "
+                          "bundle to its sha256)")
+    return manifest
+
+
+def check_bundle(folder: str | Path) -> dict:
+    """The manifest, once the folder holds exactly the files it lists, each known and intact."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise BundleError(f"{folder}: no model bundle here (not a directory)")
+    manifest = _read_manifest(folder)
+    listed = manifest["files"]
+    for name in listed:
+        if name not in FILES:  # also any path: "../x", "sub/x" are not in FILES
+            raise BundleError(f"{folder / MANIFEST}: lists {name!r}, which is no file of a format-{FORMAT} "
+                              f"bundle (those are {', '.join(FILES)})")
+    for name in LOADED:
+        if name not in listed:
+            raise BundleError(f"{folder / MANIFEST}: no complete file list ({name} is not listed)")
+    for entry in sorted(p.name for p in folder.iterdir()):
+        if entry != MANIFEST and entry not in listed:
+            raise BundleError(f"{folder / entry}: not listed in the manifest; a bundle holds only the "
+                              "files its manifest lists (remove it, or retrain)")
+    for name, digest in listed.items():
+        f = folder / name
+        if f.is_symlink() or (f.exists() and not f.is_file()):
+            raise BundleError(f"{f}: not a plain file")
+        if not f.is_file():
+            raise BundleError(f"{f}: missing from the bundle")
+        if sha256(f) != digest:
+            raise BundleError(f"{f}: corrupt or truncated (checksum does not match the manifest)")
+    return manifest
+
+
+# ---- a Parser to and from a bundle -------------------------------------------------------
+
+@dataclass
+class Provenance:
+    """What a bundle says about how it was made, beside the model: the training config, the
+    scores, the learning curves, the command that trained it, and its metrics card."""
+    train_config: dict
+    metrics: dict
+    curves: dict
+    command: str
+    seed: int
+    card: str
+
+
+def save(parser: "Parser", folder: str | Path, provenance: Provenance) -> dict:
+    """Writes ``parser`` as a bundle that ``load`` reads back; returns the manifest."""
+    from robot_nlu.nlu.parser import SHARED
+    out = Path(folder)
+    out.mkdir(parents=True, exist_ok=True)
+    # Retraining into a format-1 bundle's folder: its pickle would be an unlisted file, and the
+    # new bundle refused.
+    (out / "rejector.joblib").unlink(missing_ok=True)
+    files = parser.pretrained.save(out)
+    d, any_tagger = parser.domain, next(iter(parser.taggers.values()))
+    config = {"train_config": provenance.train_config,
+              "models": {"splitter": parser.splitter.encoder.cfg.to_dict(),
+                         "detector": parser.detector.encoder.cfg.to_dict(),
+                         "tagger": any_tagger.encoder.cfg.to_dict()},
+              "crf": any_tagger.crf is not None, "approach": 1 if SHARED in parser.taggers else 2,
+              "domain": d.to_dict()}
+    _write_json(out / "config.json", config, indent=2)
+    _write_json(out / "vocab.json", {"words": parser.featurizer.words.words, "chars": parser.featurizer.chars.words,
+                                     "slot_tags": any_tagger.tags, "labels": list(d.labels)})
+    torch.save({"splitter": trained_state(parser.splitter), "detector": trained_state(parser.detector),
+                "taggers": {k: trained_state(t) for k, t in parser.taggers.items()}}, out / "weights.pt")
+    files += parser.rejector.save(out)
+    _write_json(out / "curves.json", provenance.curves, indent=2)
+    _write_json(out / "metrics.json", provenance.metrics, indent=2)
+    (out / "METRICS.md").write_text(provenance.card, encoding="utf-8")
+    files += ["config.json", "vocab.json", "weights.pt", "curves.json", "metrics.json", "METRICS.md"]
+    return write_manifest(out, files, {"domain": d.name, "command": provenance.command, "seed": provenance.seed})
+
+
+def load(folder: str | Path) -> "Parser":
+    """The Parser a bundle holds, once ``check_bundle`` found the folder whole; anything of the
+    wrong shape inside is a BundleError naming the folder."""
+    folder = Path(folder)
+    check_bundle(folder)
+    try:
+        return _build(folder)
+    except BundleError:
+        raise
+    # What a bundle's JSON or arrays of the wrong shape raise while the models are built.
+    except (KeyError, IndexError, TypeError, AttributeError, ValueError, RuntimeError, OSError) as exc:
+        raise BundleError(f"{folder}: cannot build the models from this bundle ({exc})") from exc
+
+
+def _write_json(path: Path, obj, indent=None) -> None:
+    path.write_text(json.dumps(obj, indent=indent), encoding="utf-8")
+
+
+def _load_weights(path: Path) -> dict:
+    """weights.pt through torch's safe unpickler: tensors and plain containers, never code."""
+    try:
+        return torch.load(path, map_location="cpu", weights_only=True)
+    except pickle.UnpicklingError as exc:
+        raise BundleError(f"{path}: refused by torch's safe loader, which reads only tensors and plain "
+                          f"containers ({_torch_reason(exc)}); loading it any other way could run code") from None
+    except RuntimeError as exc:
+        raise BundleError(f"{path}: not readable as torch weights ({_torch_reason(exc)})") from None
+
+
+# torch's message is mostly advice on how to turn the check off, worded differently from one
+# version to the next; what it refused is the clause with "unsupported".
+_TORCH_REFUSAL = re.compile(r"(?:trying to load )?unsupported.*?(?=\.\s|\.?$)", re.IGNORECASE | re.MULTILINE)
+
+
+def _torch_reason(exc: Exception) -> str:
+    found = _TORCH_REFUSAL.search(str(exc))
+    return found.group(0) if found else (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+
+
+def _build(folder: Path) -> "Parser":
+    from robot_nlu.nlu.parser import SPLIT_TAGS, Parser
+    config = json.loads((folder / "config.json").read_text(encoding="utf-8"))
+    vocab = json.loads((folder / "vocab.json").read_text(encoding="utf-8"))
+    domain = Domain.from_dict(config["domain"])
+    pretrained = Embeddings.load(folder)
+    featurizer = Featurizer(Vocabulary(vocab["words"]), pretrained.vocab, Vocabulary(vocab["chars"]))
+    state = _load_weights(folder / "weights.pt")
+
+    table = frozen_table(pretrained.vectors)
+
+    def encoder(name):
+        return Encoder(EncoderConfig.from_dict(config["models"][name]), len(featurizer.words),
+                       len(featurizer.chars), table)
+
+    restore = load_trained_state
+
+    splitter = restore(Tagger(encoder("splitter"), SPLIT_TAGS), state["splitter"])
+    detector = restore(ActionDetector(encoder("detector"), len(domain.labels)), state["detector"])
+    taggers = {key: restore(Tagger(encoder("tagger"), vocab["slot_tags"], crf=config["crf"]), sd)
+               for key, sd in state["taggers"].items()}
+    try:
+        rejector = OtherRejector.load(folder)
+    except ValueError as exc:  # its message names the file
+        raise BundleError(str(exc)) from None
+    if rejector.n_actions != len(domain.actions):
+        raise BundleError(f"{folder}/rejector.json: made for {rejector.n_actions} actions, the domain has "
+                          f"{len(domain.actions)}")
+    return Parser(domain, featurizer, pretrained, splitter, detector, taggers, rejector)

@@ -1,0 +1,179 @@
+"""The Parser: text -> tokens -> phrases -> action + confidence -> other check -> slots ->
+references -> Commands. Each stage is a method, so the SMACH executive (in-process or through
+the stage services) and the one-shot parse service run the same code.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import List, Protocol, Sequence, Tuple
+
+import numpy as np
+import torch
+
+from robot_nlu.data.domain import Domain
+from robot_nlu.data.iob import runs
+from robot_nlu.data.records import Command, Slot
+from robot_nlu.data.text import tokenize
+from robot_nlu.nlu.embeddings import Embeddings
+from robot_nlu.nlu.limits import MAX_CHARS, MAX_TOKENS
+from robot_nlu.nlu.models import ActionDetector, Featurizer, Tagger
+from robot_nlu.nlu.references import resolve
+from robot_nlu.nlu.rejection import OtherRejector
+from robot_nlu.nlu.splitting import Splitter
+
+SPLIT_TAGS = ("O", "B-cmd", "I-cmd")
+SHARED = "*"  # approach 1: one tagger for every action
+
+
+def slots_from_tags(tokens: Sequence[str], tags: Sequence[str]) -> list[Slot]:
+    """Slots as said: each labelled run of tags is one value."""
+    return [Slot(r.name, " ".join(tokens[r.start:r.end])) for r in runs(tags)]
+
+
+def spans_from_tags(tags: Sequence[str]) -> list[tuple[int, int]]:
+    """Token [start, end) of each phrase the splitter tagged ``B-cmd I-cmd ...``."""
+    return [(r.start, r.end) for r in runs(tags)]
+
+
+@dataclass
+class Classification:
+    action: str
+    confidence: float
+    rejected: bool        # the other-check turned the best in-domain action into `other`
+
+
+class PhraseParser(Protocol):
+    """What the evaluator drives: ours, and the peers that share our splitter and references."""
+    domain: Domain
+
+    def tokens(self, text: str) -> List[str]:
+        ...
+
+    def split(self, tokens: Sequence[str]) -> List[Tuple[int, int]]:
+        ...
+
+    def parse_spans(self, tokens: Sequence[str], spans: Sequence[Tuple[int, int]]) -> List[Command]:
+        ...
+
+    def parse(self, text: str) -> List[Command]:
+        ...
+
+
+class Parser:
+    def __init__(self, domain: Domain, featurizer: Featurizer, pretrained: Embeddings, splitter: Tagger,
+                 detector: ActionDetector, taggers: dict[str, Tagger], rejector: OtherRejector):
+        self.domain, self.featurizer, self.pretrained = domain, featurizer, pretrained
+        self.splitter, self.detector, self.taggers, self.rejector = splitter, detector, taggers, rejector
+        self.phrase_splitter = None  # None: the bundle's learned splitter
+        for m in [splitter, detector, *taggers.values()]:
+            m.eval()
+
+    def use_splitter(self, splitter: Splitter) -> "Parser":
+        """Splits with ``splitter.split(tokens)`` (e.g. splitting.DependencySplitter) from now on."""
+        self.phrase_splitter = splitter
+        return self
+
+    # ---- stages -------------------------------------------------------------------------
+    def tokens(self, text) -> list[str]:
+        if not isinstance(text, str):
+            raise ValueError(f"the instruction must be text, got {type(text).__name__}")
+        if len(text) > MAX_CHARS:
+            raise ValueError(f"instruction too long: {len(text)} characters (limit {MAX_CHARS})")
+        tokens = tokenize(text)
+        if not tokens:
+            raise ValueError("empty instruction: no words to parse")
+        if len(tokens) > MAX_TOKENS:
+            raise ValueError(f"instruction too long: {len(tokens)} words (limit {MAX_TOKENS})")
+        return tokens
+
+    def split(self, tokens: Sequence[str]) -> list[tuple[int, int]]:
+        """Token spans of the phrases, one per command; connectives fall outside."""
+        if self.phrase_splitter is not None:
+            return self.phrase_splitter.split(tokens) or [(0, len(tokens))]
+        return self.learned_split(tokens)
+
+    @torch.inference_mode()
+    def learned_split(self, tokens: Sequence[str]) -> list[tuple[int, int]]:
+        tags = self.splitter.decode(self.featurizer.batch([tokens]))[0]
+        spans = spans_from_tags([SPLIT_TAGS[t] for t in tags])
+        # Never drop what was said: with no phrase found, the whole instruction is one.
+        return spans or [(0, len(tokens))]
+
+    @torch.inference_mode()
+    def classify(self, phrases: Sequence[Sequence[str]]) -> np.ndarray:
+        """Raw detector scores, (phrases, labels): the domain's actions, then ``other``."""
+        if not phrases:
+            return np.zeros((0, len(self.domain.labels)), np.float32)
+        return self.detector(self.featurizer.batch(phrases)).numpy()
+
+    def check_other(self, scores: np.ndarray) -> list[Classification]:
+        rejected = self.rejector.reject(scores)
+        n = len(self.domain.actions)
+        probs = torch.softmax(torch.from_numpy(scores), dim=1).numpy() if len(scores) else scores
+        out = []
+        for row, prob, rej in zip(scores, probs, rejected):
+            best = int(row[:n].argmax())
+            if rej:
+                out.append(Classification(self.domain.other_action, float(max(prob[n], 1 - prob[best])), True))
+            else:
+                out.append(Classification(self.domain.actions[best], float(prob[best]), False))
+        return out
+
+    @torch.inference_mode()
+    def phrase_tags(self, phrases: Sequence[Sequence[str]], actions: Sequence[str]) -> list[list[str]]:
+        """IOB tags of each phrase, from its action's tagger (approach 2) or the shared one."""
+        tags: list = [None] * len(phrases)
+        groups: dict[str, list[int]] = {}
+        for i, a in enumerate(actions):
+            groups.setdefault(a if a in self.taggers else SHARED, []).append(i)
+        for key, idx in groups.items():
+            tagger = self.taggers[key]
+            decoded = tagger.decode(self.featurizer.batch([phrases[i] for i in idx]))
+            for i, path in zip(idx, decoded):
+                tags[i] = [tagger.tags[t] for t in path]
+        return tags
+
+    def fill_slots(self, phrases: Sequence[Sequence[str]], actions: Sequence[str]
+                   ) -> tuple[list[list[Slot]], list[list[Slot]]]:
+        """(slots of each command, other things named in each phrase)."""
+        tags = self.phrase_tags(phrases, actions)
+        slots, mentions = [], []
+        for phrase, tag_seq, action in zip(phrases, tags, actions):
+            allowed = set(self.domain.allowed_slots.get(action, ()))
+            found = slots_from_tags(phrase, tag_seq)
+            # Approach 1 (and approach 2's other tagger): a slot the action may not carry is
+            # no slot of the command, but may still be what a later pronoun points at.
+            slots.append([s for s in found if s.name in allowed])
+            mentions.append([s for s in found if s.name not in allowed])
+        return slots, mentions
+
+    def build_commands(self, phrases: Sequence[Sequence[str]], actions: Sequence[str],
+                       confidences: Sequence[float]) -> list[Command]:
+        """The last stage: slots for each phrase's action, then references resolved."""
+        for a in actions:
+            if a not in self.domain.labels:
+                raise ValueError(f"unknown action {a!r} for domain {self.domain.name}")
+        slots, mentions = self.fill_slots(phrases, actions)
+        commands = [Command(a, s, " ".join(p), float(c))
+                    for a, c, s, p in zip(actions, confidences, slots, phrases)]
+        return resolve(commands, self.domain, mentions)
+
+    # ---- all of it ----------------------------------------------------------------------
+    def parse_tokens(self, tokens: Sequence[str]) -> list[Command]:
+        return self.parse_spans(tokens, self.split(tokens))
+
+    def parse_spans(self, tokens: Sequence[str], spans: Sequence[tuple[int, int]]) -> list[Command]:
+        phrases = [list(tokens[a:b]) for a, b in spans]
+        decisions = self.check_other(self.classify(phrases))
+        return self.build_commands(phrases, [d.action for d in decisions], [d.confidence for d in decisions])
+
+    def parse(self, text: str) -> list[Command]:
+        return self.parse_tokens(self.tokens(text))
+
+    # ---- loading ------------------------------------------------------------------------
+    @classmethod
+    def load(cls, folder: str | Path) -> "Parser":
+        """The parser of a model bundle (``bundle.load``)."""
+        from robot_nlu.nlu.bundle import load
+        return load(folder)

@@ -1,0 +1,28 @@
+"""How torch should run on a robot's CPU when parsing one instruction at a time."""
+from __future__ import annotations
+
+
+def tune_for_parsing(threads: int = 1) -> None:
+    """One thread (the robot's other nodes keep their cores), and torch's native CPU kernels
+    instead of oneDNN's: for the few short phrases of one instruction the oneDNN convolution
+    and RNN set-up cost more than the arithmetic (measured with `bench latency`)."""
+    import torch
+    torch.set_num_threads(max(1, int(threads)))
+    torch.backends.mkldnn.enabled = False
+
+
+def limit_malloc_arenas(arenas: int = 2) -> None:
+    """At most ``arenas`` glibc heaps. glibc gives threads their own heap, up to eight per core,
+    and rospy serves every connection in a thread of its own: memory freed after a large
+    request stays reserved in each. Measured with `bench hostile-ros` (2,000 requests to each
+    service): nlu_server grew by 50 MB with glibc's default, 43 MB with two. Call it before
+    the node starts its threads; elsewhere than glibc it does nothing."""
+    import ctypes
+    import ctypes.util
+    name = ctypes.util.find_library("c")
+    if not name:
+        return
+    try:
+        ctypes.CDLL(name).mallopt(-8, int(arenas))  # -8: M_ARENA_MAX in glibc's malloc.h
+    except (OSError, AttributeError):
+        pass

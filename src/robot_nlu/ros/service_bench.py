@@ -1,0 +1,205 @@
+"""Service benchmarks: round trips, concurrent clients, hostile requests and nlu_server's
+memory, each on a private master."""
+from __future__ import annotations
+
+import contextlib
+import random
+import threading
+import time
+
+from robot_nlu.evaluation.bench import INSTRUCTIONS, _summary
+from robot_nlu.ros.master import private_node, start_nlu_server
+
+
+def _rss_mb(pid: int) -> float:
+    with open(f"/proc/{pid}/status") as fh:
+        for line in fh:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024
+    return 0.0
+
+
+@contextlib.contextmanager
+def served_nlu(model: str, node: str):
+    """nlu_server with ``model`` on a private master, and this process a node there; yields
+    the server's process. rospy allows one node per process, so one of these per process."""
+    import rospy
+    with private_node(node) as env:
+        server = start_nlu_server(env, model)
+        try:
+            for name in ("parse", "split", "classify", "check_other", "fill_slots"):
+                rospy.wait_for_service(f"/robot_nlu/{name}", timeout=120)
+            yield server
+        finally:
+            server.terminate()
+            server.wait(10)
+
+
+def bench_ros(model: str, repeats: int = 300) -> dict:
+    import rospy
+
+    from robot_nlu.srv import Parse
+    texts = INSTRUCTIONS[3]
+    t0 = time.perf_counter()
+    with served_nlu(model, "robot_nlu_bench") as server:
+        out = {"model": model, "server_start_seconds": round(time.perf_counter() - t0, 2)}
+        persistent = rospy.ServiceProxy("/robot_nlu/parse", Parse, persistent=True)
+        for t in texts:
+            persistent(text=t, domain="")
+        for name, make in (("persistent", lambda: persistent),
+                           ("non_persistent", lambda: rospy.ServiceProxy("/robot_nlu/parse", Parse))):
+            ms = []
+            for i in range(repeats):
+                proxy = make()
+                s = time.perf_counter()
+                proxy(text=texts[i % len(texts)], domain="")
+                ms.append((time.perf_counter() - s) * 1000)
+            out[f"round_trip_3_commands_{name}"] = _summary(ms)
+        for clients in (1, 4, 16):
+            errors, done = [], [0]
+            lock = threading.Lock()
+
+            def work():
+                proxy = rospy.ServiceProxy("/robot_nlu/parse", Parse, persistent=True)
+                for i in range(max(20, repeats // clients)):
+                    try:
+                        t = texts[i % len(texts)]
+                        r = proxy(text=t, domain="")
+                        if not r.ok or " ".join(c.phrase for c in r.commands) == "":
+                            errors.append(t)
+                    except Exception as exc:  # noqa: BLE001 - counted, not fatal
+                        errors.append(repr(exc))
+                    with lock:
+                        done[0] += 1
+            threads = [threading.Thread(target=work) for _ in range(clients)]
+            s = time.perf_counter()
+            for th in threads:
+                th.start()
+            for th in threads:
+                th.join()
+            secs = time.perf_counter() - s
+            out[f"throughput_{clients}_clients"] = {"requests": done[0], "per_second": round(done[0] / secs, 1),
+                                                    "errors": len(errors)}
+        out["nlu_server_rss_mb"] = round(_rss_mb(server.pid), 1)
+    return out
+
+
+def bench_soak(model: str, count: int = 100000, clients: int = 2) -> dict:
+    """``count`` parses over the service from ``clients`` persistent clients as fast as they
+    go: errors (must be 0), latency per tenth of the run (drift) and nlu_server memory."""
+    import rospy
+
+    from robot_nlu.srv import Parse
+    texts = [t for n in (1, 2, 3, 4) for t in INSTRUCTIONS[n]]
+    with served_nlu(model, "robot_nlu_soak") as server:
+        rss_start = _rss_mb(server.pid)
+        per_client = count // clients
+        lat = [[] for _ in range(clients)]
+        errors = []
+
+        def work(k):
+            proxy = rospy.ServiceProxy("/robot_nlu/parse", Parse, persistent=True)
+            for i in range(per_client):
+                s = time.perf_counter()
+                try:
+                    r = proxy(text=texts[(i + k) % len(texts)], domain="")
+                    if not r.ok or not r.commands:
+                        errors.append(i)
+                except Exception as exc:  # noqa: BLE001 - counted
+                    errors.append(repr(exc))
+                lat[k].append((time.perf_counter() - s) * 1000)
+        t0 = time.perf_counter()
+        threads = [threading.Thread(target=work, args=(k,)) for k in range(clients)]
+        for th in threads:
+            th.start()
+        for th in threads:
+            th.join()
+        seconds = time.perf_counter() - t0
+        merged = [x for series in zip(*lat) for x in series]
+        tenth = max(1, len(merged) // 10)
+        drift = [_summary(merged[i:i + tenth])["p50_ms"] for i in range(0, len(merged), tenth)][:10]
+        out = {"model": model, "parses": len(merged), "clients": clients, "seconds": round(seconds, 1),
+               "per_second": round(len(merged) / seconds, 1), "errors": len(errors),
+               "latency": _summary(merged), "p50_ms_per_tenth": drift,
+               "server_rss_mb_start": round(rss_start, 1), "server_rss_mb_end": round(_rss_mb(server.pid), 1)}
+    return out
+
+
+def _hostile_text(rng: random.Random) -> str:
+    pick = rng.random()
+    if pick < 0.05:
+        return "go to the kitchen " * rng.randint(300, 3000)            # far past the limits
+    if pick < 0.3:
+        return "".join(chr(rng.randint(0, 0x2FFF)) for _ in range(rng.randint(0, 300)))
+    if pick < 0.5:
+        return rng.choice(["", " ", "\x00", "\r", "\t\n", "'", "\u202e", "\ufeff"]) * rng.randint(1, 50)
+    words = [t for n in (1, 2, 3) for t in INSTRUCTIONS[n]]
+    return " ".join(rng.choice(words).split()[: rng.randint(1, 8)] + [rng.choice(["\x07", "é", "🤖", "and", ","])])
+
+
+def _hostile_number(rng: random.Random) -> float:
+    return rng.choice([float("nan"), float("inf"), float("-inf"), 1e38, -1e38, 0.0, rng.uniform(-50, 50),
+                       rng.uniform(0, 1)])
+
+
+def hostile_requests(rng: random.Random, labels: int) -> dict:
+    """One hostile request for each stage service and the parse service, as keyword arguments."""
+    def utf8(text):
+        return text.encode("utf-8", "replace").decode("utf-8")
+
+    def phrases():
+        if rng.random() < 0.02:
+            return ["find the milk"] * rng.choice([1000, 100_000])
+        if rng.random() < 0.05:
+            return ["milk " * rng.choice([500, 20_000])]
+        return [utf8(_hostile_text(rng)) for _ in range(rng.randint(0, 6))]
+    n = rng.randint(0, 5) if rng.random() < 0.9 else rng.choice([40, 10_000])
+    scores = [_hostile_number(rng) for _ in range(n * labels + rng.choice([0, 0, 0, 1, -1]) if n else 0)]
+    ph = phrases()
+    return {
+        "parse": {"text": utf8(_hostile_text(rng)), "domain": rng.choice(["", "", "gpsr", "klingon", "\x00"])},
+        "split": {"text": utf8(_hostile_text(rng)), "domain": ""},
+        "classify": {"phrases": ph, "domain": ""},
+        "check_other": {"scores": scores, "phrases": max(0, n + rng.choice([0, 0, 1, -1])), "domain": ""},
+        "fill_slots": {"phrases": ph, "actions": [rng.choice(["motion", "find", "other", "MOTION", ""])
+                                                  for _ in ph],
+                       "confidences": [_hostile_number(rng) for _ in ph], "domain": ""},
+    }
+
+
+def bench_hostile_services(model: str, count: int = 2000, seed: int = 0) -> dict:
+    """``count`` hostile requests to each of nlu_server's services (oversized, non-finite,
+    malformed, garbage text): every one must be answered (no exception on the client, the
+    server alive at the end); prints p99 per service and the server's memory before and after."""
+    import rospy
+
+    from robot_nlu.srv import CheckOther, Classify, FillSlots, Parse, Split
+    types = {"parse": Parse, "split": Split, "classify": Classify, "check_other": CheckOther, "fill_slots": FillSlots}
+    rng = random.Random(seed)
+    with served_nlu(model, "robot_nlu_hostile") as server:
+        proxies = {name: rospy.ServiceProxy(f"/robot_nlu/{name}", srv, persistent=True) for name, srv in types.items()}
+        labels = len(proxies["classify"](phrases=["go to the kitchen"], domain="").labels)
+        rss_start = _rss_mb(server.pid)
+        out = {"model": model, "requests_per_service": count, "seed": seed, "server_rss_mb_start": round(rss_start, 1)}
+        ms = {name: [] for name in types}
+        refused = {name: 0 for name in types}
+        failures = []
+        for i in range(count):
+            for name, kwargs in hostile_requests(rng, labels).items():
+                s = time.perf_counter()
+                try:
+                    resp = proxies[name](**kwargs)
+                    refused[name] += not resp.ok
+                    if resp.ok == bool(resp.error):
+                        failures.append(f"{name} #{i}: ok={resp.ok} error={resp.error!r}")
+                except Exception as exc:  # noqa: BLE001 - counted: every request must be answered
+                    failures.append(f"{name} #{i}: {exc!r}")
+                    proxies[name] = rospy.ServiceProxy(f"/robot_nlu/{name}", types[name], persistent=True)
+                ms[name].append((time.perf_counter() - s) * 1000)
+        out.update({name: {**_summary(ms[name]), "refused": refused[name]} for name in types})
+        out["unanswered"] = len(failures)
+        out["failures"] = failures[:20]
+        out["server_alive"] = server.poll() is None
+        out["server_rss_mb_end"] = round(_rss_mb(server.pid), 1) if out["server_alive"] else 0.0
+        out["server_rss_growth_mb"] = round(out["server_rss_mb_end"] - rss_start, 1)
+    return out

@@ -1,0 +1,1 @@
+"""Offline speech recognition (faster-whisper, PocketSphinx) and the FBM3 results-file runner."""

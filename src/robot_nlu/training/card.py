@@ -1,0 +1,40 @@
+"""The markdown metrics card that ships with every model bundle."""
+from __future__ import annotations
+
+import json
+from dataclasses import asdict
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # train.py imports this module
+    from robot_nlu.training.config import TrainConfig
+    from robot_nlu.training.train import TrainMetrics
+
+
+def _fmt(v):
+    return "n/a" if v is None else f"{v:.3f}"
+
+
+def _row(*cells) -> str:
+    return "| " + " | ".join(map(str, cells)) + " |"
+
+
+def render_card(domain: str, cfg: TrainConfig, metrics: TrainMetrics, command: str) -> str:
+    # Unset settings left out, as the config file wrote them.
+    embeddings = {k: v for k, v in asdict(cfg.embeddings).items() if v is not None}
+    lines = [f"# robot_nlu model card: {domain}", "",
+             f"Trained by: `{command or '(library call)'}`", "",
+             f"Training time: {metrics.train_seconds} s on this machine; seed {cfg.seed}; "
+             f"embeddings {embeddings}; approach {cfg.approach}; CRF {cfg.crf}; "
+             f"rejection {cfg.rejection} -> {metrics.rejection_method}.", "",
+             "Data sizes: " + ", ".join(f"{k} {v}" for k, v in metrics.sizes.items()), "",
+             "## Scores (evaluator of shared/docs/annotation.md; sets never trained on)", "",
+             "| set | instructions | instruction EM | action acc | command EM | slot F1 | OOD rejection | referent acc | split acc |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for name, m in metrics.sets.items():
+        lines.append(_row(name, m.instructions, *map(_fmt, m.headline())))
+    lines += ["", "## Out-of-domain rejection on generated test phrases", "",
+              "| method | accuracy | other recall | in-domain kept |", "|---|---|---|---|"]
+    for method, r in metrics.rejection.items():
+        lines.append(_row(method, _fmt(r.accuracy), _fmt(r.other_recall), _fmt(r.inside_kept)))
+    lines += ["", "## Config", "", "```json", json.dumps(asdict(cfg), indent=2), "```", ""]
+    return "\n".join(lines)

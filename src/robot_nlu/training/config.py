@@ -1,0 +1,133 @@
+"""The training config (config/train/*.yaml) as records, and the checks that refuse a wrong
+setting with its file, line and key before any data is generated."""
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Optional
+
+from robot_nlu.data.yamlfile import Checker, load_mapping
+from robot_nlu.nlu.models import CELLS, EncoderConfig
+from robot_nlu.nlu.rejection import METHODS
+
+
+@dataclass
+class DataConfig:
+    """How many instructions each generated split gets, and how noisy they are."""
+    train: int = 20000
+    dev: int = 2000
+    test: int = 3000
+    noise: float = 0.02
+
+
+@dataclass
+class EmbeddingsConfig:
+    kind: str = "glove"          # onehot, glove, or file (vectors we trained, at ``path``)
+    cap: int = 50000
+    path: Optional[str] = None
+
+
+@dataclass
+class TrainingConfig:
+    epochs: int = 6
+    batch_size: int = 64
+    lr: float = 0.002
+    patience: int = 2
+    word_dropout: float = 0.1
+    min_count: int = 2
+    threads: int = 2
+
+
+def _default_models() -> dict[str, EncoderConfig]:
+    return {"splitter": EncoderConfig(hidden=96), "detector": EncoderConfig(hidden=128),
+            "tagger": EncoderConfig(hidden=128)}
+
+
+@dataclass
+class TrainConfig:
+    domain: str = "gpsr"
+    arena: str = "default"
+    seed: int = 1
+    data: DataConfig = field(default_factory=DataConfig)
+    embeddings: EmbeddingsConfig = field(default_factory=EmbeddingsConfig)
+    approach: int = 1            # 1: one tagger, disallowed slots dropped; 2: one tagger per action
+    crf: bool = False
+    rejection: str = "auto"      # svm (the paper's), svm_scores, class (explicit other label), or auto
+    models: dict[str, EncoderConfig] = field(default_factory=_default_models)
+    training: TrainingConfig = field(default_factory=TrainingConfig)
+
+    @classmethod
+    def load(cls, path: str | Path, **overrides) -> "TrainConfig":
+        data, check = load_mapping(path, "a training config")
+        cfg = cls.from_dict(_merged(check, data, SETTINGS, asdict(cls())))
+        for k, v in overrides.items():
+            if v is not None:
+                setattr(cfg, k, v)
+        return cfg
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "TrainConfig":
+        """The inverse of ``asdict``: a config from its plain-dict form (config.json's train_config)."""
+        return cls(**{**d, "data": DataConfig(**d["data"]), "embeddings": EmbeddingsConfig(**d["embeddings"]),
+                      "models": {name: EncoderConfig.from_dict(m) for name, m in d["models"].items()},
+                      "training": TrainingConfig(**d["training"])})
+
+
+# What each setting may be: (type, test, what the message says it must be).
+def _whole(low: int):
+    return (int, lambda v: v >= low, f"a whole number, at least {low}")
+
+
+def _one_of(*values):
+    return (type(values[0]), lambda v: v in values, "one of " + ", ".join(map(str, values)))
+
+
+_SHARE = (float, lambda v: 0 <= v < 1, "a number from 0 up to (not including) 1")
+_TEXT = (str, lambda v: bool(v.strip()), "a non-empty string")
+_FLAG = (bool, lambda v: True, "true or false")
+_ENCODER = {"cell": _one_of(*CELLS), "layers": _whole(1), "hidden": _whole(1), "bidirectional": _FLAG,
+            "word_dim": _whole(0), "char_dim": _whole(0), "char_filters": _whole(1), "dropout": _SHARE}
+SETTINGS = {
+    "domain": _TEXT, "arena": _TEXT, "seed": _whole(0), "approach": _one_of(1, 2), "crf": _FLAG,
+    "rejection": _one_of(*METHODS, "auto"),
+    "data": {"train": _whole(1), "dev": _whole(1), "test": _whole(1),
+             "noise": (float, lambda v: 0 <= v <= 1, "a number from 0 to 1")},
+    "embeddings": {"kind": _one_of("onehot", "glove", "file"), "cap": _whole(0), "path": _TEXT},
+    "models": {name: _ENCODER for name in ("splitter", "detector", "tagger")},
+    "training": {"epochs": _whole(1), "batch_size": _whole(1), "lr": (float, lambda v: v > 0, "a number above 0"),
+                 "patience": _whole(1), "word_dropout": _SHARE, "min_count": _whole(1), "threads": _whole(1)},
+}
+
+
+def _merged(check: Checker, mapping: dict, rules: dict, default: dict, where: str = "") -> dict:
+    """``default`` updated with a config mapping, each value checked against its rule."""
+    out = dict(default)
+    for key, value in mapping.items():
+        name = f"{where}.{key}" if where else str(key)
+        rule = rules.get(key)
+        if rule is None:
+            check.fail(mapping, key, f"unknown training setting '{name}' (known: {', '.join(rules)})")
+        if isinstance(rule, dict):
+            if not isinstance(value, dict):
+                check.fail(mapping, key, f"'{name}' must be a mapping")
+            out[key] = _merged(check, value, rule, out.get(key) or {}, name)
+        else:
+            out[key] = _checked(check, mapping, key, rule, name)
+    return out
+
+
+def _checked(check: Checker, mapping: dict, key, rule: tuple, name: str):
+    kind, test, must_be = rule
+    value = mapping[key]
+    if kind is float and isinstance(value, str):  # YAML 1.1 reads 1e-3 (no dot) as a string
+        try:
+            value = float(value)
+        except ValueError:
+            pass
+    if kind is bool:
+        fits = isinstance(value, bool)
+    else:
+        fits = not isinstance(value, bool) and isinstance(value, (int, float) if kind is float else kind)
+    if not fits or not test(value):
+        check.fail(mapping, key, f"'{name}' must be {must_be}, got {value!r}")
+    return float(value) if kind is float else value

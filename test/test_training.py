@@ -1,0 +1,112 @@
+"""Training's records: the config as typed sections, examples cut from instructions, the
+networks' losses, and what a bundle stores of what training measured."""
+import json
+from dataclasses import asdict, fields
+
+import pytest
+import torch
+
+from robot_nlu.data.domain import load_domain
+from robot_nlu.data.records import Command, Instruction, Slot
+from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary
+from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, Featurizer, Tagger
+from robot_nlu.paths import config_dir, models_dir
+from robot_nlu.training.config import SETTINGS, DataConfig, EmbeddingsConfig, TrainConfig, TrainingConfig
+from robot_nlu.training.examples import PhraseExample, SplitExample, phrase_examples, split_examples
+from robot_nlu.training.train import STORED_FAILURES
+
+# "go to the kitchen and find the milk there": two commands, and "kitchen" named again by "there".
+GO_AND_FIND = Instruction(
+    "go to the kitchen and find the milk", id="x",
+    commands=[Command("motion", [Slot("destination", "kitchen")]), Command("find", [Slot("object", "milk")])],
+    tokens="go to the kitchen and find the milk".split(),
+    tags=["O", "O", "O", "B-destination", "O", "O", "O", "B-object"],
+    spans=[(0, 4), (5, 8)])
+
+
+def test_a_training_config_reads_into_typed_sections():
+    cfg = TrainConfig.load(config_dir() / "train" / "tiny.yaml")
+    assert cfg.data == DataConfig(train=600, dev=120, test=120, noise=0.0)
+    assert cfg.embeddings == EmbeddingsConfig(kind="onehot", cap=0)
+    assert cfg.models["tagger"] == EncoderConfig(hidden=32, word_dim=32, char_filters=16)
+    assert cfg.training == TrainingConfig(epochs=4, batch_size=32, lr=0.005, patience=2, word_dropout=0.05,
+                                          min_count=1, threads=2)
+
+
+def test_settings_a_config_leaves_out_keep_their_defaults(tmp_path):
+    path = tmp_path / "train.yaml"
+    path.write_text("models:\n  detector: {hidden: 64}\ntraining: {epochs: 2}\n")
+    cfg = TrainConfig.load(path)
+    assert cfg.models["detector"] == EncoderConfig(hidden=64)
+    assert cfg.models["tagger"] == TrainConfig().models["tagger"]
+    assert cfg.training == TrainingConfig(epochs=2) and cfg.data == DataConfig()
+
+
+def test_the_plain_dict_a_bundle_stores_reads_back_into_the_same_config():
+    cfg = TrainConfig.load(config_dir() / "train" / "gpsr.yaml")
+    stored = json.loads(json.dumps(asdict(cfg)))
+    assert stored["training"]["epochs"] == cfg.training.epochs and stored["models"]["tagger"]["layers"] == 2
+    assert TrainConfig.from_dict(stored) == cfg
+
+
+def test_every_config_field_has_a_check_and_every_check_a_field():
+    assert set(SETTINGS) == {f.name for f in fields(TrainConfig)}
+    for section, record in (("data", DataConfig), ("embeddings", EmbeddingsConfig), ("training", TrainingConfig)):
+        assert set(SETTINGS[section]) == {f.name for f in fields(record)}
+    for rules in SETTINGS["models"].values():
+        assert set(rules) == {f.name for f in fields(EncoderConfig)}
+
+
+def test_phrase_examples_are_one_per_command():
+    domain = load_domain("gpsr")
+    tag_index = {t: i for i, t in enumerate(domain.iob_tags())}
+    go, find = phrase_examples([GO_AND_FIND], domain, tag_index)
+    assert go == PhraseExample(["go", "to", "the", "kitchen"], domain.labels.index("motion"),
+                               [0, 0, 0, tag_index["B-destination"]])
+    assert find.tokens == ["find", "the", "milk"] and find.tags[-1] == tag_index["B-object"]
+
+
+def test_split_examples_tag_where_each_phrase_begins():
+    (example,) = split_examples([GO_AND_FIND])
+    assert example == SplitExample(GO_AND_FIND.tokens, [1, 2, 2, 2, 0, 1, 2, 2])
+
+
+def _featurizer():
+    words = Vocabulary.build(GO_AND_FIND.tokens)
+    return Featurizer(words, Vocabulary(["<none>"]), char_vocabulary())
+
+
+def _encoder(feat):
+    return Encoder(EncoderConfig(hidden=8, word_dim=8, char_dim=0), len(feat.words), len(feat.chars), None)
+
+
+def test_detector_and_tagger_each_score_a_batch_against_its_gold():
+    torch.manual_seed(0)
+    feat = _featurizer()
+    batch = feat.batch([["go", "to", "the", "kitchen"], ["find", "the", "milk"]])
+    detector = ActionDetector(_encoder(feat), 3).eval()  # no dropout: the same scores twice
+    labels = torch.tensor([0, 2])
+    assert torch.allclose(detector.loss(batch, labels), torch.nn.functional.cross_entropy(detector(batch), labels))
+    tagger = Tagger(_encoder(feat), ["O", "B-x", "I-x"])
+    loss = tagger.loss(batch, torch.tensor([[0, 0, 0, 1], [0, 1, 2, 0]]))
+    assert loss.dim() == 0 and loss.item() > 0
+    loss.backward()  # a loss fit can train on
+    assert tagger.out.weight.grad is not None
+
+
+def test_a_bundle_stores_what_training_measured(tiny):
+    folder, metrics, _ = tiny
+    stored = json.loads((folder / "metrics.json").read_text())
+    assert stored == json.loads(json.dumps(metrics.to_json(failures=STORED_FAILURES)))
+    assert set(stored["sets"]) >= {"test_iid", "test_vocab", "test_templates"}
+    assert stored["rejection"][metrics.rejection_method]["accuracy"] == metrics.rejection[metrics.rejection_method].accuracy
+    config = json.loads((folder / "config.json").read_text())
+    assert TrainConfig.from_dict(config["train_config"]).training.threads == 1
+
+
+@pytest.mark.parametrize("domain", ["gpsr", "fbm3"])
+def test_a_shipped_bundles_train_config_reads_back_and_describes_its_networks(domain):
+    config = json.loads((models_dir() / domain / "config.json").read_text())
+    cfg = TrainConfig.from_dict(config["train_config"])
+    assert cfg.domain == domain
+    assert cfg.models == {name: EncoderConfig.from_dict(m) for name, m in config["models"].items()}
