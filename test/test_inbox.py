@@ -39,3 +39,15 @@ def test_get_wakes_up_when_an_instruction_arrives():
 def test_the_bound_is_at_least_one():
     with pytest.raises(ValueError, match="at least one"):
         Inbox(0)
+
+
+def test_take_and_clear_are_atomic_with_their_callbacks():
+    # What the executive relies on: a cancel either empties the queue before an instruction is
+    # taken, or lands after it was taken (and stops it), never in between.
+    box, events = Inbox(3), []
+    box.put("find a coke")
+    assert box.get(0.01, on_take=lambda: events.append(("taken", len(box)))) == "find a coke"
+    box.put("go home")
+    assert box.clear(on_clear=lambda: events.append(("cleared", len(box)))) == ["go home"]
+    assert events == [("taken", 0), ("cleared", 0)]
+    assert box.get(0.01, on_take=lambda: events.append("never")) is None and "never" not in events

@@ -137,6 +137,17 @@ def _rejector_not_listed(folder, marker):
     _write_manifest(folder, manifest)
 
 
+def _truncated_rejector_npz(folder, marker):
+    data = (folder / "rejector.npz").read_bytes()
+    (folder / "rejector.npz").write_bytes(data[: len(data) // 2])  # still starts with PK
+    _list_with_checksums(folder, "rejector.npz")
+
+
+def _empty_weights(folder, marker):
+    (folder / "weights.pt").write_bytes(b"")
+    _list_with_checksums(folder, "weights.pt")
+
+
 MALICIOUS = {
     "pickle with matching sha, format 1": (_pickle_listed_in_format_1, r"bundle format 1.*pickle.*[Rr]etrain.*convert"),
     "pickle with matching sha, format 2": (_pickle_listed_in_format_2, r"lists 'rejector.joblib', which is no file"),
@@ -151,6 +162,8 @@ MALICIOUS = {
     "a path outside the folder": (_path_outside_the_folder, r"lists '../elsewhere.json', which is no file"),
     "a listed file that is a link": (_listed_file_is_a_link, r"curves.json: not a plain file"),
     "rejector not listed": (_rejector_not_listed, r"no complete file list \(rejector.json is not listed\)"),
+    "truncated rejector.npz": (_truncated_rejector_npz, r"rejector.npz"),
+    "empty weights.pt": (_empty_weights, r"weights.pt: not readable as torch weights"),
 }
 
 
@@ -232,3 +245,12 @@ def test_a_rejector_file_that_does_not_fit_is_a_clear_error(tmp_path):
                                            "svm_scores.dual_coef": np.zeros(4)})
     with pytest.raises(ValueError, match=r"rejector.npz: .*do not fit 1 features"):
         OtherRejector.load(tmp_path)
+
+
+def test_training_into_a_folder_of_other_files_is_refused_before_it_starts(tmp_path):
+    from robot_nlu.nlu.bundle import check_output_folder
+    (tmp_path / "notes.txt").write_text("my notes")
+    with pytest.raises(ValueError, match="notes.txt, which no bundle holds"):
+        check_output_folder(tmp_path)
+    check_output_folder(tmp_path / "new")              # a new folder is fine
+    check_output_folder(models_dir() / "gpsr")         # so is an old bundle's

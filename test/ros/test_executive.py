@@ -163,6 +163,7 @@ def test_the_executive_ignores_a_pickled_container_init(loop, tmp_path):
     deadline = time.monotonic() + 10
     while pub.get_num_connections() == 0 and time.monotonic() < deadline:
         time.sleep(0.05)
+    assert pub.get_num_connections() > 0, "the executive does not listen on container_init"
     pub.publish(msgs["SmachContainerInitialStatusCmd"](
         path="/GPSR", initial_states=["Dispatch"],
         local_data=base64.b64encode(pickle.dumps({"commands": Plant()}, 2)).decode("ascii")))

@@ -38,6 +38,7 @@ def _send_init(name, path, states, marker):
     deadline = time.monotonic() + 10
     while pub.get_num_connections() == 0 and time.monotonic() < deadline:
         time.sleep(0.05)
+    assert pub.get_num_connections() > 0, "the introspection server does not listen on container_init"
     data = base64.b64encode(pickle.dumps({"x": Plant(marker)}, 2)).decode("ascii")
     pub.publish(msgs["SmachContainerInitialStatusCmd"](path=path, initial_states=states, local_data=data))
     time.sleep(0.5)

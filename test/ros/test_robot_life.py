@@ -98,6 +98,22 @@ def test_a_cancel_during_a_skill_returns_to_listen(life):
     assert ex.say("go to the kitchen")["outcome"] == "succeeded"
 
 
+def test_a_cancel_during_a_service_skill_stops_the_instruction_there(life):
+    ex = life["ex"]
+    _skill_seconds(3.0)
+    try:
+        ex.drain()
+        ex.publish("find a coke and bring it to me")  # find is a service skill: it cannot be interrupted
+        time.sleep(1.5)
+        ex.cancel()
+        result = ex.results.get(timeout=30)
+    finally:
+        _skill_seconds(0.0)
+    assert result["outcome"] == "preempted", result
+    assert [d["action"] for d in result["done"]] == ["find"]  # take never started
+    _alive(life)
+
+
 def test_a_cancel_stops_the_wait_for_a_missing_skill_server(life):
     gone = life["gone"]
     gone.drain()

@@ -1,6 +1,6 @@
 """The things that flow through the parser: Slot, Command, Instruction, and their JSONL form.
 
-The JSONL form is the gold format of shared/docs/annotation.md; generated instructions add
+The JSONL form is the gold format of docs/annotation.md; generated instructions add
 token-level fields (``tokens``, ``tags``, ``spans``) that the models train on.
 """
 from __future__ import annotations
@@ -31,9 +31,12 @@ class Command:
     def referents(self) -> dict[str, str]:
         return {s.name: s.referent for s in self.slots if s.referent}
 
-    def to_json(self) -> dict:
+    def to_json(self, digits: Optional[int] = 4) -> dict:
+        """The JSON object of the parse output; ``digits=None`` keeps the confidence as it is
+        (the executive's userdata, from which the skills get their commands)."""
+        confidence = float(self.confidence)
         return {"phrase": self.phrase, "action": self.action,
-                "confidence": round(float(self.confidence), 4),
+                "confidence": confidence if digits is None else round(confidence, digits),
                 "slots": [{"name": s.name, "value": s.value, "referent": s.referent}
                           for s in self.slots]}
 

@@ -1,4 +1,4 @@
-"""The metrics of shared/docs/annotation.md, on gold instructions and predicted commands."""
+"""The metrics of docs/annotation.md (the annotation conventions), on gold instructions and predicted commands."""
 from __future__ import annotations
 
 import re

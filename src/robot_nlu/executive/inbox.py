@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import collections
 import threading
-from typing import Deque, List, Optional
+from typing import Callable, Deque, List, Optional
 
 
 class Inbox:
@@ -28,18 +28,26 @@ class Inbox:
             self._ready.notify()
             return None
 
-    def get(self, timeout: float) -> Optional[str]:
-        """The oldest instruction, or None when none came within ``timeout`` seconds."""
+    def get(self, timeout: float, on_take: Callable[[], None] = lambda: None) -> Optional[str]:
+        """The oldest instruction, or None when none came within ``timeout`` seconds.
+        ``on_take`` runs with the instruction taken and the queue still locked, so that nothing
+        (a cancel, say) happens between the two."""
         with self._ready:
             if not self._items:
                 self._ready.wait(timeout)
-            return self._items.popleft() if self._items else None
+            if not self._items:
+                return None
+            text = self._items.popleft()
+            on_take()
+            return text
 
-    def clear(self) -> List[str]:
-        """Empties the queue; returns what was waiting, oldest first."""
+    def clear(self, on_clear: Callable[[], None] = lambda: None) -> List[str]:
+        """Empties the queue and runs ``on_clear`` before anyone can take from it again; returns
+        what was waiting, oldest first."""
         with self._ready:
             items = list(self._items)
             self._items.clear()
+            on_clear()
             return items
 
     def __len__(self) -> int:

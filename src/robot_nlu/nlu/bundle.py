@@ -148,6 +148,19 @@ class Provenance:
     card: str
 
 
+def check_output_folder(folder: str | Path) -> None:
+    """ValueError, before minutes of training, when ``folder`` holds files that are not a
+    bundle's: the bundle written there would be refused for them."""
+    folder = Path(folder)
+    if folder.exists() and not folder.is_dir():
+        raise ValueError(f"{folder}: not a directory, cannot hold a model bundle")
+    strangers = sorted(p.name for p in folder.iterdir()) if folder.is_dir() else []
+    strangers = [n for n in strangers if n not in FILES + (MANIFEST, "rejector.joblib")]
+    if strangers:
+        raise ValueError(f"{folder}: holds {', '.join(strangers[:5])}, which no bundle holds; "
+                         "train into an empty or new folder")
+
+
 def save(parser: "Parser", folder: str | Path, provenance: Provenance) -> dict:
     """Writes ``parser`` as a bundle that ``load`` reads back; returns the manifest."""
     from robot_nlu.nlu.parser import SHARED
@@ -202,7 +215,7 @@ def _load_weights(path: Path) -> dict:
     except pickle.UnpicklingError as exc:
         raise BundleError(f"{path}: refused by torch's safe loader, which reads only tensors and plain "
                           f"containers ({_torch_reason(exc)}); loading it any other way could run code") from None
-    except RuntimeError as exc:
+    except (RuntimeError, EOFError, ValueError, OSError) as exc:  # truncated, empty or not torch's
         raise BundleError(f"{path}: not readable as torch weights ({_torch_reason(exc)})") from None
 
 

@@ -18,6 +18,7 @@ folder someone sent must never run code.
 from __future__ import annotations
 
 import json
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -144,7 +145,7 @@ class OtherRejector:
             with np.load(arrays_path, allow_pickle=False) as arrays:
                 for m, spec in meta["svms"].items():
                     rejector.svms[m] = _svm_from_disk(m, spec, arrays, n_actions)
-        except (ValueError, KeyError, TypeError, OSError) as exc:
+        except (ValueError, KeyError, TypeError, OSError, EOFError, zipfile.BadZipFile) as exc:
             raise ValueError(f"{arrays_path}: not a rejector's arrays ({exc})") from None
         missing = [m for m in SVM_METHODS if m not in rejector.svms]
         if missing:

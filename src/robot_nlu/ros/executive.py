@@ -19,6 +19,7 @@ from robot_nlu.ros.introspection import IntrospectionServer
 from robot_nlu.ros.master_watch import watch_master
 from robot_nlu.ros.skill_client import Dispatcher
 from robot_nlu.ros.smach_compat import import_smach
+from robot_nlu.ros.stages import Cancelled
 
 smach = import_smach()
 
@@ -62,9 +63,10 @@ class Listen(smach.State):
 
     def execute(self, ud):
         while not rospy.is_shutdown() and not self.preempt_requested():
-            text = self.inbox.get(timeout=0.1)
+            # A cancel that came before the instruction was taken had nothing to stop; one that
+            # comes after stops it: the queue's lock keeps the two apart.
+            text = self.inbox.get(timeout=0.1, on_take=self.cancel.clear)
             if text is not None:
-                self.cancel.clear()  # a cancel that came while idle had nothing to stop
                 for key, empty in USERDATA:
                     ud[key] = type(empty)()
                 ud.instruction = text
@@ -89,6 +91,9 @@ class _Stage(smach.State):
             return Outcome.PREEMPTED.value
         try:
             return self.run(ud)
+        except Cancelled:
+            ud.error = "cancelled"
+            return Outcome.PREEMPTED.value
         except ValueError as exc:
             ud.error = str(exc)
         except Exception as exc:  # noqa: BLE001 - a dead NLU must not take the executive with it
@@ -132,7 +137,7 @@ class FillSlots(_Stage):
 
     def run(self, ud):
         commands = self.stages.fill_slots(ud.phrases, ud.actions, ud.confidences, self.domain)
-        ud.commands = [c.to_json() for c in commands]
+        ud.commands = [c.to_json(digits=None) for c in commands]
         return "filled"
 
 
@@ -147,9 +152,18 @@ class Dispatch(smach.State):
         self.dispatcher, self.domain, self.cancel, self.say = dispatcher, domain, cancel, say
 
     def execute(self, ud):
-        plan = dispatch_plan([Command.from_json(c) for c in ud.commands], self.dispatcher.rules, self.domain)
         done = []
         ud.done, ud.error = done, ""
+        try:
+            return self._run(ud, done)
+        except Exception as exc:  # noqa: BLE001 - a skill's odd error must not end the executive
+            rospy.logerr("Dispatch: %r", exc)
+            ud.error = f"dispatch failed ({type(exc).__name__}: {exc})"
+            self.say(f"Sorry, something went wrong: {exc}")
+            return Outcome.FAILED.value
+
+    def _run(self, ud, done):
+        plan = dispatch_plan([Command.from_json(c) for c in ud.commands], self.dispatcher.rules, self.domain)
         for cmd in plan.run:
             if self.cancel():
                 ud.error = "cancelled"
@@ -157,7 +171,8 @@ class Dispatch(smach.State):
             self.dispatcher.announce(cmd)
             outcome, message = self.dispatcher.execute(cmd, self.cancel)
             done.append({"action": cmd.action, "outcome": outcome, "message": message})
-            if outcome == Outcome.PREEMPTED:
+            # A service skill cannot be interrupted: a cancel during it stops what comes after.
+            if outcome == Outcome.PREEMPTED or self.cancel():
                 ud.error = "cancelled"
                 return Outcome.PREEMPTED.value
             if outcome == Outcome.FAILED:
@@ -203,7 +218,7 @@ def build_state_machine(stages, dispatcher: Dispatcher, inbox: Inbox, cancel: Ca
     return sm
 
 
-def _stages(mode: str, domain: str):
+def _stages(mode: str, domain: str, cancel: Cancel):
     """The NLU stages and the domain they parse: nlu_server's services or the library."""
     if mode == "in_process":
         from robot_nlu.nlu.bundle import BundleError
@@ -229,16 +244,17 @@ def _stages(mode: str, domain: str):
     nlu_ns = rospy.get_param("~nlu", "robot_nlu")
     rospy.loginfo("gpsr_executive: waiting for %s stage services", rospy.resolve_name(nlu_ns))
     stages = RemoteStages(nlu_ns, timeout=rospy.get_param("~wait", 60.0),
-                          call_wait=rospy.get_param("~call_wait", 15.0))
+                          call_wait=rospy.get_param("~call_wait", 15.0), cancelled=cancel)
     return stages, load_domain(domain)
 
 
 def main():
     rospy.init_node("gpsr_executive")
     mode = rospy.get_param("~mode", "remote")          # remote: nlu_server's stage services
-    stages, domain = _stages(mode, rospy.get_param("~domain", "gpsr"))
+    cancel = Cancel()
+    stages, domain = _stages(mode, rospy.get_param("~domain", "gpsr"), cancel)
     rules = load_dispatch_rules(rospy.get_param("~dispatch", "") or None, domain.name)
-    inbox, cancel = Inbox(int(rospy.get_param("~queue_size", 3))), Cancel()
+    inbox = Inbox(int(rospy.get_param("~queue_size", 3)))
     result_pub = rospy.Publisher("~result", String, queue_size=10)
     say_pub = rospy.Publisher("~say", String, queue_size=10)
 
@@ -259,9 +275,8 @@ def main():
 
     def on_cancel(_):
         # The referee's "stop" also drops what was said meanwhile, so nothing runs twice.
-        for text in inbox.clear():
+        for text in inbox.clear(on_clear=cancel.request):
             publish(Outcome.PREEMPTED, text, "cancelled before it started")
-        cancel.request()
 
     rospy.Subscriber("~instruction", String, lambda m: hear(m.data), queue_size=10)
     if rospy.get_param("~asr", False):

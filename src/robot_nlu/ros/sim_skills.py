@@ -3,7 +3,8 @@
 Serves every dispatch target of the dispatch file (``~dispatch``, default
 config/dispatch/``~domain``.yaml), logs each request (``~log``, JSON),
 and fails or dawdles on demand: ``~fail`` (list of actions that fail) and ``~seconds``
-(how long an action-type skill takes) are read on every request.
+(how long a skill takes; an action skill can be cancelled meanwhile, a service skill cannot)
+are read on every request.
 """
 from __future__ import annotations
 
@@ -46,7 +47,9 @@ def main():
     log = rospy.Publisher("~log", String, queue_size=50, latch=False)
     keep = []
 
-    def do(action, msg) -> tuple[bool, str]:
+    def do(action, msg, wait=False) -> tuple[bool, str]:
+        if wait:  # a service skill takes its time in the call (an action skill in ActionSkill.run)
+            time.sleep(float(rospy.get_param("~seconds", 0.0)))
         cmd = msg_to_command(msg)
         fail = action in rospy.get_param("~fail", [])
         what = ", ".join(f"{s.name}={s.referent or s.value}" for s in cmd.slots)
@@ -59,7 +62,7 @@ def main():
     for action, target in rules.targets.items():
         if target.type == "service":
             keep.append(rospy.Service(target.name, Execute,
-                                      lambda req, a=action: ExecuteResponse(*do(a, req.command))))
+                                      lambda req, a=action: ExecuteResponse(*do(a, req.command, wait=True))))
         elif target.type == "action":
             keep.append(ActionSkill(target.name, action, do))
         elif target.type == "topic":

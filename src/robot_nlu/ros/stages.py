@@ -4,8 +4,9 @@ values (phrases as token lists), so the state machine does not care where the NL
 from __future__ import annotations
 
 import threading
+import time
 from dataclasses import dataclass
-from typing import List, Protocol, Sequence, Tuple
+from typing import Callable, List, Protocol, Sequence, Tuple
 
 import numpy as np
 import rospy
@@ -25,6 +26,10 @@ class Decisions:
 
 
 Phrases = List[List[str]]
+
+
+class Cancelled(Exception):
+    """A cancel arrived while a stage waited for the NLU."""
 
 
 class Stages(Protocol):
@@ -102,9 +107,10 @@ class RemoteStages:
 
     SERVICES = (("split", Split), ("classify", Classify), ("check_other", CheckOther), ("fill_slots", FillSlots))
 
-    def __init__(self, namespace: str = "robot_nlu", timeout: float = 30.0, call_wait: float = 15.0):
+    def __init__(self, namespace: str = "robot_nlu", timeout: float = 30.0, call_wait: float = 15.0,
+                 cancelled: Callable[[], bool] = lambda: False):
         self.ns = namespace.rstrip("/")
-        self.call_wait = call_wait
+        self.call_wait, self.cancelled = call_wait, cancelled
         self._proxies = {name: rospy.ServiceProxy(f"{self.ns}/{name}", srv, persistent=False)
                          for name, srv in self.SERVICES}
         try:
@@ -121,11 +127,24 @@ class RemoteStages:
         except rospy.ServiceException:
             if rospy.is_shutdown():
                 raise
-            proxy.wait_for_service(timeout=self.call_wait)  # ROSException when it stays away
+            self._wait_for(proxy)
             resp = proxy(**kwargs)
         if not resp.ok:
             raise ValueError(resp.error)
         return resp
+
+    def _wait_for(self, proxy):
+        """Until the service is back (ROSException after ``call_wait``); Cancelled at once on a cancel."""
+        deadline = time.monotonic() + self.call_wait
+        while True:
+            if self.cancelled():
+                raise Cancelled(f"cancelled while waiting for {proxy.resolved_name}")
+            try:
+                proxy.wait_for_service(timeout=0.2)
+                return
+            except rospy.ROSException:
+                if time.monotonic() > deadline:
+                    raise
 
     def split(self, text, domain=""):
         r = self._call("split", text=text, domain=domain)

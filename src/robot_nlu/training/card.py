@@ -27,7 +27,7 @@ def render_card(domain: str, cfg: TrainConfig, metrics: TrainMetrics, command: s
              f"embeddings {embeddings}; approach {cfg.approach}; CRF {cfg.crf}; "
              f"rejection {cfg.rejection} -> {metrics.rejection_method}.", "",
              "Data sizes: " + ", ".join(f"{k} {v}" for k, v in metrics.sizes.items()), "",
-             "## Scores (evaluator of shared/docs/annotation.md; sets never trained on)", "",
+             "## Scores (evaluator of docs/annotation.md; sets never trained on)", "",
              "| set | instructions | instruction EM | action acc | command EM | slot F1 | OOD rejection | referent acc | split acc |",
              "|---|---|---|---|---|---|---|---|---|"]
     for name, m in metrics.sets.items():

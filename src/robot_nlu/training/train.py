@@ -11,7 +11,7 @@ import numpy as np
 
 from robot_nlu.evaluation.harness import evaluate_parser
 from robot_nlu.evaluation.metrics import Metrics
-from robot_nlu.nlu.bundle import Provenance, save
+from robot_nlu.nlu.bundle import Provenance, check_output_folder, save
 from robot_nlu.nlu.parser import Parser
 from robot_nlu.nlu.rejection import METHODS, OtherRejector
 from robot_nlu.training.card import render_card
@@ -47,6 +47,7 @@ class TrainMetrics:
 
 def train(cfg: TrainConfig, out_dir: str | Path, splits: Optional[dict] = None, progress: bool = True,
           command: str = "", evaluate_on: Optional[dict] = None) -> TrainMetrics:
+    check_output_folder(out_dir)
     t_start = time.perf_counter()
     tr = Trainer(cfg, splits, progress)
     curves = {}
