@@ -63,3 +63,33 @@ def stop(procs):
             p.wait(15)
         except Exception:  # noqa: BLE001 - a hung node is killed, the test goes on
             p.kill()
+
+
+class Plant:
+    """Unpickling this writes the marker file: the proof that code ran."""
+
+    def __init__(self, marker):
+        self.marker = marker
+
+    def __reduce__(self):
+        import os
+        return (os.system, (f"touch {self.marker}",))
+
+
+def send_container_init(node, path, states, marker):
+    """What smach_viewer's "set initial state" sends, with a pickled Plant as the userdata."""
+    import base64
+    import pickle
+    import time
+
+    from robot_nlu.ros.introspection import smach_msgs_classes
+    msgs = smach_msgs_classes()
+    pub = rospy.Publisher(f"{node}/smach/container_init", msgs["SmachContainerInitialStatusCmd"], queue_size=1)
+    deadline = time.monotonic() + 10
+    while pub.get_num_connections() == 0 and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert pub.get_num_connections() > 0, f"{node} does not listen on container_init"
+    data = base64.b64encode(pickle.dumps({"commands": Plant(marker)}, 2)).decode("ascii")
+    pub.publish(msgs["SmachContainerInitialStatusCmd"](path=path, initial_states=states, local_data=data))
+    time.sleep(1.0)
+    pub.unregister()

@@ -6,7 +6,7 @@ import time
 import numpy as np
 import pytest
 import rospy
-from roshelpers import Executive, stop
+from roshelpers import Executive, send_container_init, stop
 from std_msgs.msg import Empty, String
 
 from robot_nlu.nlu.parser import Parser
@@ -150,23 +150,6 @@ def test_spoken_instruction_from_a_wav_file(loop, tmp_path):
 
 
 def test_the_executive_ignores_a_pickled_container_init(loop, tmp_path):
-    import base64
-    import pickle
-
-    from robot_nlu.ros.introspection import smach_msgs_classes
-
-    class Plant:
-        def __reduce__(self):
-            return (__import__("os").system, (f"touch {tmp_path / 'pwned'}",))
-    msgs = smach_msgs_classes()
-    pub = rospy.Publisher(f"{EXEC}/smach/container_init", msgs["SmachContainerInitialStatusCmd"], queue_size=1)
-    deadline = time.monotonic() + 10
-    while pub.get_num_connections() == 0 and time.monotonic() < deadline:
-        time.sleep(0.05)
-    assert pub.get_num_connections() > 0, "the executive does not listen on container_init"
-    pub.publish(msgs["SmachContainerInitialStatusCmd"](
-        path="/GPSR", initial_states=["Dispatch"],
-        local_data=base64.b64encode(pickle.dumps({"commands": Plant()}, 2)).decode("ascii")))
-    time.sleep(1.0)
+    send_container_init(EXEC, "/GPSR", ["Dispatch"], tmp_path / "pwned")
     assert not (tmp_path / "pwned").exists()
     assert loop["say"]("go to the kitchen")["outcome"] == "succeeded"

@@ -1,25 +1,13 @@
 """Introspection for smach_viewer without its remote-code door (issue 15): what arrives on
 container_init is never unpickled, and sets the initial state only when the node allows it."""
-import base64
-import os
-import pickle
 import time
 
 import pytest
 import rospy
+from roshelpers import send_container_init
 
 from robot_nlu.ros.introspection import IntrospectionServer, smach_msgs_classes
 from robot_nlu.ros.smach_compat import import_smach
-
-
-class Plant:
-    """Unpickling this writes the marker file: the proof that code ran."""
-
-    def __init__(self, marker):
-        self.marker = marker
-
-    def __reduce__(self):
-        return (os.system, (f"touch {self.marker}",))
 
 
 def _machine():
@@ -32,19 +20,6 @@ def _machine():
     return sm
 
 
-def _send_init(name, path, states, marker):
-    msgs = smach_msgs_classes()
-    pub = rospy.Publisher(f"{name}/smach/container_init", msgs["SmachContainerInitialStatusCmd"], queue_size=1)
-    deadline = time.monotonic() + 10
-    while pub.get_num_connections() == 0 and time.monotonic() < deadline:
-        time.sleep(0.05)
-    assert pub.get_num_connections() > 0, "the introspection server does not listen on container_init"
-    data = base64.b64encode(pickle.dumps({"x": Plant(marker)}, 2)).decode("ascii")
-    pub.publish(msgs["SmachContainerInitialStatusCmd"](path=path, initial_states=states, local_data=data))
-    time.sleep(0.5)
-    pub.unregister()
-
-
 @pytest.mark.parametrize("accept", [False, True])
 def test_a_malicious_container_init_runs_nothing(ros_node, tmp_path, accept):
     sm, marker = _machine(), tmp_path / "pwned"
@@ -52,7 +27,7 @@ def test_a_malicious_container_init_runs_nothing(ros_node, tmp_path, accept):
     server = IntrospectionServer(name, sm, "/SM", accept_initial_states=accept)
     server.start()
     try:
-        _send_init(name, "/SM", ["TWO"], marker)
+        send_container_init(name, "/SM", ["TWO"], marker)
         assert not marker.exists()
         assert sm.get_initial_states() == (["TWO"] if accept else ["ONE"])
     finally:
@@ -64,7 +39,7 @@ def test_initial_states_must_be_the_containers_own(ros_node, tmp_path):
     server = IntrospectionServer("/intro_unknown", sm, "/SM", accept_initial_states=True)
     server.start()
     try:
-        _send_init("/intro_unknown", "/SM", ["EVIL"], tmp_path / "m")
+        send_container_init("/intro_unknown", "/SM", ["EVIL"], tmp_path / "m")
         assert sm.get_initial_states() == ["ONE"]
     finally:
         server.stop()
