@@ -81,18 +81,26 @@ def test_a_dead_nlu_is_not_understood_and_the_executive_lives_on(life):
     assert ex.say("find a coke")["outcome"] == "succeeded"
 
 
-def test_a_cancel_during_a_skill_returns_to_listen(life):
-    ex = life["ex"]
-    _skill_seconds(4.0)
+def _cancel_during(ex, texts, skill_seconds, after):
+    """Says ``texts`` (0.1 s apart) while every skill takes ``skill_seconds``, cancels ``after``
+    seconds later; the results of all of them."""
+    _skill_seconds(skill_seconds)
     try:
         ex.drain()
-        ex.publish("go to the bedroom")
-        time.sleep(1.5)
+        for text in texts:
+            ex.publish(text)
+            time.sleep(0.1)
+        time.sleep(after)
         ex.cancel()
-        result = ex.results.get(timeout=30)
-        assert result["outcome"] == "preempted", result
+        return [ex.results.get(timeout=30) for _ in texts]
     finally:
         _skill_seconds(0.0)
+
+
+def test_a_cancel_during_a_skill_returns_to_listen(life):
+    ex = life["ex"]
+    result, = _cancel_during(ex, ["go to the bedroom"], skill_seconds=4.0, after=1.4)
+    assert result["outcome"] == "preempted", result
     time.sleep(1.0)
     _alive(life)
     assert ex.say("go to the kitchen")["outcome"] == "succeeded"
@@ -100,15 +108,8 @@ def test_a_cancel_during_a_skill_returns_to_listen(life):
 
 def test_a_cancel_during_a_service_skill_stops_the_instruction_there(life):
     ex = life["ex"]
-    _skill_seconds(3.0)
-    try:
-        ex.drain()
-        ex.publish("find a coke and bring it to me")  # find is a service skill: it cannot be interrupted
-        time.sleep(1.5)
-        ex.cancel()
-        result = ex.results.get(timeout=30)
-    finally:
-        _skill_seconds(0.0)
+    # find is a service skill: it cannot be interrupted
+    result, = _cancel_during(ex, ["find a coke and bring it to me"], skill_seconds=3.0, after=1.4)
     assert result["outcome"] == "preempted", result
     assert [d["action"] for d in result["done"]] == ["find"]  # take never started
     _alive(life)
@@ -130,17 +131,7 @@ def test_a_cancel_stops_the_wait_for_a_missing_skill_server(life):
 
 def test_a_cancel_clears_the_queue_so_nothing_runs_twice(life):
     ex = life["ex"]
-    _skill_seconds(3.0)
-    try:
-        ex.drain()
-        for _ in range(3):
-            ex.publish("go to the bedroom")  # the referee repeats himself
-            time.sleep(0.1)
-        time.sleep(1.0)
-        ex.cancel()
-        results = [ex.results.get(timeout=30) for _ in range(3)]
-    finally:
-        _skill_seconds(0.0)
+    results = _cancel_during(ex, ["go to the bedroom"] * 3, skill_seconds=3.0, after=1.0)  # the referee repeats himself
     assert [r["outcome"] for r in results] == ["preempted"] * 3
     assert sum("before it started" in r["error"] for r in results) == 2
     time.sleep(1.5)

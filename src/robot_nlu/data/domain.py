@@ -31,6 +31,10 @@ class Domain:
         """Every action a command may have, ``other`` last."""
         return self.actions + (self.other_action,)
 
+    def slot_kinds(self) -> dict[str, str]:
+        """Slot -> the pronoun kind that may point back to it (the inverse of ``antecedents``)."""
+        return {slot: kind for kind, slots in self.antecedents.items() for slot in slots}
+
     def allows(self, action: str, slot: str) -> bool:
         return slot in self.allowed_slots.get(action, ())
 

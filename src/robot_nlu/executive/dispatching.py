@@ -84,10 +84,10 @@ def default_dispatch_file(domain: str) -> Path:
 
 def load_dispatch_rules(path: str | Path | None = None, domain: str = "gpsr") -> DispatchRules:
     """A dispatch file, or the shipped one for ``domain`` (config/dispatch/DOMAIN.yaml)."""
-    if not path and not default_dispatch_file(domain).is_file():
-        raise ConfigError(default_dispatch_file(domain), 0,
-                          f"no dispatch rules for domain {domain!r}: pass a dispatch file (~dispatch)")
-    path = Path(path) if path else default_dispatch_file(domain)
+    if not path:
+        path = default_dispatch_file(domain)
+        if not path.is_file():
+            raise ConfigError(path, 0, f"no dispatch rules for domain {domain!r}: pass a dispatch file (~dispatch)")
     data, check = load_mapping(path, "a dispatch file")
     actions = check.mapping(data, "actions")
     targets = {}

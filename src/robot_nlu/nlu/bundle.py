@@ -38,6 +38,7 @@ MANIFEST = "manifest.json"
 LOADED = ("config.json", "vocab.json", "pretrained.npy", "pretrained.json", "weights.pt",
           "rejector.json", "rejector.npz")
 FILES = LOADED + ("curves.json", "metrics.json", "METRICS.md")
+FORMAT_1_REJECTOR = "rejector.joblib"  # a pickle: never loaded, only recognised and refused
 _SHA256 = re.compile(r"^[0-9a-f]{64}$")
 
 
@@ -155,7 +156,7 @@ def check_output_folder(folder: str | Path) -> None:
     if folder.exists() and not folder.is_dir():
         raise ValueError(f"{folder}: not a directory, cannot hold a model bundle")
     strangers = sorted(p.name for p in folder.iterdir()) if folder.is_dir() else []
-    strangers = [n for n in strangers if n not in FILES + (MANIFEST, "rejector.joblib")]
+    strangers = [n for n in strangers if n not in FILES + (MANIFEST, FORMAT_1_REJECTOR)]
     if strangers:
         raise ValueError(f"{folder}: holds {', '.join(strangers[:5])}, which no bundle holds; "
                          "train into an empty or new folder")
@@ -168,7 +169,7 @@ def save(parser: "Parser", folder: str | Path, provenance: Provenance) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     # Retraining into a format-1 bundle's folder: its pickle would be an unlisted file, and the
     # new bundle refused.
-    (out / "rejector.joblib").unlink(missing_ok=True)
+    (out / FORMAT_1_REJECTOR).unlink(missing_ok=True)
     files = parser.pretrained.save(out)
     d, any_tagger = parser.domain, next(iter(parser.taggers.values()))
     config = {"train_config": provenance.train_config,

@@ -22,23 +22,24 @@ def _bare(value: str) -> str:
     return words[-1] if words else ""
 
 
-def _refers_back(kind: str, value: str) -> bool:
-    return len(value.split()) <= 2 and _bare(value) in POINTING[kind]
+def _only_points(value: str, words) -> bool:
+    """"it", "to it", "for them": a short value whose last word is one of ``words``."""
+    return len(value.split()) <= 2 and _bare(value) in words
 
 
 def unresolved(command: Command, domain: Domain) -> list[Slot]:
     """The command's slots that only point back ("it", "him", "there", "here") and found nothing
     to point at: a skill given "it" as its object would search for an object named "it"."""
-    kind_of = {slot: kind for kind, slots in domain.antecedents.items() for slot in slots}
+    kind_of = domain.slot_kinds()
     return [s for s in command.slots
-            if not s.referent and s.name in kind_of and _refers_back(kind_of[s.name], s.value)]
+            if not s.referent and s.name in kind_of and _only_points(s.value, POINTING[kind_of[s.name]])]
 
 
 def resolve(commands: Sequence[Command], domain: Domain,
             mentions: Sequence[Sequence[Slot]] = ()) -> list[Command]:
     """Commands with referents filled in. ``mentions[i]`` are things named in phrase i that are
     not slots of its command (e.g. the wallet of "i lost my wallet"), also possible antecedents."""
-    kind_of = {slot: kind for kind, slots in domain.antecedents.items() for slot in slots}
+    kind_of = domain.slot_kinds()
     latest: dict[str, str] = {}
     out = []
     for i, cmd in enumerate(commands):
@@ -46,8 +47,7 @@ def resolve(commands: Sequence[Command], domain: Domain,
         for s in cmd.slots:
             kind = kind_of.get(s.name)
             ref = s.referent
-            word = _bare(s.value)
-            if kind and not ref and len(s.value.split()) <= 2 and word in PRONOUNS[kind]:
+            if kind and not ref and _only_points(s.value, PRONOUNS[kind]):
                 ref = latest.get(kind, "")
             elif (kind == "person" and not ref and s.value in GENERIC_PERSON
                   and f" the {s.value} " in f" {cmd.phrase} " and latest.get(kind, s.value) != s.value):

@@ -18,11 +18,9 @@ def limit_malloc_arenas(arenas: int = 2) -> None:
     service): nlu_server grew by 50 MB with glibc's default, 43 MB with two. Call it before
     the node starts its threads; elsewhere than glibc it does nothing."""
     import ctypes
-    import ctypes.util
-    name = ctypes.util.find_library("c")
-    if not name:
-        return
     try:
-        ctypes.CDLL(name).mallopt(-8, int(arenas))  # -8: M_ARENA_MAX in glibc's malloc.h
+        # The running process's own symbols: libc's where it is linked (no ldconfig lookup at
+        # start-up, as ctypes.util.find_library would do).
+        ctypes.CDLL(None).mallopt(-8, int(arenas))  # -8: M_ARENA_MAX in glibc's malloc.h
     except (OSError, AttributeError):
         pass

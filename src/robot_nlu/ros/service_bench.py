@@ -3,11 +3,13 @@ memory, each on a private master."""
 from __future__ import annotations
 
 import contextlib
+import itertools
 import random
 import threading
 import time
+from typing import Callable
 
-from robot_nlu.evaluation.bench import INSTRUCTIONS, _summary
+from robot_nlu.evaluation.bench import INSTRUCTIONS, _summary, hostile_lines
 from robot_nlu.ros.master import private_node, start_nlu_server
 
 
@@ -125,40 +127,26 @@ def bench_soak(model: str, count: int = 100000, clients: int = 2) -> dict:
     return out
 
 
-def _hostile_text(rng: random.Random) -> str:
-    pick = rng.random()
-    if pick < 0.05:
-        return "go to the kitchen " * rng.randint(300, 3000)            # far past the limits
-    if pick < 0.3:
-        return "".join(chr(rng.randint(0, 0x2FFF)) for _ in range(rng.randint(0, 300)))
-    if pick < 0.5:
-        return rng.choice(["", " ", "\x00", "\r", "\t\n", "'", "\u202e", "\ufeff"]) * rng.randint(1, 50)
-    words = [t for n in (1, 2, 3) for t in INSTRUCTIONS[n]]
-    return " ".join(rng.choice(words).split()[: rng.randint(1, 8)] + [rng.choice(["\x07", "é", "🤖", "and", ","])])
-
-
 def _hostile_number(rng: random.Random) -> float:
     return rng.choice([float("nan"), float("inf"), float("-inf"), 1e38, -1e38, 0.0, rng.uniform(-50, 50),
                        rng.uniform(0, 1)])
 
 
-def hostile_requests(rng: random.Random, labels: int) -> dict:
-    """One hostile request for each stage service and the parse service, as keyword arguments."""
-    def utf8(text):
-        return text.encode("utf-8", "replace").decode("utf-8")
-
+def hostile_requests(rng: random.Random, labels: int, text: Callable[[], str]) -> dict:
+    """One hostile request for each stage service and the parse service, as keyword arguments;
+    ``text()`` gives the next hostile text (the lines of ``bench hostile``, as ROS strings)."""
     def phrases():
         if rng.random() < 0.02:
             return ["find the milk"] * rng.choice([1000, 100_000])
         if rng.random() < 0.05:
             return ["milk " * rng.choice([500, 20_000])]
-        return [utf8(_hostile_text(rng)) for _ in range(rng.randint(0, 6))]
+        return [text() for _ in range(rng.randint(0, 6))]
     n = rng.randint(0, 5) if rng.random() < 0.9 else rng.choice([40, 10_000])
     scores = [_hostile_number(rng) for _ in range(n * labels + rng.choice([0, 0, 0, 1, -1]) if n else 0)]
     ph = phrases()
     return {
-        "parse": {"text": utf8(_hostile_text(rng)), "domain": rng.choice(["", "", "gpsr", "klingon", "\x00"])},
-        "split": {"text": utf8(_hostile_text(rng)), "domain": ""},
+        "parse": {"text": text(), "domain": rng.choice(["", "", "gpsr", "klingon", "\x00"])},
+        "split": {"text": text(), "domain": ""},
         "classify": {"phrases": ph, "domain": ""},
         "check_other": {"scores": scores, "phrases": max(0, n + rng.choice([0, 0, 1, -1])), "domain": ""},
         "fill_slots": {"phrases": ph, "actions": [rng.choice(["motion", "find", "other", "MOTION", ""])
@@ -176,6 +164,8 @@ def bench_hostile_services(model: str, count: int = 2000, seed: int = 0) -> dict
     from robot_nlu.srv import CheckOther, Classify, FillSlots, Parse, Split
     types = {"parse": Parse, "split": Split, "classify": Classify, "check_other": CheckOther, "fill_slots": FillSlots}
     rng = random.Random(seed)
+    # A ROS string is UTF-8: the lines' invalid bytes arrive as U+FFFD, as the CLI reads them.
+    lines = itertools.cycle([line.decode("utf-8", "replace") for line in hostile_lines(max(1, count) * 4, seed)[0]])
     with served_nlu(model, "robot_nlu_hostile") as server:
         proxies = {name: rospy.ServiceProxy(f"/robot_nlu/{name}", srv, persistent=True) for name, srv in types.items()}
         labels = len(proxies["classify"](phrases=["go to the kitchen"], domain="").labels)
@@ -185,7 +175,7 @@ def bench_hostile_services(model: str, count: int = 2000, seed: int = 0) -> dict
         refused = {name: 0 for name in types}
         failures = []
         for i in range(count):
-            for name, kwargs in hostile_requests(rng, labels).items():
+            for name, kwargs in hostile_requests(rng, labels, lambda: next(lines)).items():
                 s = time.perf_counter()
                 try:
                     resp = proxies[name](**kwargs)

@@ -1,10 +1,8 @@
 """Hands commands to the robot's skills as config/dispatch/DOMAIN.yaml says.
 
-Every wait (for a skill server to appear, for a result) is sliced so that a cancel stops it
-at once instead of after the dispatch timeout."""
+Every wait (for a skill server to appear, for a result) is a ``waits.wait_sliced``, so that a
+cancel stops it at once instead of after the dispatch timeout."""
 from __future__ import annotations
-
-import time
 
 import actionlib
 import rospy
@@ -14,30 +12,8 @@ from robot_nlu.executive.dispatching import DispatchRules, Target
 from robot_nlu.msg import Command as CommandMsg
 from robot_nlu.msg import ExecuteAction, ExecuteGoal
 from robot_nlu.ros.convert import command_to_msg
+from robot_nlu.ros.waits import service_up, wait_sliced
 from robot_nlu.srv import Execute
-
-SLICE = 0.1
-
-
-def _wait(ready, timeout: float, cancelled) -> str:
-    """'ready', 'preempted' or 'timeout': polls ``ready(slice_seconds)`` until it is true."""
-    deadline = time.monotonic() + timeout
-    while not ready(SLICE):
-        if cancelled():
-            return "preempted"
-        if time.monotonic() > deadline or rospy.is_shutdown():
-            return "timeout"
-    return "ready"
-
-
-def _service_up(name):
-    def ready(seconds):
-        try:
-            rospy.wait_for_service(name, timeout=seconds)
-            return True
-        except rospy.ROSException:
-            return False
-    return ready
 
 
 class Dispatcher:
@@ -73,7 +49,7 @@ class Dispatcher:
         return "succeeded", f"published on {target.name}"
 
     def _service(self, target: Target, msg, cancelled):
-        waited = _wait(_service_up(target.name), self.rules.timeout, cancelled)
+        waited = wait_sliced(service_up(target.name), self.rules.timeout, cancelled)
         if waited == "preempted":
             return "preempted", f"{target.name}: cancelled"
         if waited == "timeout":
@@ -87,13 +63,13 @@ class Dispatcher:
         client = self._clients.get(target.name)
         if client is None:
             client = self._clients[target.name] = actionlib.SimpleActionClient(target.name, ExecuteAction)
-        waited = _wait(lambda s: client.wait_for_server(rospy.Duration(s)), self.rules.timeout, cancelled)
+        waited = wait_sliced(lambda s: client.wait_for_server(rospy.Duration(s)), self.rules.timeout, cancelled)
         if waited == "preempted":
             return "preempted", f"{target.name}: cancelled"
         if waited == "timeout":
             return "failed", f"{target.name}: no action server within {self.rules.timeout} s"
         client.send_goal(ExecuteGoal(command=msg))
-        waited = _wait(lambda s: client.wait_for_result(rospy.Duration(s)), self.rules.timeout, cancelled)
+        waited = wait_sliced(lambda s: client.wait_for_result(rospy.Duration(s)), self.rules.timeout, cancelled)
         if waited != "ready":
             client.cancel_goal()
             if waited == "preempted":

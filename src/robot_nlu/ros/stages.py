@@ -4,7 +4,6 @@ values (phrases as token lists), so the state machine does not care where the NL
 from __future__ import annotations
 
 import threading
-import time
 from dataclasses import dataclass
 from typing import Callable, List, Protocol, Sequence, Tuple
 
@@ -15,6 +14,7 @@ from robot_nlu.data.records import Command
 from robot_nlu.nlu.limits import check_confidences, check_phrases, check_scores, check_tokens
 from robot_nlu.nlu.parser import Parser
 from robot_nlu.ros.convert import bounded, command_to_msg, msg_to_command, too_big
+from robot_nlu.ros.waits import service_up, wait_sliced
 from robot_nlu.srv import CheckOther, Classify, FillSlots, Split
 
 
@@ -135,16 +135,11 @@ class RemoteStages:
 
     def _wait_for(self, proxy):
         """Until the service is back (ROSException after ``call_wait``); Cancelled at once on a cancel."""
-        deadline = time.monotonic() + self.call_wait
-        while True:
-            if self.cancelled():
-                raise Cancelled(f"cancelled while waiting for {proxy.resolved_name}")
-            try:
-                proxy.wait_for_service(timeout=0.2)
-                return
-            except rospy.ROSException:
-                if time.monotonic() > deadline:
-                    raise
+        waited = wait_sliced(service_up(proxy.resolved_name), self.call_wait, self.cancelled)
+        if waited == "preempted":
+            raise Cancelled(f"cancelled while waiting for {proxy.resolved_name}")
+        if waited == "timeout":
+            raise rospy.ROSException(f"{proxy.resolved_name} did not come back within {self.call_wait} s")
 
     def split(self, text, domain=""):
         r = self._call("split", text=text, domain=domain)

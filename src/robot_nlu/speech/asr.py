@@ -70,12 +70,14 @@ def load_audio(audio: Audio) -> np.ndarray:
         return wav_bytes_to_array(audio)
     path = Path(audio)
     try:
-        head = path.read_bytes()
+        with open(path, "rb") as fh:
+            wav = fh.read(4) == b"RIFF"
+            data = fh.read() if wav else b""  # other formats: faster-whisper reads the file itself
     except OSError as exc:
         raise ValueError(f"{path}: unreadable audio ({exc.strerror or exc})") from None
-    if head[:4] == b"RIFF":
+    if wav:
         try:
-            return wav_bytes_to_array(head)
+            return wav_bytes_to_array(b"RIFF" + data)
         except ValueError as exc:
             raise ValueError(f"{path}: {exc}") from None
     try:

@@ -61,8 +61,7 @@ class Sampler:
         self.other = [t for t in grammar.other if keep(t)] or list(grammar.other)
         self.lists = {k: [tuple(v.split()) for v in vs] for k, vs in arena.lists().items() if vs}
         self._tokens_of: dict[str, list[str]] = {}
-        self.slot_kinds = {slot: kind for kind, slots in grammar.domain.antecedents.items()
-                           for slot in slots}
+        self.slot_kinds = grammar.domain.slot_kinds()
 
     # ---- one template -------------------------------------------------------------------
     def _expand(self, node: Node, out: list, slot: Optional[str], state: "_Expansion"):
