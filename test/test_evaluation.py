@@ -44,6 +44,14 @@ def test_one_missing_command():
     assert m.slot_recall == pytest.approx(2 / 3) and m.slot_precision == 1
 
 
+def test_false_rejection_and_false_acceptance_count_gold_commands():
+    gold = [GOLD, Instruction("what is the capital of france", [Command("other")])]
+    m = evaluate(gold, [[Command("other"), cmd("take", object="it", person="mary")], [cmd("tell", what_to_tell="x")]])
+    assert m.false_rejection == 0.5    # find called out of domain, take kept
+    assert m.false_acceptance == 1.0   # the question given an action
+    assert evaluate([GOLD], [[]]).false_acceptance is None
+
+
 def test_out_of_domain_answered_with_an_action():
     gold = Instruction("what is the capital of france", [Command("other")])
     m = evaluate([gold, gold], [[cmd("tell", what_to_tell="capital")], [Command("other")]])

@@ -108,6 +108,85 @@ def test_asr_noise_keeps_annotation_aligned():
             assert tagged == set(cmd.slot_values())
 
 
+def test_typos_are_one_slip_of_the_keyboard():
+    import random
+
+    from robot_nlu.data.generator.sampler import typo
+    rng = random.Random(0)
+    for word in ["kitchen", "banana", "mary", "bedroom"] * 50:
+        slip = typo(word, rng)
+        assert slip != word or len(set(word)) < len(word)  # swapping two equal letters changes nothing
+        assert slip[0] == word[0] and abs(len(slip) - len(word)) <= 1
+
+
+def test_typos_keep_the_annotation_aligned_and_slot_values_are_the_words_as_typed():
+    domain = load_domain("gpsr")
+    sampler = Sampler(load_grammar(domain), load_arena("default"), seed=4, config=SamplerConfig(typo_rate=0.3))
+    for _ in range(300):
+        ins = sampler.instruction()
+        assert ins.tokens == tokenize(ins.text) and len(ins.tokens) == len(ins.tags)
+        for (a, b), cmd in zip(ins.spans, ins.commands):
+            values = {}
+            for i in range(a, b):
+                if ins.tags[i].startswith("B-"):
+                    values[ins.tags[i][2:]] = [ins.tokens[i]]
+                elif ins.tags[i].startswith("I-"):
+                    values[ins.tags[i][2:]].append(ins.tokens[i])
+            assert {k: " ".join(v) for k, v in values.items()} == cmd.slot_values()
+
+
+def test_a_grammar_draws_on_shared_lexicon_files(tmp_path, monkeypatch):
+    import shutil
+
+    from robot_nlu import paths
+    root = tmp_path / "pkg"
+    shutil.copytree(paths.config_dir(), root / "config")
+    (root / "config" / "lexicons").mkdir(exist_ok=True)
+    (root / "config" / "lexicons" / "guests.yaml").write_text("visitor_name: [zebulon, quilla]\n")
+    grammar = root / "g.yaml"
+    grammar.write_text("domain: gpsr\nlexicon_files: [guests]\nlexicon:\n  go: [go]\ncommands:\n"
+                       + "".join(f"  {a}:\n    - {a}\n" for a in load_domain("gpsr").actions
+                                 if a != "follow")
+                       + "  follow:\n    - follow {person $visitor_name}\nother: [dance]\n")
+    monkeypatch.setenv("ROBOT_NLU_ROOT", str(root))
+    loaded = load_grammar(load_domain("gpsr"), grammar)
+    people = {s.value for i in generate(loaded, load_arena("default"), 200, seed=1)
+              for c in i.commands for s in c.slots}
+    assert people == {"zebulon", "quilla"}
+    (root / "config" / "lexicons" / "guests.yaml").write_text("visitor_name: []\n")
+    with pytest.raises(ConfigError) as err:
+        load_grammar(load_domain("gpsr"), grammar)
+    assert err.value.line == 1 and "non-empty list" in err.value.problem
+
+
+def test_a_wish_is_a_request_alone_and_context_when_a_later_command_refers_to_it(tmp_path):
+    grammar = tmp_path / "g.yaml"
+    actions = [a for a in load_domain("gpsr").actions if a not in ("take", "find")]
+    grammar.write_text("domain: gpsr\nlexicon:\n  go: [go]\ncommands:\n"
+                       + "".join(f"  {a}:\n    - {a}\n" for a in actions)
+                       + "  take:\n    - ~ i need my {object $object}\n"
+                       + "  find:\n    - find {object @object}\n    - find the {object $object}\nother: [dance]\n")
+    sampler = Sampler(load_grammar(load_domain("gpsr"), grammar), load_arena("default"), seed=2,
+                      config=SamplerConfig(min_commands=2, max_commands=2, command_weights=(1.0,), other_rate=0.0,
+                                           reference_rate=1.0, typo_rate=0.0))
+    seen = set()
+    for _ in range(400):
+        ins = sampler.instruction()
+        first, second = ins.commands
+        if not ins.text.startswith("i need"):
+            continue
+        if second.action == "find" and second.referents():
+            assert first.action == "other" and first.slots == []
+            a, b, name = ins.mentions[0]
+            assert name == "object" and " ".join(ins.tokens[a:b]) == second.referents()["object"]
+            assert set(ins.tags[ins.spans[0][0]:ins.spans[0][1]]) == {"O"}
+            seen.add("context")
+        else:
+            assert first.action == "take" and first.slot_values().keys() == {"object"}
+            seen.add("request")
+    assert seen == {"context", "request"}
+
+
 def test_splits_hold_out_vocabulary_and_templates():
     domain = load_domain("gpsr")
     splits = build_splits(load_grammar(domain), load_arena("default"),

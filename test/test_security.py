@@ -204,7 +204,7 @@ def test_shipped_bundles_hold_no_pickle_and_pass_the_check():
         assert manifest["format"] == FORMAT == 2
         assert set(manifest["files"]) == set(FILES)
         assert {p.name for p in folder.iterdir()} == set(FILES) | {MANIFEST}
-        assert "rejector.joblib" in manifest["converted"]
+        assert "converted" not in manifest  # trained as format 2, not converted from format 1
         with np.load(folder / "rejector.npz", allow_pickle=False) as arrays:
             assert all(arrays[k].dtype.kind == "f" for k in arrays.files)
 

@@ -10,10 +10,12 @@ from robot_nlu.data.domain import load_domain
 from robot_nlu.data.records import Command, Instruction, Slot
 from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary
 from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, Featurizer, Tagger
+from robot_nlu.nlu.parser import REFERRED_LATER, detector_phrases
 from robot_nlu.paths import config_dir, models_dir
 from robot_nlu.training.config import SETTINGS, DataConfig, EmbeddingsConfig, TrainConfig, TrainingConfig
 from robot_nlu.training.examples import PhraseExample, SplitExample, phrase_examples, split_examples
 from robot_nlu.training.train import STORED_FAILURES
+from robot_nlu.training.trainer import network_epochs
 
 # "go to the kitchen and find the milk there": two commands, and "kitchen" named again by "there".
 GO_AND_FIND = Instruction(
@@ -26,7 +28,7 @@ GO_AND_FIND = Instruction(
 
 def test_a_training_config_reads_into_typed_sections():
     cfg = TrainConfig.load(config_dir() / "train" / "tiny.yaml")
-    assert cfg.data == DataConfig(train=600, dev=120, test=120, noise=0.0)
+    assert cfg.data == DataConfig(train=1000, dev=120, test=120, noise=0.0, real=["huric"], real_repeat=1)
     assert cfg.embeddings == EmbeddingsConfig(kind="onehot", cap=0)
     assert cfg.models["tagger"] == EncoderConfig(hidden=32, word_dim=32, char_filters=16)
     assert cfg.training == TrainingConfig(epochs=4, batch_size=32, lr=0.005, patience=2, word_dropout=0.05,
@@ -57,13 +59,28 @@ def test_every_config_field_has_a_check_and_every_check_a_field():
         assert set(rules) == {f.name for f in fields(EncoderConfig)}
 
 
+def test_each_network_may_have_its_own_epochs():
+    tcfg = TrainingConfig(epochs=6, network_epochs={"splitter": 10, "tagger": 5})
+    assert [network_epochs(tcfg, n) for n in ("splitter", "detector", "tagger[*]", "tagger[take]")] == [10, 6, 5, 5]
+
+
 def test_phrase_examples_are_one_per_command():
     domain = load_domain("gpsr")
     tag_index = {t: i for i, t in enumerate(domain.iob_tags())}
     go, find = phrase_examples([GO_AND_FIND], domain, tag_index)
     assert go == PhraseExample(["go", "to", "the", "kitchen"], domain.labels.index("motion"),
-                               [0, 0, 0, tag_index["B-destination"]])
+                               [0, 0, 0, tag_index["B-destination"]], ["go", "to", "the", "kitchen"])
     assert find.tokens == ["find", "the", "milk"] and find.tags[-1] == tag_index["B-object"]
+
+
+def test_the_detector_reads_whether_a_later_phrase_points_back():
+    # "i need my watch" is a request alone and context before "bring it to me": the detector
+    # sees a marker where a later phrase of the instruction points back.
+    assert detector_phrases([["i", "need", "my", "watch"], ["bring", "it", "to", "me"]]) == [
+        ["i", "need", "my", "watch", REFERRED_LATER], ["bring", "it", "to", "me"]]
+    assert detector_phrases([["i", "need", "my", "watch"]]) == [["i", "need", "my", "watch"]]
+    assert detector_phrases([["take", "that", "cup"], ["go", "there"], ["wait"]]) == [
+        ["take", "that", "cup", REFERRED_LATER], ["go", "there"], ["wait"]]
 
 
 def test_split_examples_tag_where_each_phrase_begins():
@@ -98,7 +115,13 @@ def test_a_bundle_stores_what_training_measured(tiny):
     folder, metrics, _ = tiny
     stored = json.loads((folder / "metrics.json").read_text())
     assert stored == json.loads(json.dumps(metrics.to_json(failures=STORED_FAILURES)))
-    assert set(stored["sets"]) >= {"test_iid", "test_vocab", "test_templates"}
+    assert set(stored["sets"]) >= {"test_iid", "test_vocab", "test_templates", "test_real"}
+    # Real commands: most in training, some held out and scored, and the card says how many.
+    assert stored["sizes"]["real_train"] + stored["sizes"]["test_real"] == 420
+    assert stored["sizes"]["test_real"] == 63
+    card = (folder / "METRICS.md").read_text()
+    assert f"Real commands in training: {stored['sizes']['real_train']} distinct from huric" in card
+    assert "false rejection" in card
     assert stored["rejection"][metrics.rejection_method]["accuracy"] == metrics.rejection[metrics.rejection_method].accuracy
     config = json.loads((folder / "config.json").read_text())
     assert TrainConfig.from_dict(config["train_config"]).training.threads == 1

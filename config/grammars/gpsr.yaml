@@ -1,50 +1,169 @@
-# GPSR command grammar (template language: src/robot_nlu/generator/template.py).
+# GPSR command grammar (template language: src/robot_nlu/data/generator/template.py).
 # Slot spans may start with an article; for keyword-style domains the sampler leaves leading
-# articles out of the slot, as the annotation conventions say.
+# articles out of the slot, as the annotation conventions (docs/annotation.md) say.
+# Possessives ("my", "anna's", "the guest's") stay outside the slot; a corrected-away word
+# ("the kitchen, no, the bedroom") is written as a list outside braces.
 domain: gpsr
+
+# Shared word lists (config/lexicons/*.yaml): $any_name, $any_name_possessive, $any_object,
+# $any_place, none of them in the default arena, so held-out arena words stay unseen.
+lexicon_files: [people, things]
 
 lexicon:
   # Politeness and framing that belong to the command's phrase.
-  ask: ["", "", "", please, could you, could you please, can you, can you please, would you,
-        would you please, i need you to, i want you to, i would like you to, you should,
-        you must, robot, robot please, will you, "please,", kindly, "now", go and, try to,
-        i'd like you to, would you mind to]
+  # Most commands start with their verb; a boundary between two commands said without a
+  # connective is then at a bare verb, as people say them ("go to the kitchen find the milk").
+  ask: ["", "", "", "", "", "", $polite, $polite, $polite]
+  polite: [please, could you, could you please, can you, can you please, would you,
+           would you please, i need you to, i want you to, i would like you to, you should,
+           you must, robot, robot please, will you, "please,", kindly, "now", go and, try to,
+           i'd like you to, would you mind to, could you maybe, do me a favor and, "okay,",
+           "hey,", be so kind and, can you go and, i'd love for you to, "alright,", just,
+           "so,", "robot,", would you be so kind as to, if you could, "please, robot,"]
+  # Hesitations and fillers said inside a command (mostly nothing).
+  hes: ["", "", "", "", "", "", "", "", um, uh, "um,", "uh,", er, like, you know, hmm, "well,",
+        "let me see,"]
+  hes_mid: [um, uh, er, "um,", "uh,", hmm, like, you know, "what's it called,", "let me think,",
+            "uh, you know,"]
+  # A speaker correcting themselves: what stands before it is no slot.
+  correction: ["no,", "no, sorry,", "sorry,", i mean, "sorry, i mean", "no wait,", "actually,",
+               "oops,", "no no,", "wait, no,", "uh, no,", "or rather", "make that"]
   det: [the, the, a, an, some, that, this]
   the: [the]
+  owner: [my, my, my, your, his, her, their, our, the guest's, the host's, the kid's, my mom's,
+          my dad's, grandma's, grandpa's, the baby's, my friend's, the doctor's, $any_name_possessive,
+          $any_name_possessive]
+  # ---- verbs -------------------------------------------------------------------------
   go: [go, navigate, move, walk, drive, head, proceed, get, travel, run, come, roll]
-  find_v: [find, locate, look for, search for, spot, seek, search, detect,
-           identify, recognize]
-  grasp_v: [grasp, pick up, take, grab, get, fetch, collect, pick, lift, take hold of, seize]
-  place_v: [put, place, leave, set, drop, put down, set down, deposit, lay, position]
-  bring_v: [bring, give, deliver, hand, pass, take, carry, fetch, get]
-  deliver_v: [deliver, give, hand, pass, bring, take, carry, hand over]
+  go_to: [$go $to_loc, $go $to_loc, $go $to_loc, head over to, swing by, pop over to,
+          make your way to, get yourself to, hurry to, rush to, go over to, come over to,
+          go back to, move over to, head off to, wander over to, go on over to, get over to,
+          drive over to, go straight to, head straight to, scoot over to]
+  # "find" itself most often: a phrase that begins with it is how people chain "go to the
+  # kitchen find the milk", and the splitter must see it begin phrases.
+  find_v: [find, find, find, find, locate, look for, search for, spot, seek, search, detect,
+           identify, recognize, look around for, hunt for, track down, try to find,
+           search around for, hunt down, go find, look out for, go look for, scout for]
+  grasp_v: [grasp, pick up, take, grab, get, fetch, collect, pick, lift, take hold of, seize,
+            retrieve, snag, grab hold of, pick out, get hold of]
+  place_v: [put, place, leave, set, drop, put down, set down, deposit, lay, position, stick,
+            pop, drop off, put back, stash]
+  # Verbs before a recipient: "bring me X", "grab her a coke".
+  bring_v: [bring, give, deliver, hand, pass, take, fetch, get, grab, snag, bring back]
+  # Verbs before "X to a place".
+  carry_v: [bring, take, carry, deliver, move, transport, get, bring back, take back, haul, bring over]
+  deliver_v: [deliver, give, hand, pass, bring, take, carry, hand over, pass on, bring over,
+              fetch, get]
+  # Verbs before "X for me".
+  fetch_v: [fetch, get, grab, bring, snag, retrieve, pick up, collect]
   meet_v: [meet, get to know, introduce yourself to, greet, say hello to, talk to, contact,
-           approach, salute]
-  guide_v: [guide, escort, lead, accompany, take, conduct, show the way to, walk, bring]
-  follow_v: [follow, go after, come behind, track, follow after, stay behind, keep following]
-  tell_v: [tell, say, say to, report, inform, let know, explain]
-  answer_v: [answer, reply, respond to, solve]
+           approach, salute, say hi to, wave to, welcome, shake hands with, go and greet,
+           present yourself to, wave at, go and say hello to]
+  guide_v: [guide, escort, lead, accompany, take, conduct, show the way to, walk, bring, usher,
+            see]
+  follow_v: [follow, go after, come behind, track, follow after, stay behind, keep following,
+             tail, trail, shadow, walk behind, stick with, keep up with, stay close to,
+             go behind, come after, stay on the heels of]
+  # "tell P X" and "tell X to P"
+  tell_v: [tell, tell, tell, say to, report to, explain to]
+  tell_to_v: [tell, say, report, explain, repeat, mention, communicate]
+  # where something is (no motion into it)
+  on_at: [on, in, inside, on top of, at, under]
+  answer_v: [answer, answer, respond to, solve, reply to]
+  search_v: [search, check, scan, look around, look through, comb, explore, sweep, go through,
+             inspect]
+  look_v: [look, search, check, have a look, take a look, look around, hunt, go look]
+  wish: [i'd like, i would like, i want, i need, i would love, i'd love, i could use,
+         can i have, could i have, could i get, can i get, may i have, i could really use,
+         i'm dying for, i really need, i'd really like, i wish i had, i'd kill for]
+  # ---- prepositions ------------------------------------------------------------------
   to_loc: [to, to, into, towards, toward, inside, in]
   at_loc: [at, in, on, near, next to, by, beside, inside]
   on_loc: [on, in, on top of, into, inside, onto, at, over]
   from_loc: [from, off, out of, at, in, on]
-  person_word: [person, man, woman, guy, girl, boy, lady, gentleman, child, kid, visitor,
-                guest, elderly person, someone, somebody, customer, operator, doctor, waiter]
+  rel: [next to, beside, near, behind, in front of, left of, right of, to the left of,
+        to the right of, on top of, under, close to, underneath, on the left of, on the right of,
+        between the $obj_name and]
+  # ---- people ------------------------------------------------------------------------
+  person_name: [$name, $name, $any_name]
+  person_word: [person, person, man, woman, guy, girl, boy, lady, gentleman, child, kid, visitor,
+                guest, elderly person, customer, operator, doctor, waiter, old man, old lady,
+                young man, young woman, teenager, student, neighbour]
+  colour: [red, blue, green, yellow, white, black, grey, orange, purple, pink, brown, striped]
+  garment: [shirt, t shirt, dress, jacket, sweater, hoodie, coat, hat, cap, skirt, scarf, jumper]
+  people_pl: [people, persons, guests, men, women, children, kids, visitors]
+  gesture_adj: [waving, pointing, clapping, nodding, calling, drinking, eating, reading,
+                smiling, dancing, talking]
+  pose_adj: [sitting, standing, lying, kneeling, seated, crouching]
+  hand_up: [with (their|his|her) (left|right) (hand|arm) (up|raised), with (their|his|her) (hands|arms) (up|raised),
+            raising (their|his|her) (left|right|) (hand|arm)]
+  # A person described by gestures, poses or clothes, without an article.
   person_desc:
     - $person_word
-    - $gesture $person_word
+    - $person_word
+    - $gesture_adj $person_word
+    - $pose_adj $person_word
     - $person_word $gesture
-    - $pose $person_word
     - $person_word $pose
+    - $person_word (who is|that is) $gesture
+    - $person_word (who is|that is) $pose
     - $person_word wearing $clothes
+    - $person_word (who is|that is) wearing $clothes
     - $person_word with $clothes
-  person_any: [$name, $name, $name, $person_desc]
-  object_any: [$object, $object, $object, $category_singular, $object, (red|blue|green|yellow|white|black|small|big|empty|full|new|old) $object]
-  where: [$room, $place, $placement]
-  pron_me: [me, me, us]
+    - $person_word in $clothes
+    - $person_word (in|wearing|with) (a|the) $colour $garment
+    - $colour $garment $person_word
+    - $person_word $hand_up
+    - $pose_adj $person_word wearing $clothes
+  # The same, as said with its article ("the man in the red shirt", "whoever is waving").
+  person_np:
+    - the $person_desc
+    - the $person_desc
+    - the $person_desc
+    - whoever is $gesture
+    - whoever is $pose
+    - whoever is wearing $clothes
+    - (someone|somebody|anyone) (who is|) $gesture
+    - (anyone|anybody|someone) wearing $clothes
+  person_any: [$person_name, $person_name, $person_name, $person_np]
+  pron_me: [me, me, me, us]
+  # ---- objects -----------------------------------------------------------------------
+  obj_name: [$object, $object, $any_object]
+  adj: [red, blue, green, yellow, white, black, small, big, empty, full, new, old, little,
+        large, clean, dirty, plastic, metal, wooden, glass, pink, purple, brown, grey]
+  object_any: [$obj_name, $obj_name, $obj_name, $category_singular, $obj_name, $adj $obj_name]
+  thing: [thing, object, item]
+  superl: [biggest, smallest, heaviest, lightest, largest, thinnest, tallest, shortest,
+           longest, widest]
+  # An object told apart by another one: one span ("thing next to the pear").
+  object_rel:
+    - $thing $rel the $obj_name
+    - $thing $rel the $obj_name
+    - $obj_name $rel the $obj_name
+    - $adj $thing $rel the $obj_name
+    - $category_singular $rel the $obj_name
+    - $thing $rel the $location
+  # A selection kept in the object ("heaviest object", "smallest drink").
+  object_sel: [$superl $thing, $superl $category_singular, $superl $obj_name]
+  plural_thing: [$category, $category, $category, chairs, cups, bottles, books, plates, apples,
+                 cans, boxes, pillows, glasses, shoes, bowls, spoons, toys, items, objects,
+                 things, pens, bananas, mugs, forks, knives, lamps, plants, cushions, towels,
+                 red objects, empty bottles, dirty dishes]
+  # ---- places ------------------------------------------------------------------------
+  where: [$room, $place, $placement, $placement, $any_place]
+  furniture: [$placement, $placement, $placement, $any_place]
+  room_any: [$room, $room, $room, $any_place]
+  # ---- tell / answer -----------------------------------------------------------------
   tellable: [$tell]
-  question_word: [a question, the question, some questions, a quiz, a riddle, my question, a question of mine]
+  question_word: [a question, the question, some questions, a quiz, a riddle, my question,
+                  a question of mine, a few questions, their question, the quiz]
   wh: [how many, the number of]
+  # A plain question (no "tell me": person=me only when said).
+  qask: ["", "", "", "", "", "robot,", "hey,", do you know, "quick question,", i wonder,
+         any idea, "hey robot,", "so,", "okay,", "excuse me,"]
+  prop: [name, gesture, pose, age, height, shirt colour, shirt color, favourite drink,
+         favorite drink, hair colour, jacket colour]
+  state: [$gesture, $pose]
 
 commands:
   motion:
@@ -60,87 +179,234 @@ commands:
     - $ask (go|move|drive) (through|across) the {source $room} to the {destination $place}
     - $ask return to the {destination $place}
     - $ask $go {destination @place}
+    # more verbs and word orders
+    - $ask $go_to the {destination $where} (please|now|quickly|real quick|for a second|)
+    - $ask $go_to the {destination $room_any}
+    - $ask $go_to the {destination $furniture} in the $room
+    - $ask $go_to the $hes {destination $where}
+    - $ask (enter|visit|reach|check out|go into|step into) the {destination $room_any}
+    - $ask from the {source $where}, $go_to the {destination $where}
+    - $ask $go_to the {destination $where} from the {source $where}
+    - $ask (go|head|move) (over|) {destination (there|here)}
+    - $ask (come|get) (back|) over {destination here} (please|now|)
+    - $ask $go_to the {destination $where} (through|via|by way of) the {source $room}
+    - (your next stop is|i need you in|i need you at|please be at|you should be in) the {destination $where} (now|soon|in five minutes|)
+    # self-corrections: the corrected-away place is no slot
+    - $ask $go_to the $room, $correction the {destination $room}
+    - $ask $go_to the $where, $correction (to|) the {destination $where}
+    - $ask $go_to the $hes_mid the {destination $room_any}
+    - $ask (go|head|come|get|move) (back|over|) {destination @place} (again|once more|too|as well|)
   meet:
     - $ask $meet_v {person $person_any}
-    - $ask $meet_v {person $name} $at_loc the {destination $where}
+    - $ask $meet_v {person $person_name} $at_loc the {destination $where}
     - $ask $meet_v the {person $person_desc} $at_loc the {destination $where}
-    - $ask $meet_v {person $name} (who|that) is (waiting|standing|sitting) $at_loc the {destination $where}
+    - $ask $meet_v {person $person_name} (who|that) is (waiting|standing|sitting) $at_loc the {destination $where}
     - $ask $meet_v {person $person_any} {destination (there|here)}
     - $ask $meet_v the {person person} {destination @place}
-    - $ask (ask|) {person $name} (for|) (their|his|her) name $at_loc the {destination $where}
+    - $ask ask {person $person_name} (for|) (their|his|her) name $at_loc the {destination $where}
     - $ask $meet_v {person @person}
+    # more verbs, described people, fronted places
+    - $ask $meet_v {person $person_np} $at_loc the {destination $where}
+    - $ask $meet_v {person $person_np}
+    - $ask (introduce yourself|present yourself|say who you are) to {person $person_any}
+    - $ask (introduce yourself|present yourself) to {person $person_any} $at_loc the {destination $where}
+    - (in|at) the {destination $room_any}, $ask $meet_v {person $person_any}
+    - $ask $meet_v {person $person_name}, (who is|they are|who's waiting) (in|at) the {destination $where}
+    - $ask ask {person $person_np} (for|) (their|his|her) name
+    - $ask $meet_v (our|my|the) (new|) (guest|visitor|neighbour|friend) {person $person_name} $at_loc the {destination $where}
+    - $ask $meet_v $person_name, $correction {person $person_name}
+    - $ask $meet_v {person @person} $at_loc the {destination $where}
+    - $ask $meet_v {person @person} {destination @place}
+    - $ask (say hello|say hi|wave) to {person @person} (again|too|as well|)
   grasp:
     - $ask $grasp_v $det {object $object_any}
     - $ask $grasp_v $det {object $object_any} $from_loc the {source $placement}
-    - $ask $grasp_v $det {object $object_any} (that is|which is|lying|standing|) $on_loc the {source $placement}
+    - $ask $grasp_v $det {object $object_any} (that is|which is|lying|standing|) $on_at the {source $placement}
     - $ask $grasp_v {object @object}
     - $ask $grasp_v {object @object} $from_loc the {source $placement}
-    - $ask $grasp_v the (biggest|smallest|heaviest|lightest|largest|thinnest) {object $category_singular} $from_loc the {source $placement}
+    - $ask $grasp_v the {object $superl $category_singular} $from_loc the {source $placement}
     - $ask $grasp_v (a|an|one|any) {object $category_singular} $from_loc the {source $where}
     - $ask (pick|lift) the {object $object_any} up
     - $ask $grasp_v {object (it|them)}
+    # more verbs, selections, related objects, possessives
+    - $ask $grasp_v the {object $object_sel} $from_loc the {source $furniture}
+    - $ask $grasp_v the {object $object_sel} (on|in|at) the {source $furniture}
+    - $ask $grasp_v the {object $object_rel}
+    - $ask $grasp_v the {object $object_rel} $on_loc the {source $furniture}
+    - $ask $grasp_v the {object $object_rel} $from_loc the {source $furniture}
+    - $ask $grasp_v $owner {object $object_any}
+    - $ask $grasp_v $owner {object $object_any} $from_loc the {source $furniture}
+    - $ask $grasp_v $det {object $object_any} $from_loc the {source $furniture} (in|of) the $room
+    - $ask (take|get|lift) $owner {object $object_any} (off|out of|from) the {source $furniture}
+    # fronted places
+    - $from_loc the {source $furniture}, $ask $grasp_v $det {object $object_any}
+    - (on|in|at) the {source $furniture}, $ask $grasp_v the {object $object_rel}
+    # fillers and self-corrections
+    - $ask $grasp_v the $hes_mid the {object $object_any}
+    - $ask $grasp_v the $obj_name, $correction the {object $object_any}
+    - $ask $grasp_v the {object $object_any} from the $furniture, $correction (from|) the {source $furniture}
+    - $ask $hes $grasp_v $det {object $object_any} $hes $from_loc the {source $furniture}
+    - $ask $grasp_v {object @object} (from|) {source @place}
   place:
     - $ask $place_v $det {object $object_any} $on_loc the {destination $placement}
     - $ask $place_v {object @object} $on_loc the {destination $placement}
-    - $ask $place_v {object @object} (down|) (there|here|)
+    - $ask $place_v {object @object} down (please|now|)
     - $ask $place_v {object @object} $on_loc the {destination $placement} in the $room
     - $ask $place_v $det {object $object_any} $on_loc the {destination $placement} (please|now|)
     - $ask (store|arrange|stow|keep) the {object $object_any} $on_loc the {destination $placement}
     - $ask $place_v {object @object} {destination (there|here)}
     - $ask (throw|toss) the {object $object_any} (in|into) the {destination $placement}
+    # more verbs, possessives, related objects
+    - $ask $place_v $owner {object $object_any} $on_loc the {destination $furniture}
+    - $ask $place_v the {object $object_rel} $on_loc the {destination $furniture}
+    - $ask $place_v the {object $object_sel} $on_loc the {destination $furniture}
+    - $ask (set|put|lay) $det {object $object_any} down (on|in|at) the {destination $furniture}
+    - $ask (return|put back) the {object $object_any} (to|on|in) the {destination $furniture}
+    - $ask (put away|tidy away|clear away|stash away) the {object $object_any} (in|on|into) the {destination $furniture}
+    - $ask (hang|drape) $det {object $object_any} (on|over) the {destination $furniture}
+    - $ask $place_v {object @object} (back|) (on|in|into|onto) the {destination $furniture}
+    - $ask $place_v {object @object} (right|) (next to|beside|near) the {destination $furniture}
+    - $ask $place_v {object @object} on the $furniture, $correction (on|in) the {destination $furniture}
+    - $ask $place_v the $hes_mid {object $object_any} $on_loc the {destination $furniture}
+    - $ask $place_v the $obj_name, $correction the {object $object_any}, $on_loc the {destination $furniture}
+    - (on|in) the {destination $furniture}, $ask $place_v $det {object $object_any}
+    - $ask $place_v {object @object} {destination @place}
   take:
     - $ask $bring_v {person $pron_me} $det {object $object_any}
     - $ask $bring_v {person $pron_me} $det {object $object_any} $from_loc the {source $placement}
-    - $ask $bring_v $det {object $object_any} to {person $person_any}
-    - $ask $deliver_v $det {object $object_any} to {person $name} $at_loc the {destination $where}
+    - $ask $deliver_v $det {object $object_any} to {person $person_any}
+    - $ask $deliver_v $det {object $object_any} to {person $person_name} $at_loc the {destination $where}
     - $ask $deliver_v $det {object $object_any} to the {person $person_desc} $at_loc the {destination $where}
-    - $ask $bring_v $det {object $object_any} $from_loc the {source $placement} to the {destination $placement}
+    - $ask $carry_v $det {object $object_any} $from_loc the {source $placement} to the {destination $placement}
     - $ask (take|carry|move|bring|transport) $det {object $object_any} from the {source $where} to the {destination $where}
-    - $ask $bring_v $det {object $object_any} to the {destination $where}
-    - $ask $bring_v {object @object} to {person $person_any}
-    - $ask $bring_v {object @object} to {person $pron_me}
+    - $ask $carry_v $det {object $object_any} to the {destination $where}
+    - $ask $deliver_v {object @object} to {person $person_any}
+    - $ask $deliver_v {object @object} to {person $pron_me}
     - $ask $bring_v {person $pron_me} {object @object}
-    - $ask $deliver_v {object @object} to {person $name} $at_loc the {destination $where}
+    - $ask $deliver_v {object @object} to {person $person_name} $at_loc the {destination $where}
     - $ask $deliver_v {object @object} to {person @person}
-    - $ask $bring_v {object @object} to the {destination $where}
+    - $ask $carry_v {object @object} to the {destination $where}
     - $ask $deliver_v {object @object} to the {person $person_desc} $at_loc the {destination $where}
-    - $ask $bring_v {person $name} $det {object $object_any}
+    - $ask $bring_v {person $person_name} $det {object $object_any}
     - $ask $bring_v {person $pron_me} $det {object $object_any} (from|in) the {source $room}
-    - $ask $bring_v {person $pron_me} (something to drink|something to eat|something) $from_loc the {source $placement}
+    - $ask $bring_v {person $pron_me} {object (something to drink|something to eat|something)} $from_loc the {source $placement}
     - $ask (serve|offer) $det {object $object_any} to {person $person_any}
-    - $ask $bring_v {object (it|them)} {destination (here|there)}
+    - $ask $carry_v {object (it|them)} {destination (here|there)}
+    # wishes (~): no "me" said, no person slot; context (other) when a later command refers
+    # back to what they name ("i need my wallet, bring it to me")
+    - ~ $hes $wish (a|some|the|another|) {object $object_any} (please|now|right now|)
+    - ~ $wish (a|some|the|) {object $object_any} $from_loc the {source $furniture}
+    - ~ $wish (the|my|) {object $object_any} (that is|which is|) (on|in|inside|on top of) the {source $furniture}
+    - ~ $wish (a|some|the|) {object $object_any} (in|at) the {destination $room}
+    - ~ $wish my {object $object_any}
+    - (i want|i need|i'd like|i would like) you to $bring_v {person $pron_me} $det {object $object_any}
+    - (i want|i need|i'd like|i would like) (the|a|an|some|) {object $object_any} (brought|delivered|taken) to the {destination $where}
+    # selections, related objects, possessives
+    - $ask $bring_v {person $pron_me} the {object $object_sel} $from_loc the {source $furniture}
+    - $ask $bring_v {person $pron_me} the {object $object_rel}
+    - $ask $bring_v {person $pron_me} the {object $object_rel} $from_loc the {source $furniture}
+    - $ask $bring_v {person $pron_me} $owner {object $object_any}
+    - $ask $deliver_v $owner {object $object_any} to {person $person_any}
+    - $ask $bring_v {person $person_name} $owner {object $object_any} $from_loc the {source $furniture}
+    - $ask $fetch_v $det {object $object_any} for {person $pron_me}
+    - $ask $fetch_v the {object $object_rel} for {person $person_any}
+    - $ask $fetch_v $det {object $object_any} $from_loc the {source $furniture} for {person $pron_me}
+    - $ask $carry_v $det {object $object_any} (over|back|) {destination here}
+    - $ask $deliver_v $det {object $object_any} to {person $person_np} $at_loc the {destination $where}
+    - $ask $deliver_v $det {object $object_any} to {person $person_np}
+    - $ask $bring_v {person $person_any} $det {object $object_any} $from_loc the {source $furniture}
+    - $ask $deliver_v $det {object $object_any} from the {source $furniture} to {person $person_any}
+    # fronted places
+    - $from_loc the {source $furniture}, $ask $bring_v {person $pron_me} $det {object $object_any}
+    - $from_loc the {source $furniture}, $ask $deliver_v $det {object $object_any} to {person $person_any}
+    - (in|at) the {destination $room_any}, $ask $deliver_v $det {object $object_any} to {person $person_any}
+    # people in context
+    - $ask $bring_v {person @person} $det {object $object_any}
+    - $ask $bring_v {person @person} $det {object $object_any} $from_loc the {source $furniture}
+    - $ask $deliver_v $det {object $object_any} to {person @person}
+    - $ask $bring_v {person @person} {object @object}
+    - $ask $deliver_v {object @object} to {person @person} {destination @place}
+    # fillers and self-corrections
+    - $ask $bring_v {person $pron_me} the $hes_mid the {object $object_any}
+    - $ask $bring_v {person $pron_me} the $obj_name, $correction the {object $object_any}
+    - $ask $bring_v {person $pron_me} $hes $det {object $object_any} $hes $from_loc the {source $furniture}
+    - $ask $deliver_v $det {object $object_any} to $person_name, $correction to {person $person_name}
+    - $ask $carry_v {object @object} to the $where, $correction to the {destination $where}
   tell:
     - $ask $tell_v {person $pron_me} {what_to_tell $tellable}
-    - $ask $tell_v {what_to_tell $tellable} to {person $person_any}
-    - $ask $tell_v {what_to_tell $tellable} to {person $name} $at_loc the {destination $where}
-    - $ask $tell_v {what_to_tell $tellable} to the {person $person_desc} $at_loc the {destination $where}
-    - $ask $tell_v {person $name} {what_to_tell $tellable}
-    - $ask $tell_v {person $pron_me} {what_to_tell $wh} {object $category} there are $on_loc the {destination $placement}
-    - $ask $tell_v {person $pron_me} {what_to_tell $wh} {object $object} (are|there are|you can see|are there) $on_loc the {destination $where}
-    - $ask (count|find out) {what_to_tell how many} {object $category} (are|there are) $on_loc the {destination $placement}
-    - $ask $tell_v {person $pron_me} {what_to_tell $wh} {person (people|persons|men|women|children|guests)} (are|there are) $pose in the {destination $room}
-    - $ask $tell_v {person $pron_me} the {what_to_tell (name|gesture|pose|shirt colour|age|height)} of the {person $person_desc} $at_loc the {destination $where}
-    - $ask $tell_v {person $pron_me} (what|which) is the {what_to_tell (biggest|smallest|heaviest|lightest|largest|thinnest) (object|thing)} $on_loc the {destination $placement}
-    - $ask $tell_v {person $pron_me} (what|which) is the {what_to_tell (biggest|smallest|heaviest|lightest)} {object $category_singular} $on_loc the {destination $placement}
+    - $ask $tell_to_v {what_to_tell $tellable} to {person $person_any}
+    - $ask $tell_to_v {what_to_tell $tellable} to {person $person_name} $at_loc the {destination $where}
+    - $ask $tell_to_v {what_to_tell $tellable} to the {person $person_desc} $at_loc the {destination $where}
+    - $ask $tell_v {person $person_name} {what_to_tell $tellable}
+    - $ask $tell_v {person $pron_me} {what_to_tell $wh} {object $category} there are $on_at the {destination $placement}
+    - $ask $tell_v {person $pron_me} {what_to_tell $wh} {object $plural_thing} (are|there are|you can see|are there) $on_at the {destination $where}
+    - $ask (count|find out) {what_to_tell how many} {object $plural_thing} (are|there are) $on_at the {destination $placement}
+    # the counted people take the description that follows "are" as the object (annotation.md)
+    - $ask $tell_v {person $pron_me} {what_to_tell how many $people_pl} (are|there are) {object $state} in the {destination $room}
+    - $ask $tell_v {person $pron_me} the {what_to_tell $prop of the $person_desc} $at_loc the {destination $where}
+    - $ask $tell_v {person $pron_me} (what|which) is the {what_to_tell $superl} {object $thing} $on_at the {destination $furniture}
+    - $ask $tell_v {person $pron_me} (what|which) is the {what_to_tell $superl} {object $category_singular} $on_at the {destination $furniture}
     - $ask $tell_v {person @person} {what_to_tell $tellable}
-    - $ask $tell_v {what_to_tell $tellable} to the {person person} {destination @place}
-    - $ask (introduce yourself|present yourself) to {person $person_any}
-    - $ask $tell_v {person $pron_me} {what_to_tell where} the {object $object} is
-    - $ask $tell_v {person $pron_me} {what_to_tell (whether|if)} there is $det {object $object_any} $on_loc the {destination $placement}
+    - $ask $tell_to_v {what_to_tell $tellable} to the {person person} {destination @place}
+    - $ask $tell_v {person $pron_me} {what_to_tell where} the {object $object_any} is
+    - $ask $tell_v {person $pron_me} {what_to_tell (whether|if)} there is $det {object $object_any} $on_at the {destination $placement}
+    # questions without a command verb (person=me only when said)
+    - $qask {what_to_tell who} (is|is there|is currently|is right now|is hanging out|is waiting) $at_loc the {destination $where}
+    - $qask {what_to_tell who} is (in|inside|at|near|by|next to) the {destination $room_any} (right now|now|at the moment|today|)
+    - $qask {what_to_tell who} (is|are) (sitting|standing|waiting|lying|hanging out) (in|at|on|near) the {destination $where}
+    - $qask $at_loc the {destination $room_any}, {what_to_tell who} is there
+    - $ask $tell_v {person $pron_me} {what_to_tell who} is $at_loc the {destination $where}
+    - $qask (what|which) is the {what_to_tell $superl} {object $thing} $on_at the {destination $furniture}
+    - $qask (what's|what is|which is) the {what_to_tell $superl} {object $category_singular} (that is|we have|) $on_at the {destination $furniture}
+    - $qask $on_at the {destination $furniture}, (what|which) is the {what_to_tell $superl} {object ($thing|$category_singular)}
+    - $qask {what_to_tell (which|what)} {object $category_singular} is $on_at the {destination $furniture}
+    - $qask {what_to_tell (which|what)} {object $category} are (there|) $on_at the {destination $furniture}
+    - $qask {what_to_tell what} (is|do you see|can you see|have we got|do we have) $on_at the {destination $furniture}
+    - $qask {what_to_tell how many} {object $plural_thing} (are there|are|do you see|can you see|do we have) $on_at the {destination $where}
+    - $qask $on_at the {destination $where}, {what_to_tell how many} {object $plural_thing} (are there|do you see|can you count)
+    - $qask {what_to_tell how many} {object ($people_pl|$pose_adj $people_pl|$gesture_adj $people_pl|$people_pl wearing $clothes)} (are there|are|do you see) $at_loc the {destination $room_any}
+    - $qask {what_to_tell how many $people_pl} (are|are currently) {object $state} $at_loc the {destination $room_any}
+    - $qask {what_to_tell how many $people_pl} (in|at) the {destination $room_any} are (wearing {object $clothes}|{object $state})
+    - $qask {what_to_tell where} (is|are) the {object $object_any}
+    - $qask {what_to_tell where} (is|are) $owner {object $object_any}
+    - $qask {what_to_tell where} (can i find|did you put|did i leave|do we keep|should i look for) (the|my|our) {object $object_any}
+    - $qask what is the {what_to_tell $prop of the $person_desc} $at_loc the {destination $where}
+    - $ask $tell_to_v the {what_to_tell $prop of the $person_desc $at_loc the $where} to {person $person_np} $at_loc the {destination $where}
+    - $ask $tell_v {person $person_name} the {what_to_tell $prop of the $person_desc} $at_loc the {destination $where}
+    - $ask (check and|) $tell_v {person $pron_me} {what_to_tell (what|which $category_singular)} is $on_at the {destination $furniture}
+    - $ask $tell_v {person $pron_me} {what_to_tell how many} {object $plural_thing} $hes (are|there are) $on_at the {destination $where}
+    - $ask let {person $pron_me} know {what_to_tell where} the {object $object_any} is
+    - $ask $tell_v {person $person_name} $at_loc the {destination $where} {what_to_tell $tellable}
+    - $ask $tell_v {person @person} {what_to_tell who} is $at_loc the {destination $where}
+    - $ask $tell_v {person @person} {what_to_tell where} the {object $object_any} is
+    - $ask $tell_v {person $pron_me} {what_to_tell what} is {destination @place}
   answer:
     - $ask $answer_v $question_word
     - $ask $answer_v $question_word (of|from|to) {person $person_any}
-    - $ask $answer_v $question_word (of|from|to) {person $name} $at_loc the {destination $where}
+    - $ask $answer_v $question_word (of|from|to) {person $person_name} $at_loc the {destination $where}
     - $ask $answer_v $question_word (of|from|to) the {person $person_desc} $at_loc the {destination $where}
     - $ask $answer_v $question_word to the {person person} {destination @place}
     - $ask $answer_v {person @person} $question_word
-    - $ask $answer_v (the|) $question_word of {person @person}
+    - $ask $answer_v $question_word of {person @person}
     - $ask (let|allow) {person $person_any} (to|) ask you a question and answer it
+    # more verbs, described people, fronted places
+    - $ask $answer_v $question_word (of|from) {person $person_np}
+    - $ask $answer_v $question_word (of|from) {person $person_np} $at_loc the {destination $where}
+    - $ask (help|assist) {person $person_any} with (a|their|his|her|some) (question|questions|quiz)
+    - $ask (help|assist) {person $person_any} with (a|their|his|her|some) (question|questions) $at_loc the {destination $where}
+    - (in|at) the {destination $room_any}, $ask $answer_v $question_word (of|from) {person $person_any}
+    - $ask (see|find out) what {person $person_any} (wants to know|is asking|needs to know) and (answer|reply)
+    - $ask (answer|reply to|respond to) {person $person_any} $at_loc the {destination $where}
+    - $ask (answer|reply to|respond to) whatever {person $person_any} (asks|asks you|wants to know)
+    - $ask (answer|respond to) {person @person} $at_loc the {destination $where}
+    - $ask (take|handle|deal with) $question_word (of|from) {person $person_any}
+    - $ask $answer_v $question_word (of|from) $person_name, $correction (of|from) {person $person_name}
+    - $ask $answer_v $hes $question_word (of|from) {person @person} {destination @place}
   find:
     - $ask $find_v $det {object $object_any}
     - $ask $find_v $det {object $object_any} $at_loc the {destination $where}
-    - $ask $find_v {person $name}
-    - $ask $find_v {person $name} $at_loc the {destination $where}
+    - $ask $find_v {person $person_name}
+    - $ask $find_v {person $person_name} $at_loc the {destination $where}
     - $ask $find_v $det {person $person_desc} $at_loc the {destination $where}
     - $ask $find_v $det {person $person_desc}
     - $ask $find_v {object @object} $at_loc the {destination $where}
@@ -148,12 +414,39 @@ commands:
     - $ask $find_v {person @person}
     - $ask (see if|check if|check whether) there is $det {object $object_any} $at_loc the {destination $where}
     - $ask $find_v (a|an|one|any) {object $category_singular} $at_loc the {destination $where}
-    - $ask (look|search) for {person $name} in the {destination $room}
+    - $ask (look|search) for {person $person_name} in the {destination $room}
     - $ask (look|search) for $det {object $object_any} {destination (there|here)}
     - $ask $find_v the {person person} {destination @place}
+    # "search the garage for a hammer", "look in the kitchen for mary"
+    - $ask $search_v the {destination $where} for $det {object $object_any}
+    - $ask $search_v the {destination $room_any} for {person $person_any}
+    - $ask $look_v (in|around|inside|through|on|at) the {destination $where} for $det {object $object_any}
+    - $ask $look_v (in|around|inside|at) the {destination $room_any} for {person $person_any}
+    - $ask $search_v the {destination $room_any} to (find|locate|spot) $det {object $object_any}
+    # described people and objects, possessives
+    - $ask $find_v {person $person_np}
+    - $ask $find_v {person $person_np} $at_loc the {destination $where}
+    - $ask $find_v the {object $object_rel}
+    - $ask $find_v the {object $object_rel} $at_loc the {destination $where}
+    - $ask $find_v the {object $object_sel} $at_loc the {destination $where}
+    - $ask $find_v $owner {object $object_any}
+    - $ask $find_v $owner {object $object_any} $at_loc the {destination $where}
+    - $ask (see|check) (if|whether) {person $person_name} is $at_loc the {destination $where}
+    - $ask (check|see) (if|whether) there is {person (anyone|anybody|someone|somebody)} $at_loc the {destination $room_any}
+    # fronted places
+    - (in|at|on) the {destination $where}, $ask $find_v $det {object $object_any}
+    - (in|at) the {destination $room_any}, $ask $find_v {person $person_any}
+    # fillers and self-corrections
+    - $ask $find_v the $hes_mid {object $object_any}
+    - $ask $find_v $det {object $object_any} in the $room, $correction in the {destination $room_any}
+    - $ask $find_v $person_name, $correction {person $person_name}, $at_loc the {destination $where}
+    - $ask $hes $find_v {person $person_any} $hes $at_loc the {destination $where}
+    - $ask $search_v {destination @place} for $det {object $object_any}
+    - $ask $find_v {person @person} $at_loc the {destination $where}
+    - $ask $look_v for {object @object} (in|around) the {destination $where}
   guide:
     - $ask $guide_v {person $person_any} to the {destination $where}
-    - $ask $guide_v {person $name} from the {source $where} to the {destination $where}
+    - $ask $guide_v {person $person_name} from the {source $where} to the {destination $where}
     - $ask $guide_v the {person $person_desc} from the {source $where} to the {destination $where}
     - $ask $guide_v {person @person} to the {destination $where}
     - $ask $guide_v {person @person} (back|) to {destination (here|there)}
@@ -161,16 +454,48 @@ commands:
     - $ask $guide_v {person $person_any} to (the|) {destination (exit|entrance|door|front door)}
     - $ask (help|assist) {person $person_any} to (get|go) to the {destination $where}
     - $ask $guide_v {person @person} from the {source $where} to the {destination $where}
+    # described people; the person's place now is the source
+    - $ask $guide_v {person $person_np} to the {destination $where}
+    - $ask $guide_v the {person $person_desc} $at_loc the {source $where} to the {destination $where}
+    - $ask $guide_v {person $person_name} $at_loc the {source $where} to the {destination $where}
+    - $ask (show|give) {person $person_any} the way to the {destination $where}
+    - $ask (show|give) {person $person_any} the way from the {source $where} to the {destination $where}
+    - $ask $guide_v {person $person_any} (over|all the way|back|) to the {destination $where} (please|now|)
+    - $ask (take|bring|walk|lead) {person $person_any} (out|outside|out of the house)
+    - $ask (lead|take|escort) {person $person_any} out of the {source $room_any}
+    - $ask (help|assist) {person $person_np} (to|) (find|reach|get to) the {destination $where}
+    - $ask (lead|show) the way to the {destination $where} for {person $person_any}
+    - from the {source $where}, $ask $guide_v {person $person_any} to the {destination $where}
+    - $ask $guide_v {person $person_any} to the $where, $correction to the {destination $where}
+    - $ask $guide_v {person $person_any} $hes to the $hes {destination $where}
+    - $ask $guide_v {person @person} (over|back|) {destination @place}
+    - $ask (show|give) {person @person} the way to the {destination $where}
   follow:
     - $ask $follow_v {person $pron_me}
     - $ask $follow_v {person $person_any}
-    - $ask $follow_v {person $name} to the {destination $where}
-    - $ask $follow_v {person $name} from the {source $where} to the {destination $where}
+    - $ask $follow_v {person $person_name} to the {destination $where}
+    - $ask $follow_v {person $person_name} from the {source $where} to the {destination $where}
     - $ask $follow_v {person @person}
     - $ask $follow_v {person @person} to the {destination $where}
-    - $ask $follow_v the {person $person_desc} $at_loc the {destination $where}
+    # where the person is now is the source (annotation.md: "follow the person at the exit")
+    - $ask $follow_v the {person $person_desc} $at_loc the {source $where}
     - $ask $follow_v {person $pron_me} (around|) (please|now|)
     - $ask (stay with|come with|walk with) {person $pron_me}
+    # more verbs, described people, destinations
+    - $ask $follow_v {person $person_np}
+    - $ask $follow_v {person $person_np} $at_loc the {source $where}
+    - $ask $follow_v {person $person_np} to the {destination $where}
+    - $ask $follow_v {person $person_name} $at_loc the {source $where}
+    - $ask $follow_v the {person $person_desc} from the {source $where} to the {destination $where}
+    - $ask $follow_v {person $person_any} (all the way|) (to|into) the {destination $room_any}
+    - $ask $follow_v {person $pron_me} (to|into) the {destination $where}
+    - $ask (come|walk|go) (with|behind|after) {person $pron_me} (to|into) the {destination $where}
+    - $ask (come along with|come along behind|tag along with|stay behind) {person $pron_me}
+    - $ask $follow_v {person $person_any} (wherever|anywhere) (they go|she goes|he goes)
+    - $ask $follow_v $person_name, $correction {person $person_name}
+    - $ask $follow_v $hes {person $person_np} $hes
+    - $ask $follow_v {person @person} from {source @place} to the {destination $where}
+    - $ask $follow_v {person @person} (all the way|) {destination @place}
 
 # Out-of-domain requests and context statements: action "other", no slots. A slot inside one
 # only marks a possible antecedent ("i lost my {object wallet}, find it").
@@ -194,7 +519,7 @@ other:
   - (my|the) (guests|friends|parents|kids|children|family) (are coming|will arrive|are here|are hungry) (soon|tonight|today|)
   - (there is|there's) (a party|a meeting|a game|a storm) (tonight|today|tomorrow|)
   - (what time is it|how are you|who are you|what is your name|do you like music|are you a robot)
-  - (how much|how far|how long|how old) (is the moon|is paris|does it take|is this house|is the sun)
+  - (how much|how far|how long|how old) (is the moon|is paris|does it take|is the sun|is the eiffel tower)
   - $ask (remind me|set an alarm|set a timer|schedule a meeting) (at|for|in) (seven|ten minutes|noon|tomorrow)
   - $ask (check|read) (my email|the news|the weather forecast|my messages|the calendar)
   - $ask (fix|repair|paint|build) (the|a) (chair|table|door|fence|shelf|bike|car)
@@ -202,13 +527,46 @@ other:
   - (thank you|thanks|good job|well done|hello|hi robot|good morning|good night|goodbye|never mind|forget it|stop)
   - $ask (iron|fold|sew) (the|my) (shirt|clothes|pants|towels)
   - the {object $object} is (broken|empty|dirty|missing|on the floor|gone|expensive)
-  - (we|i) (need|want|ran out of) (more|some|) {object $object}
+  - (we|i) (ran out of|have no more|used up all the) {object $object}
+  - (we are|we're|i am|i'm) (out of|all out of) {object $object}
+  # world knowledge and chit-chat: questions, but not about the house
+  - who (invented the telephone|discovered penicillin|wrote hamlet|painted the mona lisa|built the pyramids|invented the light bulb|was the first man on the moon)
+  - (what|which) is the (biggest planet|longest river|tallest mountain|hottest desert|largest ocean|smallest country|oldest city|fastest animal) (in the world|on earth|)
+  - how many (legs does a spider have|days are there in a year|players are on a soccer team|planets are in the solar system|continents are there|hours are in a day)
+  - where is (paris|the eiffel tower|mount everest|brazil|the sahara|tokyo) (located|)
+  - (who is|who's) (your favourite singer|the best football player|the president of france|the king of spain)
+  - (what is|what's) (your favorite movie|the best football team|the meaning of life|your favourite food)
+  - (how are you doing|how is it going|what's up|how was your day|are you happy|do you have feelings|can you dream|do you sleep|are you smart)
+  - (what|which) (country|team) won the world cup (in two thousand eighteen|last time|)
+  - (what|which) (country|city) has the (largest|smallest) population (in the world|in europe|)
+  - (do you|can you) (speak|understand) (french|spanish|chinese|german|sign language)
+  - (do you|would you) like (pizza|jokes|cats|the rain|music|football)
+  - (what is|what's) (two plus two|ten times three|the square root of nine|a black hole|gravity|the speed of light)
+  # context statements: the slots mark what a later command may refer to (@person, @object, @place)
+  - "{person $person_name} is (at|in|by|near|waiting at|waiting in|standing at|sitting on|sitting at|next to) the {destination $where}"
+  - "{person $person_name} (just arrived|is here|is new here|is visiting us|is our guest today|is coming over)"
+  - "{person $person_name} (is|looks|seems|said they are) (thirsty|hungry|tired|lost|bored|cold)"
+  - (my|our) (friend|guest|sister|brother|colleague|neighbour|boss|son|daughter) {person $person_name} is (here|waiting|visiting|coming)
+  - (there is|there's) (a|an|some) {person $person_desc} (at|in|by|near) the {destination $where}
+  - (my|the|our) {object $object_any} is (on|in|under|next to|somewhere in|behind) the {destination $where}
+  - (there is|there's) (a|an|some) {object $object_any} (on|in|under|next to) the {destination $where}
+  - (i think|i guess|maybe) (my|the) {object $object_any} is (in|on) the {destination $where}
+  - "{person $person_name} (left|forgot|lost|dropped) (their|his|her) {object $object_any} (in|on) the {destination $where}"
+  - (i|we) (bought|got|ordered) (a|an|some) (new|) {object $object_any} (today|yesterday|)
+  - the {destination $room_any} is (a mess|dirty|too dark|cold|locked|where we eat)
+  - (this|that) is (my|our) {object $object_any}
+  - "{person $person_name} (likes|loves|prefers|always drinks) {object $object}"
+  - (i|we) (never use|don't need|don't like) the {object $object_any}
+  - (um|uh|hmm|well|okay|so) (let me think|wait a second|hold on|one moment|just a sec)
 
 # How commands of one instruction are joined; connectives belong to no command.
 connectives: [and, and, and then, then, ",", ", then", ", and", after that, afterwards, next,
-              ", and then", and after that, "", "", also, ", next", once done, finally]
+              ", and then", and after that, "", "", also, ", next", once done, finally,
+              and when you're done, and also, after you do that, "when you're done,", "and, um,",
+              plus, and then please, once you're there, "then,", "okay, and"]
 # Said before the first command; they belong to no command either.
 prefixes: [hey robot, robot, please, um, uh, okay robot, excuse me, hi, hello robot, listen,
-           so, well, ok, hey, "robot,"]
+           so, well, ok, hey, "robot,", hey there, "excuse me, robot", sorry, "um, excuse me",
+           hi there, "okay, so", "right,"]
 # Said between commands by hesitant speakers.
-fillers: [um, uh, er, hmm, please]
+fillers: [um, uh, er, hmm, please, like, you know, "okay,", i mean]

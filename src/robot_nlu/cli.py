@@ -70,7 +70,12 @@ def cmd_train(args) -> int:
         cfg.data = replace(cfg.data, train=args.train_size)
     if args.epochs:
         cfg.training = replace(cfg.training, epochs=args.epochs)
-    gold = {Path(f).stem: read_jsonl(f) for f in args.eval or []}
+    if args.eval is None:
+        from robot_nlu.data.domain import load_domain
+        from robot_nlu.evaluation.devsets import real_dev_sets
+        gold = real_dev_sets(load_domain(cfg.domain))
+    else:
+        gold = {Path(f).stem: read_jsonl(f) for f in args.eval}
     command = args.record_command or "python -m robot_nlu " + " ".join(args.argv)
     metrics = train(cfg, args.out, progress=not args.quiet, command=command, evaluate_on=gold)
     print(f"trained {cfg.domain} in {metrics.train_seconds} s -> {args.out}")
@@ -93,19 +98,23 @@ def _score_table(sets: dict) -> str:
 
 def cmd_evaluate(args) -> int:
     from robot_nlu.data.records import read_jsonl
+    from robot_nlu.evaluation.devsets import default_sets
     from robot_nlu.evaluation.harness import evaluate_parser
     from robot_nlu.nlu.parser import Parser
     from robot_nlu.nlu.runtime import tune_for_parsing
     tune_for_parsing(1)
     parser = Parser.load(args.model)
-    results = {}
-    for gold_file in args.gold:
-        results[Path(gold_file).stem] = evaluate_parser(parser, read_jsonl(gold_file), strict=args.strict)
+    if args.gold:
+        sets = {Path(f).stem: read_jsonl(f) for f in args.gold}
+    else:
+        sets = default_sets(args.model, parser.domain)
+    results = {name: evaluate_parser(parser, gold, strict=args.strict) for name, gold in sets.items()}
     print(_score_table(results))
     for name, m in results.items():
         print(f"\n== {name}: per slot")
         for slot, s in m.per_slot.items():
             print(f"  {slot:<14} precision {s.precision:.3f} recall {s.recall:.3f} support {s.support}")
+        print(f"== {name}: false rejection {_rate(m.false_rejection)}, false acceptance {_rate(m.false_acceptance)}")
         print(f"== {name}: action confusion (gold -> predicted)")
         for (gold_a, pred_a), count in m.confusion.items():
             if gold_a != pred_a:
@@ -115,7 +124,19 @@ def cmd_evaluate(args) -> int:
             print(f"  {f.id}: {f.text}\n    gold: {_cfr(f.gold)}\n    pred: {_cfr(f.predicted)}")
     if args.json:
         Path(args.json).write_text(json.dumps({name: m.to_json() for name, m in results.items()}, indent=2))
+    if args.failures:
+        with open(args.failures, "w", encoding="utf-8") as fh:
+            for name, m in results.items():
+                for f in m.failures:
+                    fh.write(json.dumps({"set": name, "id": f.id, "text": f.text, "gold": _cfr(f.gold),
+                                         "predicted": _cfr(f.predicted), "gold_commands": f.gold,
+                                         "predicted_commands": f.predicted}, ensure_ascii=False) + "\n")
+        print(f"\n{sum(len(m.failures) for m in results.values())} failing instructions -> {args.failures}")
     return 0
+
+
+def _rate(value) -> str:
+    return "n/a" if value is None else f"{value:.3f}"
 
 
 def _cfr(gold_commands: list) -> str:
@@ -270,7 +291,8 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--seed", type=_at_least(0))
     t.add_argument("--train-size", type=_at_least(1), help="training instructions (overrides the config)")
     t.add_argument("--epochs", type=_at_least(1))
-    t.add_argument("--eval", nargs="*", help="gold JSONL files to score the bundle on (never trained on)")
+    t.add_argument("--eval", nargs="*", help="gold JSONL files to score the bundle on, never trained on "
+                                               "(default: the domain's real dev sets; none: --eval alone)")
     t.add_argument("--out", required=True)
     t.add_argument("--quiet", action="store_true", help="no progress bars")
     t.add_argument("--record-command", help=argparse.SUPPRESS)
@@ -278,7 +300,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     e = sub.add_parser("evaluate", help="score a bundle on gold JSONL files")
     e.add_argument("--model", required=True)
-    e.add_argument("--gold", nargs="+", required=True)
+    e.add_argument("--gold", nargs="+", help="gold JSONL files (default: the domain's real dev sets and the "
+                                             "bundle's held-out-template split)")
+    e.add_argument("--failures", help="write every failing instruction, set by set, to this JSONL file")
     e.add_argument("--strict", action="store_true", help="compare spans as they are (no article/preposition dropping)")
     e.add_argument("--json", help="also write the results as JSON here")
     e.set_defaults(func=cmd_evaluate)

@@ -30,3 +30,7 @@ def config_dir() -> Path:
 
 def models_dir() -> Path:
     return package_root() / "models"
+
+
+def data_dir() -> Path:
+    return package_root() / "data"

@@ -115,6 +115,7 @@ class InstructionScore:
     referents_right: int
     split_right: bool
     confusion: Counter        # (gold action, aligned predicted action or "(none)") -> count
+    rejection: Counter        # "inside", "inside_rejected", "outside", "outside_accepted" -> gold commands
     slot_tp: Counter          # slot name -> count
     slot_fp: Counter
     slot_fn: Counter
@@ -138,6 +139,10 @@ class Metrics:
     per_slot: dict[str, SlotScore]
     confusion: dict[tuple[str, str], int]  # (gold action, predicted action) -> commands
     failures: list[Failure]
+    # Of the gold in-domain commands, the share called out of domain; of the gold
+    # out-of-domain ones, the share given an action. None: no such gold command.
+    false_rejection: Optional[float]
+    false_acceptance: Optional[float]
 
     def headline(self) -> tuple:
         """A results table's columns: instruction EM, action accuracy, command EM, slot F1,
@@ -189,13 +194,22 @@ def score_instruction(ins: Instruction, pred: Sequence[Command], scoring: Scorin
         split_right = list(map(tuple, ins.spans)) == list(map(tuple, spans))
     else:
         split_right = len(ins.commands) == len(pred)
+    other = scoring.other_action.lower()
+    rejection: Counter = Counter()
+    for (g, p), count in confusion.items():
+        side = "outside" if g.lower() == other else "inside"
+        rejection[side] += count
+        if side == "inside" and p.lower() == other:
+            rejection["inside_rejected"] += count
+        elif side == "outside" and p.lower() not in (other, "(none)"):
+            rejection["outside_accepted"] += count
     exact = g_act == p_act
     failure = None if exact else Failure(ins.id, ins.text, [c.to_gold() for c in ins.commands],
                                          [c.to_gold() for c in pred])
     return InstructionScore(
         exact=exact, out_of_domain=not g_act, rejected=not p_act, commands=len(ins.commands),
         actions_right=actions_right, commands_right=commands_right, referents=referents,
-        referents_right=referents_right, split_right=split_right, confusion=confusion,
+        referents_right=referents_right, split_right=split_right, confusion=confusion, rejection=rejection,
         slot_tp=_names(g_trip & p_trip), slot_fp=_names(p_trip - g_trip), slot_fn=_names(g_trip - p_trip),
         failure=failure)
 
@@ -214,6 +228,7 @@ def _total(counters) -> Counter:
 def aggregate(scores: Sequence[InstructionScore]) -> Metrics:
     n = len(scores)
     commands = sum(s.commands for s in scores)
+    rejection = _total(s.rejection for s in scores)
     ood = [s for s in scores if s.out_of_domain]
     referents = sum(s.referents for s in scores)
     tp, fp, fn = (_total(s.slot_tp for s in scores), _total(s.slot_fp for s in scores),
@@ -232,7 +247,9 @@ def aggregate(scores: Sequence[InstructionScore]) -> Metrics:
         split_accuracy=_share(sum(s.split_right for s in scores), n, 0.0),
         per_slot=per_slot,
         confusion=dict(sorted(_total(s.confusion for s in scores).items())),
-        failures=[s.failure for s in scores if s.failure is not None])
+        failures=[s.failure for s in scores if s.failure is not None],
+        false_rejection=_share(rejection["inside_rejected"], rejection["inside"], None),
+        false_acceptance=_share(rejection["outside_accepted"], rejection["outside"], None))
 
 
 def evaluate(gold: Sequence[Instruction], predicted: Sequence[Sequence[Command]],

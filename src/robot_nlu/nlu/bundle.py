@@ -177,6 +177,7 @@ def save(parser: "Parser", folder: str | Path, provenance: Provenance) -> dict:
                          "detector": parser.detector.encoder.cfg.to_dict(),
                          "tagger": any_tagger.encoder.cfg.to_dict()},
               "crf": any_tagger.crf is not None, "approach": 1 if SHARED in parser.taggers else 2,
+              "detector_marks_referred": parser.marks_referred,
               "domain": d.to_dict()}
     _write_json(out / "config.json", config, indent=2)
     _write_json(out / "vocab.json", {"words": parser.featurizer.words.words, "chars": parser.featurizer.chars.words,
@@ -203,6 +204,16 @@ def load(folder: str | Path) -> "Parser":
     # What a bundle's JSON or arrays of the wrong shape raise while the models are built.
     except (KeyError, IndexError, TypeError, AttributeError, ValueError, RuntimeError, OSError) as exc:
         raise BundleError(f"{folder}: cannot build the models from this bundle ({exc})") from exc
+
+
+def train_config(folder: str | Path) -> dict:
+    """The training config a bundle records (config.json's train_config), as a plain dict."""
+    folder = Path(folder)
+    check_bundle(folder)
+    try:
+        return dict(json.loads((folder / "config.json").read_text(encoding="utf-8"))["train_config"])
+    except (KeyError, TypeError, ValueError) as exc:
+        raise BundleError(f"{folder}/config.json: no training config ({exc})") from None
 
 
 def _write_json(path: Path, obj, indent=None) -> None:
@@ -258,4 +269,5 @@ def _build(folder: Path) -> "Parser":
     if rejector.n_actions != len(domain.actions):
         raise BundleError(f"{folder}/rejector.json: made for {rejector.n_actions} actions, the domain has "
                           f"{len(domain.actions)}")
-    return Parser(domain, featurizer, pretrained, splitter, detector, taggers, rejector)
+    return Parser(domain, featurizer, pretrained, splitter, detector, taggers, rejector,
+                  marks_referred=bool(config.get("detector_marks_referred", False)))

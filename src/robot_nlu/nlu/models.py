@@ -4,7 +4,8 @@
 bidirectional or not (LSTM, DLSTM, BLSTM, DBLSTM are configs). The action detector has a
 linear output of one raw score per label, the raw scores being what other-rejection reads.
 The tagger emits one IOB tag per token, optionally through a CRF layer (pytorch-crf), and its
-decoding is constrained so that it never outputs an invalid IOB sequence.
+decoding is constrained so that it never outputs an invalid IOB sequence and, for slots, never
+two values of the same slot in one phrase.
 """
 from __future__ import annotations
 
@@ -231,7 +232,9 @@ class Tagger(nn.Module):
         return nn.functional.cross_entropy(em[b.mask], gold[b.mask])
 
     @torch.no_grad()
-    def decode(self, b: Batch) -> list[list[int]]:
+    def decode(self, b: Batch, one_run_per_slot: bool = False) -> list[list[int]]:
+        """Best valid IOB path per sequence; with ``one_run_per_slot`` (slots of a command, not
+        phrase boundaries) the best path in which no slot name begins twice."""
         em = self.emissions(b)
         if self.crf is not None:
             trans = self.crf.transitions + self.trans_mask
@@ -240,7 +243,16 @@ class Tagger(nn.Module):
         else:
             em = torch.log_softmax(em, dim=-1)
             trans, start, end = self.trans_mask, self.start_mask, torch.zeros_like(self.start_mask)
-        return viterbi(em, b.lengths, trans, start, end)
+        paths = viterbi(em, b.lengths, trans, start, end)
+        if not one_run_per_slot:
+            return paths
+        lengths = b.lengths.tolist()
+        for s, path in enumerate(paths):
+            begins = [self.tags[t] for t in path if self.tags[t].startswith("B-")]
+            if len(begins) != len(set(begins)):  # rare: only then the larger search
+                paths[s] = viterbi_one_run_per_slot(em[s, :lengths[s]].detach().numpy(), trans.detach().numpy(),
+                                                    start.detach().numpy(), end.detach().numpy(), self.tags)
+        return paths
 
 
 def viterbi(em: torch.Tensor, lengths: torch.Tensor, trans: torch.Tensor, start: torch.Tensor,
@@ -271,3 +283,36 @@ def viterbi(em: torch.Tensor, lengths: torch.Tensor, trans: torch.Tensor, start:
             path.append(tag)
         paths.append(path[::-1])
     return paths
+
+
+def viterbi_one_run_per_slot(em: np.ndarray, trans: np.ndarray, start: np.ndarray, end: np.ndarray,
+                             tags: Sequence[str]) -> list[int]:
+    """The best path of one sequence (em: tokens x tags) among those where each slot name
+    begins at most once: Viterbi over (slot names used so far, tag) states."""
+    names = sorted({t[2:] for t in tags if t != "O"})
+    bit = {t: 1 << names.index(t[2:]) for t in tags if t.startswith("B-")}
+    n_masks, k = 1 << len(names), len(tags)
+    masks = np.arange(n_masks)
+    score = np.full((n_masks, k), -np.inf)
+    for j, t in enumerate(tags):
+        score[bit.get(t, 0), j] = em[0, j] + start[j]
+    back_tag, back_mask = [], []
+    for i in range(1, len(em)):
+        cand = score[:, :, None] + trans[None]                      # (masks, prev tag, tag)
+        best_prev = cand.argmax(axis=1)                             # (masks, tag)
+        best = cand.max(axis=1)
+        new, prev_mask = best.copy(), np.repeat(masks[:, None], k, axis=1)
+        for j, b in ((j, bit[t]) for j, t in enumerate(tags) if t in bit):
+            has = (masks & b) != 0
+            new[:, j] = np.where(has, best[masks ^ b, j], -np.inf)   # a B- tag adds its slot
+            best_prev[:, j] = best_prev[masks ^ b, j]
+            prev_mask[:, j] = masks ^ b
+        score = new + em[i][None]
+        back_tag.append(best_prev)
+        back_mask.append(prev_mask)
+    m, j = np.unravel_index(int(np.argmax(score + end[None])), score.shape)
+    path = [int(j)]
+    for bt, bm in zip(reversed(back_tag), reversed(back_mask)):
+        m, j = int(bm[m, j]), int(bt[m, j])
+        path.append(j)
+    return path[::-1]

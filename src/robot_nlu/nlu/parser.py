@@ -15,6 +15,7 @@ from robot_nlu.data.domain import Domain
 from robot_nlu.data.iob import runs
 from robot_nlu.data.records import Command, Slot
 from robot_nlu.data.text import tokenize
+from robot_nlu.data.words import PRONOUNS
 from robot_nlu.nlu.embeddings import Embeddings
 from robot_nlu.nlu.limits import MAX_CHARS, MAX_TOKENS
 from robot_nlu.nlu.models import ActionDetector, Featurizer, Tagger
@@ -24,6 +25,21 @@ from robot_nlu.nlu.splitting import Splitter
 
 SPLIT_TAGS = ("O", "B-cmd", "I-cmd")
 SHARED = "*"  # approach 1: one tagger for every action
+# Appended to a phrase the detector reads when a later phrase of the instruction points back
+# (it, them, him, there, ...): "i need my watch" alone is a request, and context when "bring
+# it to me" follows; a detector that sees one phrase at a time could not tell the two apart.
+REFERRED_LATER = "<referred-later>"
+_POINTING_BACK = frozenset().union(*PRONOUNS.values()) - {"this", "that", "these", "those"}
+
+
+def detector_phrases(phrases: Sequence[Sequence[str]]) -> list[list[str]]:
+    """The phrases of one instruction as the action detector reads them."""
+    later = [False] * len(phrases)
+    seen = False
+    for i in range(len(phrases) - 1, -1, -1):
+        later[i] = seen
+        seen = seen or any(t in _POINTING_BACK for t in phrases[i])
+    return [list(p) + [REFERRED_LATER] if flag else list(p) for p, flag in zip(phrases, later)]
 
 
 def slots_from_tags(tokens: Sequence[str], tags: Sequence[str]) -> list[Slot]:
@@ -62,9 +78,11 @@ class PhraseParser(Protocol):
 
 class Parser:
     def __init__(self, domain: Domain, featurizer: Featurizer, pretrained: Embeddings, splitter: Tagger,
-                 detector: ActionDetector, taggers: dict[str, Tagger], rejector: OtherRejector):
+                 detector: ActionDetector, taggers: dict[str, Tagger], rejector: OtherRejector,
+                 marks_referred: bool = True):
         self.domain, self.featurizer, self.pretrained = domain, featurizer, pretrained
         self.splitter, self.detector, self.taggers, self.rejector = splitter, detector, taggers, rejector
+        self.marks_referred = marks_referred  # False: a bundle from before REFERRED_LATER
         self.phrase_splitter = None  # None: the bundle's learned splitter
         for m in [splitter, detector, *taggers.values()]:
             m.eval()
@@ -102,9 +120,12 @@ class Parser:
 
     @torch.inference_mode()
     def classify(self, phrases: Sequence[Sequence[str]]) -> np.ndarray:
-        """Raw detector scores, (phrases, labels): the domain's actions, then ``other``."""
+        """Raw detector scores, (phrases, labels): the domain's actions, then ``other``.
+        ``phrases`` are all the phrases of one instruction, in order."""
         if not phrases:
             return np.zeros((0, len(self.domain.labels)), np.float32)
+        if self.marks_referred:
+            phrases = detector_phrases(phrases)
         return self.detector(self.featurizer.batch(phrases)).numpy()
 
     def check_other(self, scores: np.ndarray) -> list[Classification]:
@@ -129,7 +150,7 @@ class Parser:
             groups.setdefault(a if a in self.taggers else SHARED, []).append(i)
         for key, idx in groups.items():
             tagger = self.taggers[key]
-            decoded = tagger.decode(self.featurizer.batch([phrases[i] for i in idx]))
+            decoded = tagger.decode(self.featurizer.batch([phrases[i] for i in idx]), one_run_per_slot=True)
             for i, path in zip(idx, decoded):
                 tags[i] = [tagger.tags[t] for t in path]
         return tags

@@ -18,6 +18,14 @@ def _row(*cells) -> str:
     return "| " + " | ".join(map(str, cells)) + " |"
 
 
+def _real_data_line(cfg: TrainConfig, sizes: dict) -> str:
+    if not cfg.data.real:
+        return "Real commands in training: none (generated data only)."
+    return (f"Real commands in training: {sizes.get('real_train', 0)} distinct from {', '.join(cfg.data.real)}, "
+            f"each {cfg.data.real_repeat} times; {sizes.get('test_real', 0)} more held out for early stopping, "
+            "the other-check's calibration and the test_real scores.")
+
+
 def render_card(domain: str, cfg: TrainConfig, metrics: TrainMetrics, command: str) -> str:
     # Unset settings left out, as the config file wrote them.
     embeddings = {k: v for k, v in asdict(cfg.embeddings).items() if v is not None}
@@ -27,11 +35,15 @@ def render_card(domain: str, cfg: TrainConfig, metrics: TrainMetrics, command: s
              f"embeddings {embeddings}; approach {cfg.approach}; CRF {cfg.crf}; "
              f"rejection {cfg.rejection} -> {metrics.rejection_method}.", "",
              "Data sizes: " + ", ".join(f"{k} {v}" for k, v in metrics.sizes.items()), "",
+             _real_data_line(cfg, metrics.sizes), "",
              "## Scores (evaluator of docs/annotation.md; sets never trained on)", "",
-             "| set | instructions | instruction EM | action acc | command EM | slot F1 | OOD rejection | referent acc | split acc |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "False rejection: gold in-domain commands the other-check called out of domain; false "
+             "acceptance: gold out-of-domain commands given an action.", "",
+             "| set | instructions | instruction EM | action acc | command EM | slot F1 | OOD rejection | referent acc "
+             "| split acc | false rejection | false acceptance |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, m in metrics.sets.items():
-        lines.append(_row(name, m.instructions, *map(_fmt, m.headline())))
+        lines.append(_row(name, m.instructions, *map(_fmt, m.headline() + (m.false_rejection, m.false_acceptance))))
     lines += ["", "## Out-of-domain rejection on generated test phrases", "",
               "| method | accuracy | other recall | in-domain kept |", "|---|---|---|---|"]
     for method, r in metrics.rejection.items():

@@ -13,11 +13,20 @@ from robot_nlu.nlu.rejection import METHODS
 
 @dataclass
 class DataConfig:
-    """How many instructions each generated split gets, and how noisy they are."""
+    """How many instructions each generated split gets, how noisy they are, and which real
+    commands join them."""
     train: int = 20000
     dev: int = 2000
     test: int = 3000
     noise: float = 0.02
+    typos: float = 0.0
+    # Real commands in HuRIC form: "huric" (data/huric/train.jsonl) or a file. A share of them
+    # (``real_dev``) is held out for early stopping and calibrating the other-check, and scored
+    # as test_real; the rest is repeated ``real_repeat`` times in training, so that a few hundred
+    # real commands count beside thousands of generated ones.
+    real: list = field(default_factory=list)
+    real_repeat: int = 1
+    real_dev: float = 0.15
 
 
 @dataclass
@@ -36,6 +45,9 @@ class TrainingConfig:
     word_dropout: float = 0.1
     min_count: int = 2
     threads: int = 2
+    # Epochs of one network instead of ``epochs`` ("splitter", "detector", "tagger"): each
+    # converges at its own pace, and a training budget is spent where it still helps.
+    network_epochs: dict = field(default_factory=dict)
 
 
 def _default_models() -> dict[str, EncoderConfig]:
@@ -91,11 +103,16 @@ SETTINGS = {
     "domain": _TEXT, "arena": _TEXT, "seed": _whole(0), "approach": _one_of(1, 2), "crf": _FLAG,
     "rejection": _one_of(*METHODS, "auto"),
     "data": {"train": _whole(1), "dev": _whole(1), "test": _whole(1),
-             "noise": (float, lambda v: 0 <= v <= 1, "a number from 0 to 1")},
+             "noise": (float, lambda v: 0 <= v <= 1, "a number from 0 to 1"),
+             "typos": (float, lambda v: 0 <= v <= 1, "a number from 0 to 1"),
+             "real": (list, lambda v: all(isinstance(x, str) and x.strip() for x in v),
+                      "a list of real-data files (or \"huric\")"),
+             "real_repeat": _whole(1), "real_dev": _SHARE},
     "embeddings": {"kind": _one_of("onehot", "glove", "file"), "cap": _whole(0), "path": _TEXT},
     "models": {name: _ENCODER for name in ("splitter", "detector", "tagger")},
     "training": {"epochs": _whole(1), "batch_size": _whole(1), "lr": (float, lambda v: v > 0, "a number above 0"),
-                 "patience": _whole(1), "word_dropout": _SHARE, "min_count": _whole(1), "threads": _whole(1)},
+                 "patience": _whole(1), "word_dropout": _SHARE, "min_count": _whole(1), "threads": _whole(1),
+                 "network_epochs": {name: _whole(1) for name in ("splitter", "detector", "tagger")}},
 }
 
 

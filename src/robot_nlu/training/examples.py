@@ -2,7 +2,9 @@
 phrase (detector and slot tagger) or per instruction (splitter)."""
 from __future__ import annotations
 
+import random
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Sequence
 
 from robot_nlu.data.domain import Domain
@@ -10,15 +12,19 @@ from robot_nlu.data.generator.dataset import DatasetConfig, build_splits
 from robot_nlu.data.generator.grammar import load_grammar
 from robot_nlu.data.generator.sampler import SamplerConfig
 from robot_nlu.data.records import Instruction
+from robot_nlu.nlu.parser import detector_phrases
+from robot_nlu.paths import data_dir
 from robot_nlu.training.config import TrainConfig
 
 
 @dataclass(frozen=True)
 class PhraseExample:
-    """One command's phrase: its tokens, its action's label id and one slot-tag id per token."""
+    """One command's phrase: its tokens, its action's label id and one slot-tag id per token;
+    ``detector_tokens`` as the action detector reads it within its instruction."""
     tokens: Sequence[str]
     label: int
     tags: Sequence[int]
+    detector_tokens: Sequence[str] = ()
 
 
 @dataclass(frozen=True)
@@ -28,10 +34,40 @@ class SplitExample:
     tags: Sequence[int]
 
 
-def make_splits(cfg: TrainConfig, domain: Domain, arena) -> dict:
+def dataset_config(cfg: TrainConfig) -> DatasetConfig:
     d = cfg.data
-    return build_splits(load_grammar(domain), arena, DatasetConfig(
-        train=d.train, dev=d.dev, test=d.test, seed=cfg.seed, sampler=SamplerConfig(noise_rate=d.noise)))
+    return DatasetConfig(train=d.train, dev=d.dev, test=d.test, seed=cfg.seed,
+                         sampler=SamplerConfig(noise_rate=d.noise, typo_rate=d.typos))
+
+
+def make_splits(cfg: TrainConfig, domain: Domain, arena) -> dict:
+    """Generated splits, with the configured real commands added to train, dev and test_real."""
+    d = cfg.data
+    splits = build_splits(load_grammar(domain), arena, dataset_config(cfg))
+    if d.real:
+        from robot_nlu.data.huric import load_huric
+        real = [ins for source in d.real for ins in load_huric(real_data_path(source), domain)]
+        train, held = split_real(real, d.real_dev, cfg.seed)
+        splits["train"] = splits["train"] + train * d.real_repeat
+        splits["dev"] = splits["dev"] + held
+        splits["test_real"] = held
+        splits["real_train"] = train  # distinct; only counted, for the model card
+    return splits
+
+
+def real_data_path(source: str) -> Path:
+    """ "huric": the HuRIC training commands shipped in data/; anything else is a file."""
+    return data_dir() / "huric" / "train.jsonl" if source == "huric" else Path(source)
+
+
+def split_real(real: Sequence[Instruction], held_share: float, seed: int) -> tuple[list, list]:
+    """(training part, held-out part) of real commands, the same for the same seed."""
+    order = list(range(len(real)))
+    random.Random(seed).shuffle(order)
+    n_held = round(len(real) * held_share)
+    held = set(order[:n_held])
+    return ([ins for i, ins in enumerate(real) if i not in held],
+            [ins for i, ins in enumerate(real) if i in held])
 
 
 def phrase_examples(instructions: Sequence[Instruction], domain: Domain, tag_index: dict) -> list[PhraseExample]:
@@ -43,8 +79,9 @@ def phrase_examples(instructions: Sequence[Instruction], domain: Domain, tag_ind
         tags = list(ins.tags)
         for a, b, name in ins.mentions:
             tags[a:b] = [f"B-{name}"] + [f"I-{name}"] * (b - a - 1)
-        for (a, b), cmd in zip(ins.spans, ins.commands):
-            out.append(PhraseExample(ins.tokens[a:b], labels[cmd.action], [tag_index[t] for t in tags[a:b]]))
+        phrases = [ins.tokens[a:b] for a, b in ins.spans]
+        for (a, b), cmd, seen in zip(ins.spans, ins.commands, detector_phrases(phrases)):
+            out.append(PhraseExample(ins.tokens[a:b], labels[cmd.action], [tag_index[t] for t in tags[a:b]], seen))
     return out
 
 

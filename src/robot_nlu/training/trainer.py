@@ -3,6 +3,7 @@ tagger(s), each fitted with Adam and early stopping on its dev score."""
 from __future__ import annotations
 
 import copy
+import itertools
 import math
 import random
 import sys
@@ -18,7 +19,7 @@ from robot_nlu.data.arena import load_arena
 from robot_nlu.data.domain import load_domain
 from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary, load_embeddings
 from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, Featurizer, Tagger, frozen_table
-from robot_nlu.nlu.parser import SHARED, SPLIT_TAGS
+from robot_nlu.nlu.parser import REFERRED_LATER, SHARED, SPLIT_TAGS
 from robot_nlu.training.config import TrainConfig, TrainingConfig
 from robot_nlu.training.examples import PhraseExample, make_splits, phrase_examples, split_examples
 
@@ -77,6 +78,11 @@ def fit(name: str, model: torch.nn.Module, examples: list, loss_fn: Callable, sc
     return curve
 
 
+def network_epochs(tcfg: TrainingConfig, name: str) -> int:
+    """Epochs for the network ``name`` ("splitter", "detector", "tagger[*]", ...)."""
+    return tcfg.network_epochs.get(name.split("[")[0], tcfg.epochs)
+
+
 def _gold_tensor(seqs):
     t = max(1, max(len(s) for s in seqs))
     out = torch.zeros((len(seqs), t), dtype=torch.long)
@@ -118,7 +124,10 @@ class Trainer:
         self.tcfg = cfg.training
         self.rng = np.random.default_rng(cfg.seed)
         train_set = self.splits["train"]
-        self.words = Vocabulary.build((t for ins in train_set for t in ins.tokens), self.tcfg.min_count)
+        # The detector's marker is a word of its own, never the unknown word.
+        marker = [REFERRED_LATER] * self.tcfg.min_count
+        self.words = Vocabulary.build(itertools.chain((t for ins in train_set for t in ins.tokens), marker),
+                                      self.tcfg.min_count)
         arena_words = {w for vs in self.arena.lists().values() for v in vs for w in v.split()}
         self.emb = embeddings or load_embeddings(cfg.embeddings.kind, cfg.embeddings.cap,
                                                  sorted(set(self.words.words) | arena_words),
@@ -135,7 +144,7 @@ class Trainer:
         return Encoder(EncoderConfig.from_dict(settings), len(self.words), len(self.feat.chars), self.table)
 
     def _fit(self, name, model, train_ex, loss, score, scale: float = 1.0):
-        tcfg = replace(self.tcfg, epochs=math.ceil(self.tcfg.epochs * scale),
+        tcfg = replace(self.tcfg, epochs=math.ceil(network_epochs(self.tcfg, name) * scale),
                        patience=math.ceil(self.tcfg.patience * scale))
         return fit(name, model, train_ex, loss, score, tcfg, self.cfg.seed, self.progress)
 
@@ -147,7 +156,8 @@ class Trainer:
         return model.loss(self._batch(chunk, training), _gold_tensor([e.tags for e in chunk]))
 
     def _action_loss(self, model: ActionDetector, chunk, training: bool):
-        return model.loss(self._batch(chunk, training), torch.tensor([e.label for e in chunk]))
+        batch = self.feat.batch([e.detector_tokens for e in chunk], self.tcfg.word_dropout if training else 0.0, self.rng)
+        return model.loss(batch, torch.tensor([e.label for e in chunk]))
 
     def train_splitter(self, override=None):
         tr, dv = split_examples(self.splits["train"]), split_examples(self.splits["dev"])
@@ -164,7 +174,7 @@ class Trainer:
                                 lambda m: self.action_accuracy(m, dv))
 
     def scores(self, detector: ActionDetector, examples: Sequence[PhraseExample]) -> np.ndarray:
-        return _detector_scores(detector, self.feat, [e.tokens for e in examples])
+        return _detector_scores(detector, self.feat, [e.detector_tokens for e in examples])
 
     def action_accuracy(self, detector, examples: Sequence[PhraseExample]) -> float:
         return _share_right(self.scores(detector, examples).argmax(1), [e.label for e in examples])

@@ -52,7 +52,6 @@ def build_splits(grammar: Grammar, arena: Arena, config: DatasetConfig = Dataset
     train_arena, heldout_arena = arena.split(config.heldout_vocab, config.seed)
     held = heldout_template_ids(grammar, config.heldout_templates, config.seed)
     seen = lambda t: t.id not in held  # noqa: E731
-    unseen = lambda t: t.id in held  # noqa: E731
     s, part = config.seed, config.test // 3
     d = grammar.domain.name
     splits = {
@@ -60,11 +59,20 @@ def build_splits(grammar: Grammar, arena: Arena, config: DatasetConfig = Dataset
         "dev": generate(grammar, train_arena, config.dev, s * 7 + 2, config.sampler, f"{d}/dev", seen),
         "test_iid": generate(grammar, train_arena, part, s * 7 + 3, config.sampler, f"{d}/test/iid", seen),
         "test_vocab": generate(grammar, heldout_arena, part, s * 7 + 4, config.sampler, f"{d}/test/vocab", seen),
-        "test_templates": generate(grammar, train_arena, config.test - 2 * part, s * 7 + 5, config.sampler,
-                                   f"{d}/test/templates", unseen),
+        "test_templates": heldout_templates_split(grammar, arena, config),
     }
     splits["test"] = splits["test_iid"] + splits["test_vocab"] + splits["test_templates"]
     return splits
+
+
+def heldout_templates_split(grammar: Grammar, arena: Arena, config: DatasetConfig) -> list[Instruction]:
+    """The test split of templates never trained on, as ``build_splits`` makes it (and
+    ``evaluate`` makes it again for a bundle, from the config the bundle records)."""
+    train_arena, _ = arena.split(config.heldout_vocab, config.seed)
+    held = heldout_template_ids(grammar, config.heldout_templates, config.seed)
+    count = config.test - 2 * (config.test // 3)
+    return generate(grammar, train_arena, count, config.seed * 7 + 5, config.sampler,
+                    f"{grammar.domain.name}/test/templates", lambda t: t.id in held)
 
 
 def write_splits(splits: dict[str, list[Instruction]], out_dir: str | Path) -> None:

@@ -1,6 +1,7 @@
 """A domain's command grammar, loaded from YAML and checked against the domain and arena lists."""
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -21,6 +22,9 @@ class Template:
     node: tuple
     needs: frozenset             # pronoun kinds that need an antecedent
     slots: tuple[str, ...]
+    # A wish ("i need my watch", written "~ i need ..."): the command when said alone, context
+    # (`other`, its slots mentions) when a later command refers back to what it names.
+    wish: bool = False
 
 
 @dataclass(frozen=True)
@@ -35,6 +39,36 @@ class Grammar:
 
     def templates(self) -> list[Template]:
         return [t for ts in self.commands.values() for t in ts] + list(self.other)
+
+
+def _lexicon_files(check, data: dict) -> dict:
+    """The entries of the shared word lists a grammar names under ``lexicon_files``
+    (config/lexicons/NAME.yaml: entry -> list of alternatives), so that both domains draw
+    unknown names and objects from the same large lists."""
+    names = data.get("lexicon_files", [])
+    if not isinstance(names, list) or not all(isinstance(n, str) and re.fullmatch(r"[a-z0-9_]+", n) for n in names):
+        check.fail(data, "lexicon_files", "'lexicon_files' must be a list of names under config/lexicons/")
+    out: dict = {}
+    for name in names:
+        path = config_dir() / "lexicons" / f"{name}.yaml"
+        if not path.is_file():
+            check.fail(data, "lexicon_files", f"no lexicon file {path}")
+        entries, file_check = load_mapping(path, "a lexicon file")
+        for entry, alts in entries.items():
+            if not isinstance(alts, list) or not alts:
+                file_check.fail(entries, entry, f"lexicon entry '{entry}' must be a non-empty list")
+            if entry in out:
+                file_check.fail(entries, entry, f"lexicon entry '{entry}' is in two lexicon files")
+            nodes = []
+            for i, alt in enumerate(alts):
+                if not isinstance(alt, str):
+                    file_check.fail(alts, i, f"a lexicon alternative must be a string, got {alt!r}")
+                try:
+                    nodes.append(template.parse(alt))
+                except template.TemplateError as exc:
+                    file_check.fail(alts, i, str(exc))
+            out[entry] = template.Alt(tuple(nodes))
+    return out
 
 
 def load_grammar(domain: Domain, path: str | Path | None = None) -> Grammar:
@@ -57,9 +91,18 @@ def load_grammar(domain: Domain, path: str | Path | None = None) -> Grammar:
     for name, alts in lex_data.items():
         alts = alts if isinstance(alts, list) else [alts]
         lexicon[name] = template.Alt(tuple(parse(lex_data, name, a) for a in alts))
+    for name, node in _lexicon_files(check, data).items():
+        if name in lexicon:
+            check.fail(lex_data, name, f"lexicon entry '{name}' is also in a lexicon file")
+        lexicon[name] = node
     known = set(lexicon) | set(ARENA_LISTS)
 
     def make(container, key, text, action, tid):
+        wish = isinstance(text, str) and text.startswith("~")
+        if wish:
+            if action == domain.other_action:
+                check.fail(container, key, "'~' marks a wish of an action; an out-of-domain template is context already")
+            text = text[1:]
         node = parse(container, key, text)
         slots, needs, inside = [], set(), {}
         for n in template.walk(node):
@@ -79,7 +122,7 @@ def load_grammar(domain: Domain, path: str | Path | None = None) -> Grammar:
         for n in template.walk(node):
             if isinstance(n, template.Pro) and id(n) not in inside:
                 check.fail(container, key, f"pronoun @{n.kind} must stand inside a slot")
-        return Template(tid, action, node, frozenset(needs), tuple(slots))
+        return Template(tid, action, node, frozenset(needs), tuple(slots), wish)
 
     cmd_data = check.mapping(data, "commands")
     commands = {}

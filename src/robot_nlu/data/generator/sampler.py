@@ -24,6 +24,27 @@ SAID_PRONOUNS = {"object": ("it", "it", "it", "them"), "person": ("him", "her", 
 CONFUSABLE = ("the", "a", "to", "in", "on", "and", "an", "at", "of", "for")
 
 
+def typo(word: str, rng: random.Random) -> str:
+    """``word`` as typed in a hurry: one letter dropped, doubled, swapped with the next, or
+    replaced by a neighbour on the keyboard. Slot words get typos too: people's names and
+    objects are misspelt, and the character features must carry them."""
+    i = rng.randrange(1, len(word) - 1)   # first and last letters are rarely wrong
+    kind = rng.randrange(4)
+    if kind == 0:
+        return word[:i] + word[i + 1:]
+    if kind == 1:
+        return word[:i] + word[i] + word[i:]
+    if kind == 2:
+        return word[:i] + word[i + 1] + word[i] + word[i + 2:]
+    near = _KEYBOARD_NEIGHBOURS.get(word[i], word[i])
+    return word[:i] + rng.choice(near) + word[i + 1:]
+
+
+_ROWS = ("qwertyuiop", "asdfghjkl", "zxcvbnm")
+_KEYBOARD_NEIGHBOURS = {c: "".join(r[j] for j in (k - 1, k + 1) if 0 <= j < len(r))
+                        for r in _ROWS for k, c in enumerate(r)}
+
+
 @dataclass
 class _Expansion:
     """What expanding one template collects: its slots' word ranges and its pronouns' referents."""
@@ -42,8 +63,9 @@ class SamplerConfig:
     prefix_rate: float = 0.15
     filler_rate: float = 0.05       # hesitation between commands
     noise_rate: float = 0.0         # ASR-like drop/swap of short words outside slots
+    typo_rate: float = 0.0          # a letter dropped, doubled, swapped or mistyped, in any word
     comma_rate: float = 0.3         # written-style commas between commands
-    run_on_rate: float = 0.15       # ASR-style: no connective words nor commas at all
+    run_on_rate: float = 0.3        # ASR-style: no connective words nor commas at all
 
 
 class Sampler:
@@ -133,16 +155,30 @@ class Sampler:
         return rng.choice(self.plain.get(action) or self.plain[rng.choice(list(self.plain))])
 
     def _noise(self, words: list, tags: list):
-        rate = self.config.noise_rate
+        rate, typos, rng = self.config.noise_rate, self.config.typo_rate, self.rng
         out_w, out_t = [], []
         for w, t in zip(words, tags):
-            if t == "O" and len(w) <= 3 and self.rng.random() < rate:
-                if self.rng.random() < 0.5:
+            if t == "O" and len(w) <= 3 and rng.random() < rate:
+                if rng.random() < 0.5:
                     continue
-                w = self.rng.choice(CONFUSABLE)
+                w = rng.choice(CONFUSABLE)
+            elif len(w) >= 4 and w.isalpha() and rng.random() < typos:
+                w = typo(w, rng)
             out_w.append(w)
             out_t.append(t)
         return out_w, out_t
+
+    def _as_context(self, k: int, commands: list, spans: list, tags: list, mentions: list) -> None:
+        """Wish ``k`` becomes context when a later command refers back to what it names:
+        "i need my watch, bring it to me" asks for one bringing, not two."""
+        named = {s.value for s in commands[k].slots}
+        if not any(s.referent in named for c in commands[k + 1:] for s in c.slots if s.referent):
+            return
+        a, b = spans[k]
+        found = runs(tags[a:b])
+        mentions.extend((a + r.start, a + r.end, r.name) for r in found)
+        tags[a:b] = ["O"] * (b - a)
+        commands[k] = Command(self.grammar.domain.other_action, [], phrase=commands[k].phrase)
 
     def instruction(self, ident: str = "") -> Instruction:
         cfg, rng, domain = self.config, self.rng, self.grammar.domain
@@ -150,6 +186,7 @@ class Sampler:
                             weights=cfg.command_weights[:cfg.max_commands - cfg.min_commands + 1])[0]
         tokens, tags, spans, commands, text_parts, mentions = [], [], [], [], [], []
         antecedents: dict[str, str] = {}
+        wishes: list[int] = []
         run_on = rng.random() < cfg.run_on_rate
         if rng.random() < cfg.prefix_rate:
             prefix = rng.choice(self.grammar.prefixes)
@@ -169,7 +206,7 @@ class Sampler:
                 tags += ["O"] * len(jt)
             template = self._choose(i == 0, antecedents)
             words, wtags, values, referents = self._words(template, antecedents)
-            if cfg.noise_rate:
+            if cfg.noise_rate or cfg.typo_rate:
                 words, wtags = self._noise(words, wtags)
                 values = runs(wtags)  # noise may have dropped or swapped tagged words
             start = len(tokens)
@@ -193,7 +230,11 @@ class Sampler:
                     antecedents[kind] = ref
             if template.action == domain.other_action:
                 tags[start:] = ["O"] * (len(tokens) - start)
+            elif template.wish:
+                wishes.append(len(commands))
             commands.append(Command(template.action, slots, phrase=" ".join(words)))
+        for k in wishes:
+            self._as_context(k, commands, spans, tags, mentions)
         text = " ".join(p for p in text_parts if p).replace(" ,", ",")
         return Instruction(text=" ".join(text.split()), commands=commands, id=ident,
                            tokens=tokens, tags=tags, spans=spans, mentions=mentions)

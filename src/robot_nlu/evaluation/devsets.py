@@ -1,0 +1,40 @@
+"""The development sets ``evaluate`` scores a bundle on by default: real commands and
+generated commands from templates the bundle never saw, so that one run measures
+generalisation rather than memory."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from robot_nlu.data.arena import load_arena
+from robot_nlu.data.domain import Domain
+from robot_nlu.data.generator.dataset import heldout_templates_split
+from robot_nlu.data.generator.grammar import load_grammar
+from robot_nlu.data.huric import load_huric
+from robot_nlu.data.records import Instruction, read_jsonl
+from robot_nlu.paths import data_dir
+
+
+def real_dev_sets(domain: Domain) -> dict[str, list[Instruction]]:
+    """gpsr_dev (GPSR, hand-written) and HuRIC's RoCKIn-1 commands: for FBM3 the shipped gold,
+    for GPSR through the frame mapping of data/huric.py. Never trained on."""
+    data = data_dir()
+    if domain.name == "gpsr":
+        return {"gpsr_dev": read_jsonl(data / "gpsr_dev.jsonl"),
+                "huric_rockin1": load_huric(data / "huric" / "rockin1_dev.jsonl", domain)}
+    if domain.name == "fbm3":
+        return {"huric_rockin1": read_jsonl(data / "fbm3_huric_rockin1.jsonl")}
+    return {}
+
+
+def heldout_templates(train_config: dict, domain: Domain) -> list[Instruction]:
+    """The held-out-template test split of a bundle's training config, generated again (with
+    today's grammar: if the grammar changed since training, so did the held-out templates)."""
+    from robot_nlu.training.config import TrainConfig
+    from robot_nlu.training.examples import dataset_config
+    cfg = TrainConfig.from_dict(train_config)
+    return heldout_templates_split(load_grammar(domain), load_arena(cfg.arena), dataset_config(cfg))
+
+
+def default_sets(model: str | Path, domain: Domain) -> dict[str, list[Instruction]]:
+    from robot_nlu.nlu.bundle import train_config
+    return {**real_dev_sets(domain), "test_templates": heldout_templates(train_config(model), domain)}

@@ -1,0 +1,60 @@
+"""What people said to the shipped models and got wrong before they learned from real commands
+and a broader grammar (issue #17): each must now parse right, as the evaluator scores it."""
+import pytest
+
+from robot_nlu.data.records import Command, Instruction, Slot
+from robot_nlu.evaluation.metrics import score_instruction, scoring_for
+from robot_nlu.nlu.parser import Parser
+from robot_nlu.paths import models_dir
+
+
+def cmd(action, **slots):
+    return Command(action, [Slot(k, v) for k, v in slots.items()])
+
+
+GPSR = [
+    ("fetch my wallet", [cmd("grasp", object="wallet")]),
+    ("search the garage for a hammer", [cmd("find", destination="garage", object="hammer")]),
+    ("who is in the garage?", [cmd("tell", what_to_tell="who", destination="garage")]),
+    ("what is the lightest thing on the desk?",
+     [cmd("tell", what_to_tell="lightest", object="thing", destination="desk")]),
+    ("how many chairs are in the office", [cmd("tell", what_to_tell="how many", object="chairs", destination="office")]),
+    ("bjorn is at the sofa, bring him a soda", [cmd("other"), cmd("take", person="him", object="soda")]),
+    ("from the fridge give me the milk", [cmd("take", source="fridge", person="me", object="milk")]),
+    ("could you grab me the thing next to the lamp", [cmd("take", person="me", object="thing next to the lamp")]),
+    ("escort the woman in the green dress to the exit",
+     [cmd("guide", person="woman in the green dress", destination="exit")]),
+]
+FBM3 = [
+    ("take the towel", [cmd("TAKING", theme="the towel")]),
+    ("take the keys", [cmd("TAKING", theme="the keys")]),
+    ("grab the cup", [cmd("TAKING", theme="the cup")]),
+    ("get the remote control", [cmd("TAKING", theme="the remote control")]),
+    ("fetch the newspaper for me", [cmd("BRINGING", theme="the newspaper", beneficiary="for me")]),
+    ("please carry the box that is on the chair to the kitchen",
+     [cmd("BRINGING", theme="the box that is on the chair", goal="to the kitchen")]),
+]
+
+
+@pytest.fixture(scope="module", params=["gpsr", "fbm3"])
+def shipped(request):
+    return Parser.load(models_dir() / request.param)
+
+
+@pytest.mark.golden
+def test_the_issues_sentences_parse_right(shipped):
+    examples = GPSR if shipped.domain.name == "gpsr" else FBM3
+    scoring = scoring_for(shipped.domain)
+    wrong = []
+    for text, gold in examples:
+        predicted = shipped.parse(text)
+        if not score_instruction(Instruction(text, gold), predicted, scoring).exact:
+            wrong.append(f"{text!r}: {[c.to_gold() for c in predicted]}")
+    assert not wrong, "\n".join(wrong)
+
+
+@pytest.mark.golden
+def test_a_context_statement_gives_the_pronoun_its_referent():
+    parser = Parser.load(models_dir() / "gpsr")
+    take = [c for c in parser.parse("bjorn is at the sofa, bring him a soda") if c.action == "take"]
+    assert take and take[0].referents().get("person") == "bjorn"
