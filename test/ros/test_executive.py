@@ -50,12 +50,12 @@ def _drain(q):
 def test_instruction_runs_end_to_end_through_the_skills(loop):
     rospy.set_param("/sim_skills/fail", [])
     rospy.set_param("/sim_skills/seconds", 0.0)
-    result = loop["say"]("go to the kitchen, find the milk and bring it to me")
+    result = loop["say"]("go to the kitchen, find a coke and bring it to mary")
     assert result["outcome"] == "succeeded", result
     assert [c["action"] for c in result["commands"]] == ["motion", "find", "take"]
     done = _drain(loop["skills"])
     assert [d["action"] for d in done] == ["motion", "find", "take"]
-    assert done[2]["referents"] == {"object": "milk"}
+    assert done[2]["referents"] == {"object": "coke"}
 
 
 def test_failing_skill_is_reported_and_the_machine_loops(loop):
