@@ -7,7 +7,10 @@ from robot_nlu.data.generator.dataset import DatasetConfig, build_splits, genera
 from robot_nlu.data.generator.grammar import load_grammar
 from robot_nlu.data.generator.sampler import Sampler, SamplerConfig
 from robot_nlu.data.text import tokenize
+from robot_nlu.data.words import POINTING
 from robot_nlu.data.yamlfile import ConfigError
+
+POINTING_WORDS = frozenset().union(*POINTING.values())
 
 
 @pytest.fixture(scope="module", params=["gpsr", "fbm3"])
@@ -133,6 +136,9 @@ def test_typos_keep_the_annotation_aligned_and_slot_values_are_the_words_as_type
                 elif ins.tags[i].startswith("I-"):
                     values[ins.tags[i][2:]].append(ins.tokens[i])
             assert {k: " ".join(v) for k, v in values.items()} == cmd.slot_values()
+            for slot in cmd.slots:  # pointing words keep their spelling, so referents stay right
+                if slot.referent:
+                    assert slot.value in POINTING_WORDS, slot
 
 
 def test_a_grammar_draws_on_shared_lexicon_files(tmp_path, monkeypatch):

@@ -29,9 +29,13 @@ def real_dev_sets(domain: Domain) -> dict[str, list[Instruction]]:
 def heldout_templates(train_config: dict, domain: Domain) -> list[Instruction]:
     """The held-out-template test split of a bundle's training config, generated again (with
     today's grammar: if the grammar changed since training, so did the held-out templates)."""
+    from robot_nlu.nlu.bundle import BundleError
     from robot_nlu.training.config import TrainConfig
     from robot_nlu.training.examples import dataset_config
-    cfg = TrainConfig.from_dict(train_config)
+    try:
+        cfg = TrainConfig.from_dict(train_config)
+    except (KeyError, TypeError) as exc:
+        raise BundleError(f"the bundle's training config cannot be read back ({exc}); score it with --gold") from None
     return heldout_templates_split(load_grammar(domain), load_arena(cfg.arena), dataset_config(cfg))
 
 

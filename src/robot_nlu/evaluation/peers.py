@@ -148,7 +148,9 @@ def phrase_level(model: PeerParser | Parser, examples, tags) -> dict:
     from seqeval.metrics import f1_score
     phrases = [list(e.tokens) for e in examples]
     if isinstance(model, Parser):
-        actions = [d.action for d in model.check_other(model.classify(phrases))]
+        # Each phrase as the detector read it within its own instruction, not as one long list.
+        read = [list(e.detector_tokens) if model.marks_referred else list(e.tokens) for e in examples]
+        actions = [d.action for d in model.check_other(model.detector_scores(read))]
         pred = model.phrase_tags(phrases, actions)
     else:
         actions, _ = model.classify(phrases)

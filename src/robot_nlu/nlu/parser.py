@@ -122,11 +122,14 @@ class Parser:
     def classify(self, phrases: Sequence[Sequence[str]]) -> np.ndarray:
         """Raw detector scores, (phrases, labels): the domain's actions, then ``other``.
         ``phrases`` are all the phrases of one instruction, in order."""
-        if not phrases:
+        return self.detector_scores(detector_phrases(phrases) if self.marks_referred else phrases)
+
+    @torch.inference_mode()
+    def detector_scores(self, read: Sequence[Sequence[str]]) -> np.ndarray:
+        """Raw detector scores of phrases already as the detector reads them (``detector_phrases``)."""
+        if not read:
             return np.zeros((0, len(self.domain.labels)), np.float32)
-        if self.marks_referred:
-            phrases = detector_phrases(phrases)
-        return self.detector(self.featurizer.batch(phrases)).numpy()
+        return self.detector(self.featurizer.batch(read)).numpy()
 
     def check_other(self, scores: np.ndarray) -> list[Classification]:
         rejected = self.rejector.reject(scores)

@@ -16,7 +16,7 @@ from robot_nlu.data.generator.template import Alt, Node, Pro, Ref, Seq, SlotNode
 from robot_nlu.data.iob import runs
 from robot_nlu.data.records import Command, Instruction, Slot
 from robot_nlu.data.text import tokenize
-from robot_nlu.data.words import ARTICLES, PRONOUNS, SPEAKER
+from robot_nlu.data.words import ARTICLES, POINTING, PRONOUNS, SPEAKER
 
 # The pronouns the generator says, weighted as people use them (of words.PRONOUNS).
 SAID_PRONOUNS = {"object": ("it", "it", "it", "them"), "person": ("him", "her", "them"), "place": ("there",)}
@@ -40,6 +40,8 @@ def typo(word: str, rng: random.Random) -> str:
     return word[:i] + rng.choice(near) + word[i + 1:]
 
 
+# Pointing words keep their spelling: a misspelt "there" would be taken for a new antecedent.
+_NO_TYPOS = frozenset().union(*PRONOUNS.values(), SPEAKER, POINTING["place"])
 _ROWS = ("qwertyuiop", "asdfghjkl", "zxcvbnm")
 _KEYBOARD_NEIGHBOURS = {c: "".join(r[j] for j in (k - 1, k + 1) if 0 <= j < len(r))
                         for r in _ROWS for k, c in enumerate(r)}
@@ -162,7 +164,7 @@ class Sampler:
                 if rng.random() < 0.5:
                     continue
                 w = rng.choice(CONFUSABLE)
-            elif len(w) >= 4 and w.isalpha() and rng.random() < typos:
+            elif typos and len(w) >= 4 and w.isalpha() and w not in _NO_TYPOS and rng.random() < typos:
                 w = typo(w, rng)
             out_w.append(w)
             out_t.append(t)
