@@ -148,16 +148,16 @@ class Trainer:
                        patience=math.ceil(self.tcfg.patience * scale))
         return fit(name, model, train_ex, loss, score, tcfg, self.cfg.seed, self.progress)
 
-    def _batch(self, chunk, training: bool):
-        return self.feat.batch([e.tokens for e in chunk], self.tcfg.word_dropout if training else 0.0, self.rng)
+    def _batch(self, seqs, training: bool):
+        return self.feat.batch(seqs, self.tcfg.word_dropout if training else 0.0, self.rng)
 
     # The loss functions ``fit`` calls: every model scores itself against its gold the same way.
     def _tag_loss(self, model: Tagger, chunk, training: bool):
-        return model.loss(self._batch(chunk, training), _gold_tensor([e.tags for e in chunk]))
+        return model.loss(self._batch([e.tokens for e in chunk], training), _gold_tensor([e.tags for e in chunk]))
 
     def _action_loss(self, model: ActionDetector, chunk, training: bool):
-        batch = self.feat.batch([e.detector_tokens for e in chunk], self.tcfg.word_dropout if training else 0.0, self.rng)
-        return model.loss(batch, torch.tensor([e.label for e in chunk]))
+        return model.loss(self._batch([e.detector_tokens for e in chunk], training),
+                          torch.tensor([e.label for e in chunk]))
 
     def train_splitter(self, override=None):
         tr, dv = split_examples(self.splits["train"]), split_examples(self.splits["dev"])

@@ -41,6 +41,16 @@ class Grammar:
         return [t for ts in self.commands.values() for t in ts] + list(self.other)
 
 
+def _parsed(check, container, key, text):
+    """One template of a YAML file, or a ConfigError naming its line."""
+    if not isinstance(text, str):
+        check.fail(container, key, f"a template must be a string, got {text!r}")
+    try:
+        return template.parse(text)
+    except template.TemplateError as exc:
+        check.fail(container, key, str(exc))
+
+
 def _lexicon_files(check, data: dict) -> dict:
     """The entries of the shared word lists a grammar names under ``lexicon_files``
     (config/lexicons/NAME.yaml: entry -> list of alternatives), so that both domains draw
@@ -59,15 +69,7 @@ def _lexicon_files(check, data: dict) -> dict:
                 file_check.fail(entries, entry, f"lexicon entry '{entry}' must be a non-empty list")
             if entry in out:
                 file_check.fail(entries, entry, f"lexicon entry '{entry}' is in two lexicon files")
-            nodes = []
-            for i, alt in enumerate(alts):
-                if not isinstance(alt, str):
-                    file_check.fail(alts, i, f"a lexicon alternative must be a string, got {alt!r}")
-                try:
-                    nodes.append(template.parse(alt))
-                except template.TemplateError as exc:
-                    file_check.fail(alts, i, str(exc))
-            out[entry] = template.Alt(tuple(nodes))
+            out[entry] = template.Alt(tuple(_parsed(file_check, alts, i, alt) for i, alt in enumerate(alts)))
     return out
 
 
@@ -79,12 +81,7 @@ def load_grammar(domain: Domain, path: str | Path | None = None) -> Grammar:
                    f"grammar is for domain {data.get('domain')!r}, not {domain.name!r}")
 
     def parse(container, key, text):
-        if not isinstance(text, str):
-            check.fail(container, key, f"a template must be a string, got {text!r}")
-        try:
-            return template.parse(text)
-        except template.TemplateError as exc:
-            check.fail(container, key, str(exc))
+        return _parsed(check, container, key, text)
 
     lex_data = check.mapping(data, "lexicon")
     lexicon = {}

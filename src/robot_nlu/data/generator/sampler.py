@@ -41,7 +41,7 @@ def typo(word: str, rng: random.Random) -> str:
 
 
 # Pointing words keep their spelling: a misspelt "there" would be taken for a new antecedent.
-_NO_TYPOS = frozenset().union(*PRONOUNS.values(), SPEAKER, POINTING["place"])
+_NO_TYPOS = frozenset().union(*POINTING.values(), SPEAKER)
 _ROWS = ("qwertyuiop", "asdfghjkl", "zxcvbnm")
 _KEYBOARD_NEIGHBOURS = {c: "".join(r[j] for j in (k - 1, k + 1) if 0 <= j < len(r))
                         for r in _ROWS for k, c in enumerate(r)}
