@@ -69,3 +69,69 @@ def test_competition_template_folder():
 def test_competition_template_missing_file(tmp_path):
     with pytest.raises(ConfigError, match="names/names.md"):
         load_arena(tmp_path)
+
+
+def test_competition_template_as_published():
+    # The official layout: names in a column per kind, a location table whose header has no
+    # closing pipe, objects in objects/*.md (test.md, per-test files) beside a README.
+    a = load_arena(DATA / "competition_template")
+    assert a.names == ("adel", "angel", "jane", "john", "jules", "simone")
+    assert a.rooms == ("bedroom", "kitchen", "office", "living room")
+    assert a.placements == ("bed", "bedside table", "shelf", "dishwasher", "kitchen table", "cabinet")
+    assert a.locations == ("trashbin", "potted plant", "entrance", "exit")
+    cats = {c.name: (c.singular, set(c.objects)) for c in a.categories}
+    assert cats["drinks"] == ("drink", {"orange juice", "tropical juice", "cola", "iced tea"})
+    assert cats["cleaning supplies"] == ("cleaning supply", {"cleanser", "sponge"})
+    assert set(cats) == {"drinks", "cleaning supplies", "dishes", "snacks"}
+
+
+def _copy_template(tmp_path):
+    import shutil
+    folder = tmp_path / "template"
+    shutil.copytree(DATA / "competition_template", folder)
+    return folder
+
+
+def test_competition_template_class_without_singular(tmp_path):
+    folder = _copy_template(tmp_path)
+    md = folder / "objects" / "test.md"
+    md.write_text(md.read_text().replace("# Class dishes (dish)", "# Class dishes"))
+    line = md.read_text().splitlines().index("# Class dishes") + 1
+    with pytest.raises(ConfigError, match=rf"test.md:{line}: .*singular in brackets.*'# Class drinks \(drink\)'"):
+        load_arena(folder)
+
+
+def test_competition_template_without_object_classes(tmp_path):
+    folder = _copy_template(tmp_path)
+    for md in (folder / "objects").glob("*.md"):
+        if md.name != "README.md":
+            md.unlink()
+    with pytest.raises(ConfigError, match=r"objects:0: no markdown file here has a '# Class NAME \(singular\)'"):
+        load_arena(folder)
+
+
+def test_competition_template_placements_from_categories_when_none_marked(tmp_path):
+    folder = _copy_template(tmp_path)
+    md = folder / "maps" / "location_names.md"
+    md.write_text(md.read_text().replace(" (p)", ""))
+    a = load_arena(folder)
+    assert a.placements == ("shelf", "kitchen table", "cabinet")
+    assert "bed" in a.locations and "exit" in a.locations
+
+
+def test_competition_template_without_any_placement(tmp_path):
+    folder = _copy_template(tmp_path)
+    md = folder / "maps" / "location_names.md"
+    md.write_text("| Number | Name |\n| --- | --- |\n| 1 | door |\n")
+    with pytest.raises(ConfigError, match=r"location_names.md:3: no placement: mark .* '\(p\)'"):
+        load_arena(folder)
+
+
+def test_competition_template_prose_with_a_pipe_is_not_a_table(tmp_path):
+    folder = _copy_template(tmp_path)
+    md = folder / "objects" / "test.md"
+    md.write_text("Objects seen in the arena | updated each year\n\n" + md.read_text())
+    assert "cleaning supplies" in {c.name for c in load_arena(folder).categories}
+    md.write_text("| Objectname | Image |\n| --- | --- |\n| fork | x |\n\n" + md.read_text())
+    with pytest.raises(ConfigError, match=r"test.md:1: object table before any '# Class NAME \(singular\)'"):
+        load_arena(folder)

@@ -1,5 +1,6 @@
 """What people said to the shipped models and got wrong before they learned from real commands
-and a broader grammar (issue #17): each must now parse right, as the evaluator scores it."""
+and a broader grammar (issue #17), and the official generator's commands that lost information
+(issue #18): each must now parse right, as the evaluator scores it."""
 import pytest
 
 from robot_nlu.data.records import Command, Instruction, Slot
@@ -24,6 +25,22 @@ GPSR = [
     ("could you grab me the thing next to the lamp", [cmd("take", person="me", object="thing next to the lamp")]),
     ("escort the woman in the green dress to the exit",
      [cmd("guide", person="woman in the green dress", destination="exit")]),
+    # the official generator's forms (annotation.md: "Questions, descriptions and the 2023+ ...")
+    ("tell me how many people in the kitchen are wearing red jackets",
+     [cmd("tell", person="me", what_to_tell="how many people", destination="kitchen", object="red jackets")]),
+    ("tell me how many sitting persons are in the office",
+     [cmd("tell", person="me", what_to_tell="how many", object="sitting persons", destination="office")]),
+    ("tell me the pose of the person at the sink",
+     [cmd("tell", person="me", what_to_tell="pose of the person", destination="sink")]),
+    ("tell the gesture of the person at the desk to the person at the bed",
+     [cmd("tell", what_to_tell="gesture of the person at the desk", person="person", destination="bed")]),
+    ("tell me what is the smallest object on the shelf",
+     [cmd("tell", person="me", what_to_tell="smallest", object="object", destination="shelf")]),
+    ("tell me what is the smallest drink on the shelf",
+     [cmd("tell", person="me", what_to_tell="smallest", object="drink", destination="shelf")]),
+    ("meet ana at the sofa then look for them in the garden",
+     [cmd("meet", person="ana", destination="sofa"), cmd("find", person="them", destination="garden")]),
+    ("follow the waving person at the door", [cmd("follow", person="waving person", source="door")]),
 ]
 FBM3 = [
     ("take the towel", [cmd("TAKING", theme="the towel")]),
@@ -58,3 +75,10 @@ def test_a_context_statement_gives_the_pronoun_its_referent():
     parser = Parser.load(models_dir() / "gpsr")
     take = [c for c in parser.parse("bjorn is at the sofa, bring him a soda") if c.action == "take"]
     assert take and take[0].referents().get("person") == "bjorn"
+
+
+@pytest.mark.golden
+def test_them_after_meeting_someone_is_that_person():
+    parser = Parser.load(models_dir() / "gpsr")
+    find = parser.parse("meet ana at the sofa then look for them in the garden")[-1]
+    assert find.action == "find" and find.referents() == {"person": "ana"}

@@ -191,13 +191,15 @@ def test_slots_from_tags_reads_runs():
 
 
 def test_one_command_trains_a_bundle_for_a_teams_arena(tmp_path, capsys):
+    # A CompetitionTemplate checkout as published (objects in objects/test.md and gpsr.md).
     from robot_nlu.paths import config_dir
-    arena = Path(__file__).parent / "data" / "competition_arena"
+    arena = Path(__file__).parent / "data" / "competition_template"
     out = tmp_path / "arena_model"
     assert cli.main(["train", "--config", str(config_dir() / "train" / "tiny.yaml"), "--domain", "gpsr",
                      "--arena", str(arena), "--out", str(out), "--quiet"]) == 0
     printed = capsys.readouterr().out
     assert "test_vocab" in printed and "instr EM" in printed
+    assert "gpsr_dev" in printed and "huric_rockin1" in printed  # the dev scores
     manifest = json.loads((out / "manifest.json").read_text())
     assert "--arena" in manifest["command"]
     config = json.loads((out / "config.json").read_text())

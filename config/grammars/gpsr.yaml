@@ -380,6 +380,10 @@ commands:
     - $ask $tell_v {person @person} {what_to_tell who} is $at_loc the {destination $where}
     - $ask $tell_v {person @person} {what_to_tell where} the {object $object_any} is
     - $ask $tell_v {person $pron_me} {what_to_tell what} is {destination @place}
+    # counting questions as people ask them, the official generator's "tell me how many"
+    # without its "tell me": the house's things, not world knowledge (that is `other`)
+    - $qask {what_to_tell how many} {object $plural_thing} (are|are there|can i find|will i find|are left|are lying|are standing) (in|on|at|inside|under|around) the {destination $where}
+    - $qask {what_to_tell how many} {object ($category|$plural_thing)} (are|are there|do we have) (in|on|at|inside) the {destination $where} (right now|now|at the moment|today|)
   answer:
     - $ask $answer_v $question_word
     - $ask $answer_v $question_word (of|from|to) {person $person_any}

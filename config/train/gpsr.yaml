@@ -3,7 +3,7 @@ domain: gpsr
 arena: default
 seed: 1
 data: {train: 14000, dev: 1500, test: 3000, noise: 0.02, typos: 0.01, real: [huric], real_repeat: 8,
-       real_dev: 0.15}
+       real_dev: 0.15, competition: 0.2}
 embeddings: {kind: glove, cap: 50000}
 approach: 1
 crf: false

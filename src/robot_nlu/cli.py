@@ -22,10 +22,25 @@ def cmd_generate(args) -> int:
     from robot_nlu.data.generator.dataset import format_statistics, generate, statistics
     from robot_nlu.data.generator.sampler import SamplerConfig
     from robot_nlu.data.records import write_jsonl
-    grammar, arena = _grammar_and_arena(args)
     t0 = time.perf_counter()
-    data = generate(grammar, arena, args.count, args.seed, SamplerConfig(noise_rate=args.noise),
-                    prefix=f"{args.domain}/gen")
+    if args.competition:
+        from dataclasses import replace
+
+        from robot_nlu.data.arena import load_arena
+        from robot_nlu.data.domain import load_domain
+        from robot_nlu.data.generator.competition import COMPETITION_SAMPLING, CompetitionSampler, load_competition
+        domain = load_domain(args.domain)
+        sampler = CompetitionSampler(load_competition(domain, args.grammar), load_arena(args.arena), args.seed,
+                                     replace(COMPETITION_SAMPLING, noise_rate=args.noise))
+        data = []
+        for i in range(args.count):
+            command = sampler.command()
+            command.instruction.id = f"{args.domain}/competition/{i:06d}/{command.type}"
+            data.append(command.instruction)
+    else:
+        grammar, arena = _grammar_and_arena(args)
+        data = generate(grammar, arena, args.count, args.seed, SamplerConfig(noise_rate=args.noise),
+                        prefix=f"{args.domain}/gen")
     elapsed = time.perf_counter() - t0
     if args.out == "-":
         for ins in data:
@@ -168,11 +183,14 @@ def cmd_parse(args) -> int:
 
 def cmd_bench(args) -> int:
     from robot_nlu.evaluation import bench
-    count = args.count or {"hostile": 10000, "hostile-ros": 2000}.get(args.what, 100000)
-    if args.what == "generator":
+    count = args.count or {"hostile": 10000, "hostile-ros": 2000, "competition": 1000}.get(args.what, 100000)
+    seed = 0 if args.seed is None else args.seed
+    if args.what == "competition":
+        result = bench.bench_competition(args.model or _default_model("gpsr"), count, args.seed, args.arena)
+    elif args.what == "generator":
         result = bench.bench_generator(count, args.domain)
     elif args.what == "hostile":
-        result = bench.bench_hostile(args.model or _default_model(args.domain), count, args.seed)
+        result = bench.bench_hostile(args.model or _default_model(args.domain), count, seed)
     elif args.what == "latency":
         result = bench.bench_latency(args.model or _default_model(args.domain), args.repeats, args.threads,
                                      peers=args.peers, tuned=not args.untuned)
@@ -183,7 +201,7 @@ def cmd_bench(args) -> int:
                                     limit=args.limit, engine=args.engine)
     elif args.what == "hostile-ros":
         from robot_nlu.ros.service_bench import bench_hostile_services
-        result = bench_hostile_services(args.model or _default_model(args.domain), count, args.seed)
+        result = bench_hostile_services(args.model or _default_model(args.domain), count, seed)
     elif args.what == "soak":
         from robot_nlu.ros.service_bench import bench_soak
         result = bench_soak(args.model or _default_model(args.domain), count)
@@ -265,7 +283,10 @@ def build_parser() -> argparse.ArgumentParser:
     g = sub.add_parser("generate", help="sample annotated instructions (gold JSONL + token fields)")
     g.add_argument("--domain", default="gpsr")
     g.add_argument("--arena", default="default", help="arena name, YAML file or CompetitionTemplate folder")
-    g.add_argument("--grammar", help="grammar YAML (default: config/grammars/DOMAIN.yaml)")
+    g.add_argument("--grammar", help="grammar YAML (default: config/grammars/DOMAIN.yaml, with --competition "
+                                     "DOMAIN_competition.yaml)")
+    g.add_argument("--competition", action="store_true",
+                   help="the official RoboCup@Home generator's command types, as written (GPSR)")
     g.add_argument("--count", type=int, default=1000)
     g.add_argument("--seed", type=int, default=0)
     g.add_argument("--noise", type=float, default=0.0, help="ASR-like noise rate on short words")
@@ -316,14 +337,16 @@ def build_parser() -> argparse.ArgumentParser:
 
     b = sub.add_parser("bench", help="benchmarks that print numbers (also as JSON with --json)")
     b.add_argument("what", choices=("generator", "latency", "split", "speech", "ros", "soak", "hostile",
-                                        "hostile-ros"))
+                                        "hostile-ros", "competition"))
     b.add_argument("--limit", type=int, default=0, help="speech: at most this many sentences per gold file")
     b.add_argument("--engine", choices=("whisper", "pocketsphinx"), default="whisper", help="speech: recogniser")
     b.add_argument("--domain", default="gpsr")
     b.add_argument("--model")
     b.add_argument("--count", type=int, help="generator: instructions, soak: parses (100000); hostile: lines (10000); "
                                               "hostile-ros: requests per service (2000)")
-    b.add_argument("--seed", type=int, default=0, help="hostile: seed of the lines")
+    b.add_argument("--seed", type=int, help="hostile: seed of the lines (0); competition: of the commands (2027)")
+    b.add_argument("--arena", help="competition: arena of the commands (default: the bundle's; a "
+                                   "CompetitionTemplate folder works)")
     b.add_argument("--repeats", type=int, default=300)
     b.add_argument("--threads", type=int, default=1, help="torch threads for in-process parsing")
     b.add_argument("--peers", action="store_true", help="latency: also time the spaCy and CRF peers (ratios)")

@@ -1,8 +1,8 @@
 """Arena vocabulary: the names, places, objects and people descriptions a robot may hear.
 
-Two sources: our YAML (``config/arenas/*.yaml``) and a RoboCup@Home CompetitionTemplate-style
-data folder (``names/names.md``, ``maps/location_names.md`` with ``(p)`` marking placements,
-``maps/room_names.md``, ``objects/objects.md`` with ``# Class drinks (drink)`` tables).
+Two sources: our YAML (``config/arenas/*.yaml``) and a RoboCup@Home CompetitionTemplate data
+folder as published (``names/names.md``, ``maps/location_names.md`` with ``(p)`` marking
+placements, ``maps/room_names.md``, ``objects/*.md`` with ``# Class drinks (drink)`` tables).
 """
 from __future__ import annotations
 
@@ -152,35 +152,141 @@ def _yaml_list(check: Checker, container: dict, key: str, required: bool = True)
     return _clean(check.path, [(line_of(container.get(key), i), v) for i, v in enumerate(values)])
 
 
-_TABLE_ROW = re.compile(r"^\s*\|(.+)\|\s*$")
-_CLASS = re.compile(r"^#+\s*class\s+(.+?)\s*\((.+?)\)\s*$", re.IGNORECASE)
+_SEPARATOR_CELL = re.compile(r":?-{2,}:?")
+_CLASS = re.compile(r"^#+\s*class\s+(.+?)\s*$", re.IGNORECASE)
+_CLASS_WITH_SINGULAR = re.compile(r"^(.+?)\s*\((.+?)\)$")
+_PLACEMENT_MARK = re.compile(r"\(p\)\s*$", re.IGNORECASE)
 
 
-def _table_cells(path: Path) -> list[tuple[int, list[str]]]:
-    """(line number, cells) of each data row of the markdown tables in a file."""
+def _cells(line: str) -> list[str] | None:
+    """The cells of a markdown table line, or None for prose: a row starts with a pipe; a
+    separator line may leave its outer pipes out (``:---:|:---:``)."""
+    text = line.strip()
+    if "|" not in text:
+        return None
+    row = text.startswith("|")
+    text = text[1:] if row else text
+    text = text[:-1] if text.endswith("|") else text
+    cells = [c.strip() for c in text.split("|")]
+    if not row and not all(_SEPARATOR_CELL.fullmatch(c) for c in cells if c):
+        return None
+    return cells
+
+
+def _table_rows(lines: list[tuple[int, str]]) -> list[tuple[int, list[str]]]:
+    """(line number, cells) of the data rows of the markdown tables among ``lines``: a row
+    right above a separator line (``| --- |``, ``:---:|:---:``) is a header and left out."""
     rows = []
-    for lineno, line in enumerate(read_text(path).splitlines(), 1):
-        m = _TABLE_ROW.match(line)
-        if not m:
+    for lineno, line in lines:
+        cells = _cells(line)
+        if cells is None:
             continue
-        cells = [c.strip() for c in m.group(1).split("|")]
-        if all(re.fullmatch(r":?-{2,}:?", c) for c in cells if c):
+        if all(_SEPARATOR_CELL.fullmatch(c) for c in cells if c) and any(cells):
+            if rows and rows[-1][0] == lineno - 1:
+                rows.pop()
             continue
         rows.append((lineno, cells))
-    return rows[1:] if rows else rows  # first row is the header
+    return rows
+
+
+def _file_rows(path: Path) -> list[tuple[int, list[str]]]:
+    return _table_rows(list(enumerate(read_text(path).splitlines(), 1)))
+
+
+def _strip_id(cells: list[str]) -> list[str]:
+    # Tables carry a number column first ("| 3 | shelf (p) | cleaning supplies |").
+    return cells[1:] if len(cells) > 1 and re.fullmatch(r"\d+", cells[0]) else cells
 
 
 def _name_column(path: Path) -> list[tuple[int, str]]:
-    # Tables carry an ID column first where there are two or more columns.
     out = []
-    for lineno, cells in _table_cells(path):
-        cell = cells[1] if len(cells) > 1 and re.fullmatch(r"\d+", cells[0]) else cells[0]
-        if cell:
-            out.append((lineno, cell))
+    for lineno, cells in _file_rows(path):
+        cells = _strip_id(cells)
+        if cells and cells[0]:
+            out.append((lineno, cells[0]))
     return out
 
 
+def _every_cell(path: Path) -> list[tuple[int, str]]:
+    """Each cell of each row: the names table has a column per kind of name."""
+    return [(lineno, c) for lineno, cells in _file_rows(path) for c in _strip_id(cells) if c]
+
+
+def _placements_and_locations(path: Path) -> tuple[list, list]:
+    """Placements are marked "(p)"; a table that marks none (older templates) counts the
+    locations that hold an object category as placements."""
+    marked, plain, with_category = [], [], []
+    rows = _file_rows(path)
+    for lineno, cells in rows:
+        cells = _strip_id(cells)
+        if not cells or not cells[0]:
+            continue
+        name = cells[0]
+        if _PLACEMENT_MARK.search(name):
+            marked.append((lineno, _PLACEMENT_MARK.sub("", name)))
+        else:
+            plain.append((lineno, name))
+            if len(cells) > 1 and cells[1]:
+                with_category.append((lineno, name))
+    if marked:
+        return marked, plain
+    if not with_category:
+        raise ConfigError(path, rows[0][0] if rows else 0,
+                          "no placement: mark the locations objects are put on or taken from "
+                          "with '(p)' after the name, as in '| 3 | shelf (p) |'")
+    return with_category, [x for x in plain if x not in with_category]
+
+
+def _object_files(folder: Path) -> list[Path]:
+    objects = folder / "objects"
+    if not objects.is_dir():
+        raise ConfigError(objects, 0, "missing: a CompetitionTemplate folder needs objects/ with a markdown "
+                                      "file of '# Class NAME (singular)' sections (objects.md, test.md, ...)")
+    files = [p for p in sorted(objects.glob("*.md"))
+             if any(_CLASS.match(line) for line in read_text(p).splitlines())]
+    if not files:
+        raise ConfigError(objects, 0, "no markdown file here has a '# Class NAME (singular)' section, "
+                                      "as in '# Class drinks (drink)' above a table of objects")
+    return files
+
+
+def _categories(files: list[Path]) -> tuple[Category, ...]:
+    """Every file's '# Class plural (singular)' sections, one category per name, objects of all."""
+    found: dict[tuple[str, str], list] = {}
+    for path in files:
+        lines = read_text(path).splitlines()
+        heads = [(i, _CLASS.match(line)) for i, line in enumerate(lines)]
+        heads = [(i, m) for i, m in heads if m]
+        for k, (i, m) in enumerate(heads):
+            named = _CLASS_WITH_SINGULAR.match(m.group(1))
+            if not named:
+                raise ConfigError(path, i + 1, f"'{lines[i].strip()}': a class heading names the category and "
+                                               "its singular in brackets, as in '# Class drinks (drink)'")
+            key = (_normalized(path, i + 1, named.group(1).replace("_", " ")),
+                   _normalized(path, i + 1, named.group(2).replace("_", " ")))
+            end = heads[k + 1][0] if k + 1 < len(heads) else len(lines)
+            body = [(j + 1, lines[j]) for j in range(i + 1, end)]
+            for lineno, cells in _table_rows(body):
+                if cells and cells[0] and not cells[0].startswith("!["):
+                    found.setdefault(key, []).append((path, lineno, cells[0].replace("_", " ")))
+        first_table = next((j for j, line in enumerate(lines) if _cells(line) is not None), None)
+        if heads and first_table is not None and first_table < heads[0][0]:
+            raise ConfigError(path, first_table + 1, "object table before any '# Class NAME (singular)' heading")
+    out = []
+    for (name, singular), items in found.items():
+        objects: list[str] = []
+        for path, lineno, value in items:
+            n = _normalized(path, lineno, value)
+            if n not in objects:
+                objects.append(n)
+        out.append(Category(name, singular, tuple(objects)))
+    return tuple(out)
+
+
 def load_competition_template(folder: Path) -> Arena:
+    """A RoboCup@Home CompetitionTemplate checkout as published: names/names.md (a column per
+    kind of name), maps/room_names.md, maps/location_names.md ("(p)" marks placements) and
+    the '# Class' sections of every objects/*.md (objects.md, test.md, per-test files)."""
     def need(rel):
         p = folder / rel
         if not p.is_file():
@@ -189,39 +295,16 @@ def load_competition_template(folder: Path) -> Arena:
 
     names_md, rooms_md = need("names/names.md"), need("maps/room_names.md")
     locations_md = need("maps/location_names.md")
-    placements, locations = [], []
-    for lineno, cell in _name_column(locations_md):
-        if re.search(r"\(p\)\s*$", cell):
-            placements.append((lineno, re.sub(r"\(p\)\s*$", "", cell)))
-        else:
-            locations.append((lineno, cell))
-    categories, current, items = [], None, []
-    objects_md = need("objects/objects.md")
-    for lineno, line in enumerate(read_text(objects_md).splitlines(), 1):
-        m = _CLASS.match(line)
-        if m:
-            if current:
-                categories.append(Category(current[0], current[1], _clean(objects_md, items)))
-            current, items = (_normalized(objects_md, lineno, m.group(1)),
-                              _normalized(objects_md, lineno, m.group(2))), []
-            continue
-        row = _TABLE_ROW.match(line)
-        if row and current:
-            cell = row.group(1).split("|")[0].strip()
-            if cell and not re.fullmatch(r":?-{2,}:?", cell) and cell.lower() not in ("objectname", "object name", "name"):
-                items.append((lineno, cell.replace("_", " ")))
-        elif row and not current:
-            raise ConfigError(objects_md, lineno, "object table before any '# Class NAME (singular)' heading")
-    if current:
-        categories.append(Category(current[0], current[1], _clean(objects_md, items)))
-    names, rooms = _clean(names_md, _name_column(names_md)), _clean(rooms_md, _name_column(rooms_md))
+    object_files = _object_files(folder)
+    placements, locations = _placements_and_locations(locations_md)
+    categories = _categories(object_files)
+    names, rooms = _clean(names_md, _every_cell(names_md)), _clean(rooms_md, _name_column(rooms_md))
     for label, values, p in (("names", names, names_md), ("rooms", rooms, rooms_md),
-                             ("placements", placements, locations_md),
-                             ("object categories", categories, objects_md)):
+                             ("object categories with objects", categories, object_files[0])):
         if not values:
             raise ConfigError(p, 0, f"no {label} found")
+    placements = _clean(locations_md, placements)
     # People and sentences are not part of the template; ours are general English.
-    return Arena(name=folder.name, names=names, rooms=rooms, placements=_clean(locations_md, placements),
-                 locations=_clean(locations_md, locations),
-                 categories=tuple(c for c in categories if c.objects),
-                 **_with_general(folder, {}))
+    return Arena(name=folder.name, names=names, rooms=rooms, placements=placements,
+                 locations=tuple(x for x in _clean(locations_md, locations) if x not in placements),
+                 categories=categories, **_with_general(folder, {}))

@@ -8,17 +8,23 @@ from robot_nlu.data.records import Instruction
 from robot_nlu.evaluation.metrics import Metrics, evaluate, scoring_for
 
 
-def evaluate_parser(parser, gold: Sequence[Instruction], strict: bool = False) -> Metrics:
-    """``parser``: our Parser or anything with its ``tokens``, ``split``, ``parse_spans`` and
-    ``domain`` (the peers). An instruction it refuses counts as predicting nothing."""
+def parse_each(parser, texts: Sequence[str]) -> tuple[list, list]:
+    """(commands, phrase spans) of each text; one the parser refuses predicts nothing."""
     preds, spans = [], []
-    for ins in gold:
+    for text in texts:
         try:
-            toks = parser.tokens(ins.text)
+            toks = parser.tokens(text)
             sp = parser.split(toks)
             preds.append(parser.parse_spans(toks, sp))
             spans.append(sp)
         except ValueError:
             preds.append([])
             spans.append([])
+    return preds, spans
+
+
+def evaluate_parser(parser, gold: Sequence[Instruction], strict: bool = False) -> Metrics:
+    """``parser``: our Parser or anything with its ``tokens``, ``split``, ``parse_spans`` and
+    ``domain`` (the peers). An instruction it refuses counts as predicting nothing."""
+    preds, spans = parse_each(parser, [ins.text for ins in gold])
     return evaluate(gold, preds, scoring_for(parser.domain, strict), spans)

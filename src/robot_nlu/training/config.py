@@ -27,6 +27,10 @@ class DataConfig:
     real: list = field(default_factory=list)
     real_repeat: int = 1
     real_dev: float = 0.15
+    # Commands of the official RoboCup@Home generator's types (config/grammars/
+    # gpsr_competition.yaml), as many as this share of ``train`` (and of ``dev``) besides them,
+    # and a test_competition split; 0 leaves them out (FBM3 has none).
+    competition: float = 0.0
 
 
 @dataclass
@@ -107,7 +111,8 @@ SETTINGS = {
              "typos": (float, lambda v: 0 <= v <= 1, "a number from 0 to 1"),
              "real": (list, lambda v: all(isinstance(x, str) and x.strip() for x in v),
                       "a list of real-data files (or \"huric\")"),
-             "real_repeat": _whole(1), "real_dev": _SHARE},
+             "real_repeat": _whole(1), "real_dev": _SHARE,
+             "competition": (float, lambda v: 0 <= v <= 1, "a share from 0 to 1")},
     "embeddings": {"kind": _one_of("onehot", "glove", "file"), "cap": _whole(0), "path": _TEXT},
     "models": {name: _ENCODER for name in ("splitter", "detector", "tagger")},
     "training": {"epochs": _whole(1), "batch_size": _whole(1), "lr": (float, lambda v: v > 0, "a number above 0"),

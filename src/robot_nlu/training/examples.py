@@ -3,7 +3,7 @@ phrase (detector and slot tagger) or per instruction (splitter)."""
 from __future__ import annotations
 
 import random
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Sequence
 
@@ -52,7 +52,29 @@ def make_splits(cfg: TrainConfig, domain: Domain, arena) -> dict:
         splits["dev"] = splits["dev"] + held
         splits["test_real"] = held
         splits["real_train"] = train  # distinct; only counted, for the model card
+    if d.competition:
+        for name, part in competition_splits(cfg, domain, arena).items():
+            splits[name] = splits.get(name, []) + part
     return splits
+
+
+def competition_splits(cfg: TrainConfig, domain: Domain, arena) -> dict:
+    """Commands of the official generator's types over the training arena (held-out words
+    stay unseen): some for train and dev, said with the training noise, and test_competition,
+    written as the generator writes them."""
+    from robot_nlu.data.generator.competition import COMPETITION_SAMPLING, CompetitionSampler, load_competition
+    d, competition = cfg.data, load_competition(domain)
+    train_arena, _ = arena.split(dataset_config(cfg).heldout_vocab, cfg.seed)
+    noisy = replace(COMPETITION_SAMPLING, noise_rate=d.noise, typo_rate=d.typos)
+
+    def sample(count: int, seed: int, sampling, prefix: str) -> list[Instruction]:
+        sampler = CompetitionSampler(competition, train_arena, seed=seed, config=sampling)
+        return [sampler.command(f"{domain.name}/{prefix}/{i:06d}").instruction for i in range(count)]
+
+    s = cfg.seed * 7
+    return {"train": sample(round(d.train * d.competition), s + 11, noisy, "competition/train"),
+            "dev": sample(round(d.dev * d.competition), s + 12, noisy, "competition/dev"),
+            "test_competition": sample(d.test // 3, s + 13, COMPETITION_SAMPLING, "competition/test")}
 
 
 def real_data_path(source: str) -> Path:

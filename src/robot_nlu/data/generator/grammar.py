@@ -73,53 +73,67 @@ def _lexicon_files(check, data: dict) -> dict:
     return out
 
 
-def load_grammar(domain: Domain, path: str | Path | None = None) -> Grammar:
-    path = Path(path) if path else config_dir() / "grammars" / f"{domain.name}.yaml"
-    data, check = load_mapping(path, "a grammar file")
-    if data.get("domain") != domain.name:
-        check.fail(data, "domain" if "domain" in data else None,
-                   f"grammar is for domain {data.get('domain')!r}, not {domain.name!r}")
-
-    def parse(container, key, text):
-        return _parsed(check, container, key, text)
-
+def load_lexicon(check, data: dict) -> dict:
+    """A grammar file's ``lexicon`` and the shared word lists it names under ``lexicon_files``."""
     lex_data = check.mapping(data, "lexicon")
     lexicon = {}
     for name, alts in lex_data.items():
         alts = alts if isinstance(alts, list) else [alts]
-        lexicon[name] = template.Alt(tuple(parse(lex_data, name, a) for a in alts))
+        lexicon[name] = template.Alt(tuple(_parsed(check, lex_data, name, a) for a in alts))
     for name, node in _lexicon_files(check, data).items():
         if name in lexicon:
             check.fail(lex_data, name, f"lexicon entry '{name}' is also in a lexicon file")
         lexicon[name] = node
-    known = set(lexicon) | set(ARENA_LISTS)
+    return lexicon
+
+
+def make_template(check, domain: Domain, known: set, container, key, text, action: str, tid: str) -> Template:
+    """One template of ``action``, checked against the domain (its slots) and the lists
+    ``known`` (lexicon entries and arena lists); a mistake is a ConfigError naming its line."""
+    wish = isinstance(text, str) and text.startswith("~")
+    if wish:
+        if action == domain.other_action:
+            check.fail(container, key, "'~' marks a wish of an action; an out-of-domain template is context already")
+        text = text[1:]
+    node = _parsed(check, container, key, text)
+    slots, needs, inside = [], set(), {}
+    for n in template.walk(node):
+        if isinstance(n, template.Ref) and n.name not in known:
+            check.fail(container, key, f"unknown list ${n.name} (neither in the lexicon nor an arena list)")
+        if isinstance(n, template.SlotNode):
+            if n.name not in domain.slots:
+                check.fail(container, key, f"unknown slot '{n.name}' for domain {domain.name}")
+            if action != domain.other_action and not domain.allows(action, n.name):
+                check.fail(container, key, f"action '{action}' may not carry slot '{n.name}'")
+            slots.append(n.name)
+            for m in template.walk(n.inner):
+                if isinstance(m, template.Pro):
+                    inside[id(m)] = n.name
+        if isinstance(n, template.Pro):
+            needs.add(n.kind)
+    for n in template.walk(node):
+        if isinstance(n, template.Pro) and id(n) not in inside:
+            check.fail(container, key, f"pronoun @{n.kind} must stand inside a slot")
+    return Template(tid, action, node, frozenset(needs), tuple(slots), wish)
+
+
+def open_grammar(domain: Domain, path: Path, what: str = "grammar") -> tuple:
+    """A grammar file of ``domain`` read with its lexicon: (data, checker, lexicon, the names
+    a ``$`` may use)."""
+    data, check = load_mapping(path, f"a {what} file")
+    if data.get("domain") != domain.name:
+        check.fail(data, "domain" if "domain" in data else None,
+                   f"{what} is for domain {data.get('domain')!r}, not {domain.name!r}")
+    lexicon = load_lexicon(check, data)
+    return data, check, lexicon, set(lexicon) | set(ARENA_LISTS)
+
+
+def load_grammar(domain: Domain, path: str | Path | None = None) -> Grammar:
+    path = Path(path) if path else config_dir() / "grammars" / f"{domain.name}.yaml"
+    data, check, lexicon, known = open_grammar(domain, path)
 
     def make(container, key, text, action, tid):
-        wish = isinstance(text, str) and text.startswith("~")
-        if wish:
-            if action == domain.other_action:
-                check.fail(container, key, "'~' marks a wish of an action; an out-of-domain template is context already")
-            text = text[1:]
-        node = parse(container, key, text)
-        slots, needs, inside = [], set(), {}
-        for n in template.walk(node):
-            if isinstance(n, template.Ref) and n.name not in known:
-                check.fail(container, key, f"unknown list ${n.name} (neither in the lexicon nor an arena list)")
-            if isinstance(n, template.SlotNode):
-                if n.name not in domain.slots:
-                    check.fail(container, key, f"unknown slot '{n.name}' for domain {domain.name}")
-                if action != domain.other_action and not domain.allows(action, n.name):
-                    check.fail(container, key, f"action '{action}' may not carry slot '{n.name}'")
-                slots.append(n.name)
-                for m in template.walk(n.inner):
-                    if isinstance(m, template.Pro):
-                        inside[id(m)] = n.name
-            if isinstance(n, template.Pro):
-                needs.add(n.kind)
-        for n in template.walk(node):
-            if isinstance(n, template.Pro) and id(n) not in inside:
-                check.fail(container, key, f"pronoun @{n.kind} must stand inside a slot")
-        return Template(tid, action, node, frozenset(needs), tuple(slots), wish)
+        return make_template(check, domain, known, container, key, text, action, tid)
 
     cmd_data = check.mapping(data, "commands")
     commands = {}

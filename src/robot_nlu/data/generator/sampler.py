@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import random
 from dataclasses import dataclass, field
-from typing import Callable, Optional
+from typing import Callable, Optional, Sequence
 
 from robot_nlu.data.arena import Arena
 from robot_nlu.data.generator.grammar import Grammar, Template
@@ -53,6 +53,7 @@ class _Expansion:
     antecedents: dict                                # pronoun kind -> the latest value of that kind
     slots: list = field(default_factory=list)        # (slot, first word, end word)
     referents: dict = field(default_factory=dict)    # slot -> what its pronoun points at
+    vocab: list = field(default_factory=list)        # (list name, first word, end word)
 
 
 @dataclass(frozen=True)
@@ -68,13 +69,16 @@ class SamplerConfig:
     typo_rate: float = 0.0          # a letter dropped, doubled, swapped or mistyped, in any word
     comma_rate: float = 0.3         # written-style commas between commands
     run_on_rate: float = 0.3        # ASR-style: no connective words nor commas at all
+    agree_articles: bool = False    # "a"/"an" by the next word, as written commands have them
 
 
 class Sampler:
     def __init__(self, grammar: Grammar, arena: Arena, seed: int = 0,
                  config: SamplerConfig = SamplerConfig(),
-                 template_filter: Optional[Callable[[Template], bool]] = None):
+                 template_filter: Optional[Callable[[Template], bool]] = None,
+                 tracked: frozenset = frozenset()):
         self.grammar, self.arena, self.config = grammar, arena, config
+        self.tracked = tracked  # lists whose words ``compose`` reports where they stand
         self.rng = random.Random(seed)
         self.keyword_style = grammar.domain.span_style == "keyword"
         keep = template_filter or (lambda t: True)
@@ -98,24 +102,29 @@ class Sampler:
         elif isinstance(node, Alt):
             self._expand(self.rng.choice(node.options), out, slot, state)
         elif isinstance(node, Ref):
+            start = len(out)
             lex = self.grammar.lexicon.get(node.name)
             if lex is not None:
                 self._expand(lex, out, slot, state)
             else:
                 for word in self.rng.choice(self.lists[node.name]):
                     out.append((word, slot))
+            if node.name in self.tracked:
+                state.vocab.append((node.name, start, len(out)))
         elif isinstance(node, SlotNode):
             start = len(out)
             self._expand(node.inner, out, node.name, state)
             state.slots.append((node.name, start, len(out)))
         elif isinstance(node, Pro):
-            out.append((self.rng.choice(SAID_PRONOUNS[node.kind]), slot))
+            out.append((node.said or self.rng.choice(SAID_PRONOUNS[node.kind]), slot))
             state.referents[slot] = state.antecedents[node.kind]
 
     def _words(self, template: Template, antecedents: dict):
         state = _Expansion(antecedents)
         raw: list = []
         self._expand(template.node, raw, None, state)
+        if self.config.agree_articles:
+            raw = _agreed(raw)
         # Normalise word by word so each token keeps the slot its word came from.
         words, slot_of = [], []
         spans = {}
@@ -142,7 +151,8 @@ class Sampler:
         tags = []
         for i, slot in enumerate(slot_of):
             tags.append("O" if slot is None else ("B-" if i in spans else "I-") + slot)
-        return words, tags, values, state.referents
+        vocab = [(index_map[a], index_map[b], name) for name, a, b in state.vocab]
+        return words, tags, values, state.referents, vocab
 
     # ---- one instruction ----------------------------------------------------------------
     def _choose(self, first: bool, antecedents: dict) -> Template:
@@ -183,18 +193,13 @@ class Sampler:
         commands[k] = Command(self.grammar.domain.other_action, [], phrase=commands[k].phrase)
 
     def instruction(self, ident: str = "") -> Instruction:
-        cfg, rng, domain = self.config, self.rng, self.grammar.domain
+        cfg, rng = self.config, self.rng
         count = rng.choices(range(cfg.min_commands, cfg.max_commands + 1),
                             weights=cfg.command_weights[:cfg.max_commands - cfg.min_commands + 1])[0]
-        tokens, tags, spans, commands, text_parts, mentions = [], [], [], [], [], []
-        antecedents: dict[str, str] = {}
-        wishes: list[int] = []
+        build = _Build()
         run_on = rng.random() < cfg.run_on_rate
         if rng.random() < cfg.prefix_rate:
-            prefix = rng.choice(self.grammar.prefixes)
-            text_parts.append(prefix)
-            tokens += tokenize(prefix)
-            tags += ["O"] * (len(tokens) - len(tags))
+            self._say(build, rng.choice(self.grammar.prefixes))
         for i in range(count):
             if i and not run_on:
                 joint = rng.choice(self.grammar.connectives)
@@ -202,41 +207,89 @@ class Sampler:
                     joint = f"{joint} {rng.choice(self.grammar.fillers)}"
                 if rng.random() < cfg.comma_rate and not joint.startswith(","):
                     joint = ", " + joint
-                text_parts.append(joint)
-                jt = tokenize(joint)
-                tokens += jt
-                tags += ["O"] * len(jt)
-            template = self._choose(i == 0, antecedents)
-            words, wtags, values, referents = self._words(template, antecedents)
-            if cfg.noise_rate or cfg.typo_rate:
-                words, wtags = self._noise(words, wtags)
-                values = runs(wtags)  # noise may have dropped or swapped tagged words
-            start = len(tokens)
-            tokens += words
-            tags += wtags
-            spans.append((start, len(tokens)))
-            text_parts.append(" ".join(words))
-            slots = []
-            for name, a, b in values:
-                value = " ".join(words[a:b])
-                ref = referents.get(name, "")
-                if template.action != domain.other_action:
-                    slots.append(Slot(name, value, ref))
-                else:
-                    mentions.append((start + a, start + b, name))
-                # A later pronoun refers to the most recent mention, pronouns resolved through.
-                kind = self.slot_kinds.get(name)
-                if kind and value not in PRONOUNS[kind] and value not in SPEAKER:
-                    antecedents[kind] = value
-                elif kind and ref:
-                    antecedents[kind] = ref
-            if template.action == domain.other_action:
-                tags[start:] = ["O"] * (len(tokens) - start)
-            elif template.wish:
-                wishes.append(len(commands))
-            commands.append(Command(template.action, slots, phrase=" ".join(words)))
-        for k in wishes:
-            self._as_context(k, commands, spans, tags, mentions)
-        text = " ".join(p for p in text_parts if p).replace(" ,", ",")
-        return Instruction(text=" ".join(text.split()), commands=commands, id=ident,
-                           tokens=tokens, tags=tags, spans=spans, mentions=mentions)
+                self._say(build, joint)
+            self._add(build, self._choose(i == 0, build.antecedents))
+        return self._finish(build, ident)
+
+    def compose(self, parts: Sequence, ident: str = "") -> tuple[Instruction, list]:
+        """One instruction said exactly as ``parts`` go: a template is a command, a string the
+        words between commands. Also returns the spans of the ``tracked`` lists' words, as
+        (first token, end token, list name): what the official generator's vocabulary put in."""
+        build = _Build()
+        for part in parts:
+            if isinstance(part, str):
+                self._say(build, part)
+            else:
+                self._add(build, part)
+        return self._finish(build, ident), build.vocab
+
+    # ---- the parts of an instruction ----------------------------------------------------
+    def _say(self, build: "_Build", words: str) -> None:
+        """Words that belong to no command (a prefix, a connective)."""
+        build.text_parts.append(words)
+        toks = tokenize(words)
+        build.tokens += toks
+        build.tags += ["O"] * len(toks)
+
+    def _add(self, build: "_Build", template: Template) -> None:
+        domain = self.grammar.domain
+        words, wtags, values, referents, vocab = self._words(template, build.antecedents)
+        if self.config.noise_rate or self.config.typo_rate:
+            words, wtags = self._noise(words, wtags)
+            values = runs(wtags)  # noise may have dropped or swapped tagged words
+        start = len(build.tokens)
+        build.vocab += [(start + a, start + b, name) for a, b, name in vocab]
+        build.tokens += words
+        build.tags += wtags
+        build.spans.append((start, len(build.tokens)))
+        build.text_parts.append(" ".join(words))
+        slots = []
+        for name, a, b in values:
+            value = " ".join(words[a:b])
+            ref = referents.get(name, "")
+            if template.action != domain.other_action:
+                slots.append(Slot(name, value, ref))
+            else:
+                build.mentions.append((start + a, start + b, name))
+            # A later pronoun refers to the most recent mention, pronouns resolved through.
+            kind = self.slot_kinds.get(name)
+            if kind and value not in PRONOUNS[kind] and value not in SPEAKER:
+                build.antecedents[kind] = value
+            elif kind and ref:
+                build.antecedents[kind] = ref
+        if template.action == domain.other_action:
+            build.tags[start:] = ["O"] * (len(build.tokens) - start)
+        elif template.wish:
+            build.wishes.append(len(build.commands))
+        build.commands.append(Command(template.action, slots, phrase=" ".join(words)))
+
+    def _finish(self, build: "_Build", ident: str) -> Instruction:
+        for k in build.wishes:
+            self._as_context(k, build.commands, build.spans, build.tags, build.mentions)
+        text = " ".join(p for p in build.text_parts if p).replace(" ,", ",")
+        return Instruction(text=" ".join(text.split()), commands=build.commands, id=ident,
+                           tokens=build.tokens, tags=build.tags, spans=build.spans,
+                           mentions=build.mentions)
+
+
+@dataclass
+class _Build:
+    """An instruction while it is being said."""
+    tokens: list = field(default_factory=list)
+    tags: list = field(default_factory=list)
+    spans: list = field(default_factory=list)
+    commands: list = field(default_factory=list)
+    text_parts: list = field(default_factory=list)
+    mentions: list = field(default_factory=list)
+    antecedents: dict = field(default_factory=dict)
+    wishes: list = field(default_factory=list)
+    vocab: list = field(default_factory=list)
+
+
+def _agreed(raw: list) -> list:
+    """(word, slot) pairs with each "a"/"an" agreeing with the word after it."""
+    out = list(raw)
+    for i in range(len(out) - 1):
+        if out[i][0] in ("a", "an"):
+            out[i] = ("an" if out[i + 1][0][:1] in "aeiou" else "a", out[i][1])
+    return out

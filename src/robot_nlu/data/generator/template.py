@@ -6,6 +6,8 @@
     {slot ...}      everything inside is the value of ``slot`` (IOB: B- on the first token)
     @object         a pronoun for an earlier command's object (@person, @place likewise);
                     a template holding one is only used when such an antecedent exists
+    @person=them    the same, always said with that word (the official GPSR generator's
+                    "find them" is a person however the sampler would say it)
 
 Each construct is one small frozen record: Word, Seq, Alt, Ref, SlotNode, Pro.
 """
@@ -16,6 +18,7 @@ from dataclasses import dataclass
 from typing import Iterator, Tuple, Union
 
 from robot_nlu.data.domain import PRONOUN_KINDS
+from robot_nlu.data.words import PRONOUNS
 
 
 @dataclass(frozen=True, eq=False)  # compared by identity: the same word twice is two nodes
@@ -47,11 +50,12 @@ class SlotNode:
 @dataclass(frozen=True, eq=False)
 class Pro:
     kind: str             # "object", "person" or "place"
+    said: str = ""        # the pronoun's word when the template fixes it
 
 
 Node = Union[Word, Seq, Alt, Ref, SlotNode, Pro]
 
-_TOKEN = re.compile(r"\s*(\(|\)|\||\{|\}|\$[a-z_][a-z0-9_]*|@[a-z_]+|[^\s(){}|$@]+)")
+_TOKEN = re.compile(r"\s*(\(|\)|\||\{|\}|\$[a-z_][a-z0-9_]*|@[a-z_]+(?:=[a-z]+)?|[^\s(){}|$@]+)")
 
 
 class TemplateError(ValueError):
@@ -109,10 +113,14 @@ def _sequence(tokens, pos, text, closers):
             items.append(Ref(tok[1:]))
             pos += 1
         elif tok.startswith("@"):
-            if tok[1:] not in PRONOUN_KINDS:
-                raise TemplateError(f"unknown pronoun kind '{tok}' (use "
+            kind, _, said = tok[1:].partition("=")
+            if kind not in PRONOUN_KINDS:
+                raise TemplateError(f"unknown pronoun kind '@{kind}' (use "
                                     f"{', '.join('@' + k for k in PRONOUN_KINDS)}): {text!r}")
-            items.append(Pro(tok[1:]))
+            if said and said not in PRONOUNS[kind]:
+                raise TemplateError(f"'{said}' is not a pronoun of kind {kind} "
+                                    f"({', '.join(sorted(PRONOUNS[kind]))}): {text!r}")
+            items.append(Pro(kind, said))
             pos += 1
         else:
             items.append(Word(tok.lower()))
