@@ -72,13 +72,23 @@ def test_clearly_out_of_domain_phrases_are_rejected(tiny):
     assert [c.action for c in commands] == ["other"] and commands[0].slots == []
 
 
+def test_a_phrase_of_words_the_model_never_saw_is_out_of_domain(tiny):
+    _, _, parser = tiny
+    for text in ["\u00e9\u00e8\u00ea \u4f60\u597d", "zxqv blorp quux"]:
+        toks = parser.tokens(text)
+        assert not any(parser.featurizer.knows(w) for w in toks)
+        for method in ("svm", "class"):
+            assert parser.rejector.reject(parser.classify([toks]), method).tolist() == [True]
+
+
 @pytest.mark.golden
 @pytest.mark.parametrize("method", ["svm", "class"])
 def test_shipped_model_rejects_out_of_domain_and_keeps_commands(method):
     from robot_nlu.paths import models_dir
     parser = Parser.load(models_dir() / "gpsr")
+    # the last two: no word the model knows, no evidence for any action
     other = [p.split() for p in ["what is the capital of france", "turn on the lights", "sing a song for me",
-                                 "i am hungry", "wash the dishes"]]
+                                 "i am hungry", "wash the dishes", "éèê 你好", "zxqv blorp"]]
     inside = [p.split() for p in ["go to the kitchen", "bring me a coke", "follow me", "find the milk"]]
     rejected = parser.rejector.reject(parser.classify(other + inside), method)
     assert rejected.tolist() == [True] * len(other) + [False] * len(inside)

@@ -78,6 +78,10 @@ class Featurizer:
                 self._cache[w] = hit
         return hit
 
+    def knows(self, word: str) -> bool:
+        """Whether the word has a learned or a pretrained vector (not only its characters)."""
+        return word in self.words.index or word in self.pretrained.index
+
     def batch(self, sequences: Sequence[Sequence[str]], word_dropout: float = 0.0,
               rng: Optional[np.random.Generator] = None) -> Batch:
         n = len(sequences)

@@ -52,6 +52,10 @@ def spans_from_tags(tags: Sequence[str]) -> list[tuple[int, int]]:
     return [(r.start, r.end) for r in runs(tags)]
 
 
+# How far below ``other`` a phrase of unknown words puts its actions' raw scores.
+NO_EVIDENCE_MARGIN = 30.0
+
+
 @dataclass
 class Classification:
     action: str
@@ -121,8 +125,15 @@ class Parser:
     @torch.inference_mode()
     def classify(self, phrases: Sequence[Sequence[str]]) -> np.ndarray:
         """Raw detector scores, (phrases, labels): the domain's actions, then ``other``.
-        ``phrases`` are all the phrases of one instruction, in order."""
-        return self.detector_scores(detector_phrases(phrases) if self.marks_referred else phrases)
+        ``phrases`` are all the phrases of one instruction, in order. A phrase without one word
+        the model knows ("éèê 你好") carries no evidence for any action: its in-domain scores
+        are put far below its ``other`` score, so every other-check calls it out of domain."""
+        scores = self.detector_scores(detector_phrases(phrases) if self.marks_referred else phrases)
+        n = len(self.domain.actions)
+        for i, phrase in enumerate(phrases):
+            if not any(self.featurizer.knows(w) for w in phrase):
+                scores[i, :n] = min(scores[i].min(), scores[i, n]) - NO_EVIDENCE_MARGIN
+        return scores
 
     @torch.inference_mode()
     def detector_scores(self, read: Sequence[Sequence[str]]) -> np.ndarray:

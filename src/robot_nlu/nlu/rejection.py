@@ -105,7 +105,10 @@ class OtherRejector:
             return scores.argmax(axis=1) == self.n_actions
         if method not in self.svms:
             raise ValueError(f"the {method} rejector is not trained")
-        return self.svms[method].predict(_features(scores, self.n_actions, method)).astype(bool)
+        svm, x = self.svms[method], _features(scores, self.n_actions, method)
+        # Below every support vector's best in-domain score the SVM has seen nothing, and an
+        # RBF kernel there answers with its intercept alone: no evidence for an action.
+        return svm.predict(x).astype(bool) | (x[:, 0] < svm.support_vectors[:, 0].min())
 
     # ---- on disk: JSON and a pickle-free .npz ----------------------------------------------
     def save(self, folder: str | Path) -> list[str]:
