@@ -8,7 +8,10 @@
   <arg name="dispatch" default="$(find robot_nlu)/config/dispatch/$(arg domain).yaml" doc="action -> skill rules"/>
   <arg name="asr" default="false" doc="also listen to speech on ~audio_file / ~audio"/>
   <arg name="asr_engine" default="whisper" doc="whisper or pocketsphinx"/>
-  <arg name="arena" default="default" doc="arena whose words bias speech recognition"/>
+  <arg name="arena" default="" doc="the semantic map: slot values are grounded in it, places not in it asked about, and its words bias speech recognition (empty: the model's arena; none: no grounding)"/>
+  <arg name="dialogue" default="true" doc="ask the person what a command lacks (the Clarify state) instead of stopping"/>
+  <arg name="answer_timeout" default="10.0" doc="seconds to wait for an answer to a question"/>
+  <arg name="confirm" default="false" doc="say the whole instruction back and wait for a yes before doing it"/>
   <arg name="queue_size" default="3" doc="instructions waiting while one runs; more are dropped, and said so"/>
   <arg name="respawn" default="true" doc="restart nodes that die"/>
   <arg name="sim" default="true" doc="start sim_skills in place of a robot's skills"/>
@@ -17,6 +20,7 @@
     <arg name="model" value="$(arg model)"/>
     <arg name="name" value="$(arg nlu)"/>
     <arg name="respawn" value="$(arg respawn)"/>
+    <arg name="arena" value="$(arg arena)"/>
   </include>
   <node if="$(arg sim)" pkg="robot_nlu" type="sim_skills" name="sim_skills" output="screen" respawn="$(arg respawn)">
     <param name="domain" value="$(arg domain)"/>
@@ -32,6 +36,9 @@
     <param name="asr" value="$(arg asr)"/>
     <param name="asr_engine" value="$(arg asr_engine)"/>
     <param name="arena" value="$(arg arena)"/>
+    <param name="dialogue" value="$(arg dialogue)"/>
+    <param name="answer_timeout" value="$(arg answer_timeout)"/>
+    <param name="confirm" value="$(arg confirm)"/>
     <param name="queue_size" value="$(arg queue_size)"/>
   </node>
 </launch>

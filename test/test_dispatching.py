@@ -3,7 +3,8 @@ import pytest
 from robot_nlu.data.domain import load_domain
 from robot_nlu.data.records import Command, Slot
 from robot_nlu.data.yamlfile import ConfigError
-from robot_nlu.executive.dispatching import dispatch_plan, load_dispatch_rules
+from robot_nlu.executive.clarifying import next_step
+from robot_nlu.executive.dispatching import load_dispatch_rules
 
 GPSR = load_domain("gpsr")
 
@@ -49,22 +50,15 @@ def test_fbm3_spans_with_prepositions_count_as_pointing_words():
     assert "do not know" in load_dispatch_rules(domain="fbm3").clarification(cmd, fbm3)
 
 
-def test_plan_skips_other_and_stops_at_the_first_unclear_command():
+def test_steps_skip_other_and_stop_at_the_first_unclear_command():
     rules = load_dispatch_rules()
     commands = [Command("motion", [Slot("destination", "kitchen")], "go to the kitchen"),
                 Command("other", [], "open the window"),
                 Command("find", [Slot("object", "coke")], "find a coke"),
-                Command("take", [Slot("object", "it")], "bring it"),
-                Command("motion", [Slot("destination", "exit")], "go to the exit")]
-    plan = dispatch_plan(commands, rules, GPSR)
-    assert [c.phrase for c in plan.run] == ["go to the kitchen", "find a coke"]
-    assert len(plan.clarify) == 2 and "open the window" in plan.reason and "bring it" in plan.reason
-
-
-def test_plan_of_clear_commands_runs_them_all():
-    cmds = [Command("find", [Slot("object", "coke")], "find a coke")]
-    plan = dispatch_plan(cmds, load_dispatch_rules(), GPSR)
-    assert plan.run == cmds and plan.clarify == [] and plan.reason == ""
+                Command("take", [Slot("object", "it")], "bring it")]
+    steps = [next_step(c, rules, GPSR) for c in commands]
+    assert [s.kind for s in steps] == ["run", "skip", "run", "stop"]
+    assert "open the window" in steps[1].reason and '"it"' in steps[3].reason
 
 
 def test_bad_dispatch_file(tmp_path):

@@ -9,7 +9,7 @@ def test_outcomes_are_the_strings_clients_read():
 
 
 def test_each_outcome_has_its_state_in_smach_viewer():
-    assert [o.state for o in Outcome] == ["Succeeded", "Failed", "Clarify", "NotUnderstood", "Preempted", "Dropped"]
+    assert [o.state for o in Outcome] == ["Succeeded", "Failed", "Unclear", "NotUnderstood", "Preempted", "Dropped"]
 
 
 def test_what_the_robot_says_at_the_end():

@@ -161,6 +161,7 @@ def _cfr(gold_commands: list) -> str:
 
 
 def cmd_parse(args) -> int:
+    from robot_nlu.nlu.grounding import arena_for
     from robot_nlu.nlu.lines import input_lines, json_line, parse_line
     from robot_nlu.nlu.parser import Parser
     from robot_nlu.nlu.runtime import tune_for_parsing
@@ -170,7 +171,9 @@ def cmd_parse(args) -> int:
     source = open(args.input, "rb") if args.input else sys.stdin.buffer  # before the slow load
     with source:
         tune_for_parsing(1)
-        parser = Parser.load(args.model or _default_model(args.domain))
+        model = args.model or _default_model(args.domain)
+        parser = Parser.load(model)
+        parser.ground_in(arena_for(args.arena, model)[0])
         # UTF-8 out whatever the locale: the text came in as UTF-8 (or U+FFFD where it was not).
         if hasattr(sys.stdout, "reconfigure"):
             sys.stdout.reconfigure(encoding="utf-8", errors="replace")
@@ -185,7 +188,10 @@ def cmd_bench(args) -> int:
     from robot_nlu.evaluation import bench
     count = args.count or {"hostile": 10000, "hostile-ros": 2000, "competition": 1000}.get(args.what, 100000)
     seed = 0 if args.seed is None else args.seed
-    if args.what == "competition":
+    if args.what == "dialogue":
+        from robot_nlu.ros.dialogue_bench import bench_dialogue
+        result = bench_dialogue(args.model or _default_model("gpsr"), (args.gold or [None])[0])
+    elif args.what == "competition":
         result = bench.bench_competition(args.model or _default_model("gpsr"), count, args.seed, args.arena)
     elif args.what == "generator":
         result = bench.bench_generator(count, args.domain)
@@ -332,12 +338,14 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--model", help="bundle folder (default: models/DOMAIN)")
     r.add_argument("--domain", default="gpsr")
     r.add_argument("--format", choices=("jsonl", "cfr"), default="jsonl")
+    r.add_argument("--arena", help="ground slot values in this arena (name, YAML or CompetitionTemplate folder; "
+                                   "default: the model's; none: no grounding)")
     r.add_argument("--input", help="input file (default: stdin)")
     r.set_defaults(func=cmd_parse)
 
     b = sub.add_parser("bench", help="benchmarks that print numbers (also as JSON with --json)")
     b.add_argument("what", choices=("generator", "latency", "split", "speech", "ros", "soak", "hostile",
-                                        "hostile-ros", "competition"))
+                                        "hostile-ros", "competition", "dialogue"))
     b.add_argument("--limit", type=int, default=0, help="speech: at most this many sentences per gold file")
     b.add_argument("--engine", choices=("whisper", "pocketsphinx"), default="whisper", help="speech: recogniser")
     b.add_argument("--domain", default="gpsr")
@@ -351,7 +359,8 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--threads", type=int, default=1, help="torch threads for in-process parsing")
     b.add_argument("--peers", action="store_true", help="latency: also time the spaCy and CRF peers (ratios)")
     b.add_argument("--untuned", action="store_true", help="latency: torch defaults (oneDNN on), for comparison")
-    b.add_argument("--gold", nargs="*", help="split: gold JSONL files to score on")
+    b.add_argument("--gold", nargs="*", help="split: gold JSONL files to score on; dialogue: the exchanges "
+                                             "(default data/dialogue/gpsr.jsonl)")
     b.add_argument("--json", help="also write the result here")
     b.set_defaults(func=cmd_bench)
 

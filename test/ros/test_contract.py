@@ -59,6 +59,7 @@ def test_service_through_rospy_and_rosservice_cli(ros_env, ros_node):
         answer = yaml.safe_load(out.stdout)
         assert answer["ok"] is True
         assert answer["commands"][0]["action"] == "motion"
-        assert answer["commands"][0]["slots"][0] == {"name": "destination", "value": "bedroom", "referent": ""}
+        assert answer["commands"][0]["slots"][0] == {"name": "destination", "value": "bedroom", "referent": "",
+                                                     "grounded": "", "grounded_score": 0.0}
     finally:
         service.shutdown()

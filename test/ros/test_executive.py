@@ -115,9 +115,10 @@ def test_introspection_topics_carry_the_states_and_transitions(loop):
 
 
 def test_stages_local_and_remote_give_what_parser_parse_gives(loop):
+    from robot_nlu.data.arena import load_arena
     from robot_nlu.nlu.runtime import tune_for_parsing
     tune_for_parsing(1)  # as nlu_server runs: the same kernels, so the same floating point
-    parser = Parser.load(MODEL)
+    parser = Parser.load(MODEL).ground_in(load_arena("default"))  # nlu_server grounds in the model's arena
     local = LocalStages({"gpsr": parser}, "gpsr")
     remote = RemoteStages("/nlu_exec", timeout=10)
     for text in ["go to the kitchen, find the milk and bring it to me", "meet sophia at the sofa and guide her",
@@ -153,3 +154,44 @@ def test_the_executive_ignores_a_pickled_container_init(loop, tmp_path):
     send_container_init(EXEC, "/GPSR", ["Dispatch"], tmp_path / "pwned")
     assert not (tmp_path / "pwned").exists()
     assert loop["say"]("go to the kitchen")["outcome"] == "succeeded"
+
+
+def _exchange(loop, text, answers, timeout=30):
+    """The result of an instruction whose questions get ``answers``, and the questions."""
+    _drain(loop["results"])
+    _drain(loop["says"])
+    _drain(loop["skills"])
+    loop["pub"].publish(String(data=text))
+    asked = []
+    for answer in answers:
+        asked.append(loop["says"].get(timeout=timeout))
+        loop["pub"].publish(String(data=answer))
+    return loop["results"].get(timeout=timeout), asked
+
+
+@pytest.mark.golden
+def test_the_robot_asks_what_to_bring_and_brings_what_it_is_told(loop):
+    result, asked = _exchange(loop, "bring it to me", ["the milk"])
+    assert asked == ["What should I bring?"]
+    assert result["outcome"] == "succeeded", result
+    done = _drain(loop["skills"])
+    assert [(d["action"], d["slots"]) for d in done] == [("take", {"object": "milk", "person": "me"})]
+    assert done[0]["grounded"] == {"object": "object:milk"}
+    assert [turn for turn in result["dialogue"]] == [{"robot": "What should I bring?"}, {"person": "the milk"}]
+
+
+@pytest.mark.golden
+def test_a_place_not_in_the_arena_is_asked_about_and_later_pronouns_follow_the_answer(loop):
+    result, asked = _exchange(loop, "go to the blorp, take it and bring it to me", ["the kitchen", "the apple"])
+    assert asked[0].startswith("I do not know the blorp.") and asked[1] == "What should I pick up?"
+    assert result["outcome"] == "succeeded", result
+    done = _drain(loop["skills"])
+    assert [d["action"] for d in done] == ["motion", "grasp", "take"]
+    assert done[0]["slots"] == {"destination": "kitchen"} and done[2]["referents"] == {"object": "apple"}
+
+
+def test_two_answers_it_cannot_use_end_in_clarify_and_nothing_runs(loop):
+    result, asked = _exchange(loop, "bring it to me", ["hmm", "uh"])
+    assert asked[1].startswith("Sorry, I did not get that.")
+    assert result["outcome"] == "clarify" and "could not use the answer" in result["error"], result
+    assert _drain(loop["skills"]) == []

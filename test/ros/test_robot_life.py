@@ -34,7 +34,7 @@ def life(ros_env, ros_node, tmp_path_factory):
     nlu = _nlu(ros_env)
     procs = [_node(ros_env, "sim_skills", "__name:=sim_life", "_seconds:=0.0"),
              _node(ros_env, "gpsr_executive", "__name:=exec_life", "_nlu:=/nlu_life", "_call_wait:=8.0",
-                   "_queue_size:=2"),
+                   "_queue_size:=2", "_answer_timeout:=2.0"),
              _node(ros_env, "gpsr_executive", "__name:=exec_gone", "_nlu:=/nlu_life", f"_dispatch:={missing}")]
     ex, gone = Executive("/exec_life", "/sim_life/log"), Executive("/exec_gone", "/sim_life/log")
     ex.wait_until_up(procs)
@@ -161,6 +161,7 @@ def test_a_full_queue_drops_and_says_so(life):
 @pytest.mark.parametrize("text, word", [("bring it", '"it"'), ("go there", '"there"'),
                                         ("please guide him to the exit", '"him"')])
 def test_a_pointing_word_with_nothing_before_it_is_asked_about(life, text, word):
+    # The robot asks what it means; with no answer in ~answer_timeout it gives up, saying why.
     ex = life["ex"]
     result = ex.say(text)
     assert result["outcome"] == "clarify", result

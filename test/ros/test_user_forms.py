@@ -49,7 +49,8 @@ def test_roslaunch_demo_for_fbm3_dispatches_frames(ros_env, ros_node):
     try:
         ex.wait_until_up([proc], timeout=120)
         rospy.wait_for_service("/skills/find", timeout=60)
-        result = ex.say("go to the kitchen and bring the mug to the table", timeout=90)
+        # (a table of the arena: "the table" alone, with several in the arena, is asked about)
+        result = ex.say("go to the kitchen and bring the mug to the dining table", timeout=90)
         assert result["outcome"] == "succeeded", result
         assert [c["action"] for c in result["commands"]] == ["MOTION", "BRINGING"]
         time.sleep(0.5)

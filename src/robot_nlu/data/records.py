@@ -16,6 +16,10 @@ class Slot:
     name: str
     value: str
     referent: str = ""  # what a pronoun or "there" points at, empty if nothing
+    # The arena entity the value (or its referent) names, "placement:kitchen table"; empty
+    # when nothing matches or no arena was given (nlu/grounding.py), and how sure that is.
+    grounded: str = ""
+    grounded_score: float = 0.0
 
 
 @dataclass
@@ -37,7 +41,8 @@ class Command:
         confidence = float(self.confidence)
         return {"phrase": self.phrase, "action": self.action,
                 "confidence": confidence if digits is None else round(confidence, digits),
-                "slots": [{"name": s.name, "value": s.value, "referent": s.referent}
+                "slots": [{"name": s.name, "value": s.value, "referent": s.referent,
+                           "grounded": s.grounded, "grounded_score": round(float(s.grounded_score), 3)}
                           for s in self.slots]}
 
     @classmethod
@@ -45,7 +50,8 @@ class Command:
         """The inverse of to_json (the executive's userdata and the parse CLI's output)."""
         return cls(action=obj["action"], phrase=obj.get("phrase", ""),
                    confidence=float(obj.get("confidence", 1.0)),
-                   slots=[Slot(s["name"], s["value"], s.get("referent", "")) for s in obj.get("slots", [])])
+                   slots=[Slot(s["name"], s["value"], s.get("referent", ""), s.get("grounded", ""),
+                               float(s.get("grounded_score", 0.0))) for s in obj.get("slots", [])])
 
     def to_gold(self) -> dict:
         return {"action": self.action, "slots": self.slot_values(), "referents": self.referents()}

@@ -2,13 +2,13 @@
 without, and the plan for one instruction's commands.
 
 Pure data and decisions, so the executive's choice between executing a command and asking
-for clarification is testable without ROS.
+for clarification is testable without ROS (the choice itself: clarifying.next_step).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Optional, Sequence
+from typing import Optional
 
 from robot_nlu.data.domain import Domain
 from robot_nlu.data.records import Command
@@ -48,34 +48,6 @@ class DispatchRules:
             words = " and ".join(f'"{s.value}"' for s in pointing)
             return f"I do not know what {words} means in \"{command.phrase}\""
         return None
-
-
-@dataclass(frozen=True)
-class Plan:
-    """What Dispatch does with one instruction's commands: ``run`` in order, then ``clarify``
-    (why the rest, or an out-of-domain part, was not done; empty when all is clear)."""
-    run: list = field(default_factory=list)
-    clarify: list = field(default_factory=list)
-
-    @property
-    def reason(self) -> str:
-        return "; ".join(self.clarify)
-
-
-def dispatch_plan(commands: Sequence[Command], rules: DispatchRules, domain: Domain) -> Plan:
-    """Out-of-domain commands are skipped and reported; the first command a skill cannot run
-    as it is (missing slot, unresolved "it", no skill) stops the instruction there, since the
-    commands after it usually build on it ("find it and bring it to me")."""
-    run, clarify = [], []
-    for command in commands:
-        reason = rules.clarification(command, domain)
-        if reason is None:
-            run.append(command)
-            continue
-        clarify.append(reason)
-        if command.action != domain.other_action:
-            break
-    return Plan(run, clarify)
 
 
 def default_dispatch_file(domain: str) -> Path:

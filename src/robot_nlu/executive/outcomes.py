@@ -15,7 +15,10 @@ class Outcome(str, Enum):
 
     @property
     def state(self) -> str:
-        """The name of its terminal state in the SMACH machine (smach_viewer shows it)."""
+        """The name of its terminal state in the SMACH machine (smach_viewer shows it); the
+        clarify outcome's is Unclear, since Clarify is the state that asks."""
+        if self is Outcome.CLARIFY:
+            return "Unclear"
         return "".join(part.capitalize() for part in self.value.split("_"))
 
 

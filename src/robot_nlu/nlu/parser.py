@@ -88,8 +88,15 @@ class Parser:
         self.splitter, self.detector, self.taggers, self.rejector = splitter, detector, taggers, rejector
         self.marks_referred = marks_referred  # False: a bundle from before REFERRED_LATER
         self.phrase_splitter = None  # None: the bundle's learned splitter
+        self.grounder = None  # None: slot values are not grounded in an arena
         for m in [splitter, detector, *taggers.values()]:
             m.eval()
+
+    def ground_in(self, arena) -> "Parser":
+        """Grounds every slot value in ``arena`` (an Arena, or None for none) from now on."""
+        from robot_nlu.nlu.grounding import Grounder
+        self.grounder = Grounder(arena, self.domain) if arena is not None else None
+        return self
 
     def use_splitter(self, splitter: Splitter) -> "Parser":
         """Splits with ``splitter.split(tokens)`` (e.g. splitting.DependencySplitter) from now on."""
@@ -192,7 +199,8 @@ class Parser:
         slots, mentions = self.fill_slots(phrases, actions)
         commands = [Command(a, s, " ".join(p), float(c))
                     for a, c, s, p in zip(actions, confidences, slots, phrases)]
-        return resolve(commands, self.domain, mentions)
+        commands = resolve(commands, self.domain, mentions)
+        return self.grounder.ground(commands) if self.grounder else commands
 
     # ---- all of it ----------------------------------------------------------------------
     def parse_tokens(self, tokens: Sequence[str]) -> list[Command]:

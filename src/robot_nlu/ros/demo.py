@@ -17,21 +17,41 @@ from pathlib import Path
 
 from robot_nlu.paths import models_dir
 
+# (what the person says, what they answer if the robot asks)
 INSTRUCTIONS = [
-    "go to the kitchen, find a coke and bring it to mary",
-    "robot please meet sophia at the sofa and guide her to the exit",
-    "um could you take the towel from the bathroom to the bedroom",
-    "i lost my wallet, find it in the bedroom",
-    "tell me how many drinks there are on the shelf",
-    "what is the capital of france",
-    "bring it to me",
+    ("go to the kitchen, find a coke and bring it to mary", ""),
+    ("robot please meet sophia at the sofa and guide her to the exit", ""),
+    ("um could you take the towel from the bathroom to the bedroom", ""),
+    ("i lost my wallet, find it in the bedroom", ""),
+    ("tell me how many drinks there are on the shelf", ""),
+    ("what is the capital of france", ""),
+    ("bring me the milk from the kitchen tabel", ""),
+    ("bring it to me", "the milk"),
+    ("go to the blorp", "the living room"),
 ]
 
 
 def _fmt(cmd: dict) -> str:
     slots = ", ".join(f"{s['name']}={s['value']}" + (f" -> {s['referent']}" if s["referent"] else "")
-                      for s in cmd["slots"])
+                      + (f" [{s['grounded']}]" if s.get("grounded") else "") for s in cmd["slots"])
     return f"{cmd['action']}({slots})"
+
+
+def _result_answering(results, says, pub, String, answer: str, timeout: float = 60.0) -> dict:
+    """The instruction's result; a question the robot asks meanwhile gets ``answer``."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        try:
+            return results.get(timeout=0.05)
+        except queue.Empty:
+            pass
+        while not says.empty():
+            said = says.get()
+            if said.endswith("?") and answer:
+                print(f'  robot    "{said}"\n  person   "{answer}"')
+                pub.publish(String(data=answer))
+                answer = ""
+    raise TimeoutError(f"no result in {timeout:g} s")
 
 
 def run_demo(args) -> int:
@@ -55,8 +75,9 @@ def run_demo(args) -> int:
         launch = subprocess.Popen(["roslaunch", "robot_nlu", "demo.launch", f"model:={model}"], env=env,
                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
         try:
-            results, skills = queue.Queue(), queue.Queue()
+            results, skills, says = queue.Queue(), queue.Queue(), queue.Queue()
             rospy.Subscriber("/gpsr_executive/result", String, lambda m: results.put(json.loads(m.data)))
+            rospy.Subscriber("/gpsr_executive/say", String, lambda m: says.put(m.data))
             rospy.Subscriber("/sim_skills/log", String, lambda m: skills.put(json.loads(m.data)))
             pub = rospy.Publisher("/gpsr_executive/instruction", String, queue_size=10)
             t0 = time.monotonic()
@@ -70,21 +91,23 @@ def run_demo(args) -> int:
             print(f"demo.launch up in {time.monotonic() - t0:.1f} s: nlu_server ({model}), gpsr_executive, sim_skills\n")
 
             parse = rospy.ServiceProxy("/robot_nlu/parse", Parse, persistent=True)
-            text = INSTRUCTIONS[0]
+            text = INSTRUCTIONS[0][0]
             t = time.perf_counter()
             resp = parse(text=text, domain="")
             print(f"$ rosservice call /robot_nlu/parse \"text: '{text}'\"   "
                   f"({(time.perf_counter() - t) * 1000:.1f} ms)")
             print(f"  ok: {resp.ok}; " + "; ".join(
-                _fmt({"action": c.action, "slots": [{"name": s.name, "value": s.value, "referent": s.referent}
-                                                    for s in c.slots]}) for c in resp.commands) + "\n")
+                _fmt({"action": c.action, "slots": [{"name": s.name, "value": s.value, "referent": s.referent,
+                                                     "grounded": s.grounded} for s in c.slots]})
+                for c in resp.commands) + "\n")
 
-            for text in INSTRUCTIONS:
-                while not skills.empty():
-                    skills.get()
+            for text, answer in INSTRUCTIONS:
+                for q in (skills, says):
+                    while not q.empty():
+                        q.get()
                 print(f'person: "{text}"')
                 pub.publish(String(data=text))
-                result = results.get(timeout=60)
+                result = _result_answering(results, says, pub, String, answer)
                 time.sleep(0.2)
                 for cmd in result["commands"]:
                     print(f"  parsed   {_fmt(cmd)}   [{cmd['confidence']:.2f}] \"{cmd['phrase']}\"")

@@ -1,10 +1,13 @@
-"""gpsr_executive: Listen -> Split -> Classify -> CheckOther -> FillSlots -> Dispatch, as a
-SMACH state machine whose userdata carries each stage's real result (so smach_viewer shows
-them), looping for the next instruction."""
+"""gpsr_executive: Listen -> Split -> Classify -> CheckOther -> FillSlots -> Dispatch, with
+Clarify asking the person what a command lacks, as a SMACH state machine whose userdata
+carries each stage's real result (so smach_viewer shows them), looping for the next
+instruction."""
 from __future__ import annotations
 
 import json
 import threading
+import time
+from dataclasses import asdict
 
 import numpy as np
 import rospy
@@ -12,7 +15,9 @@ from std_msgs.msg import Empty, String
 
 from robot_nlu.data.domain import Domain
 from robot_nlu.data.records import Command
-from robot_nlu.executive.dispatching import dispatch_plan, load_dispatch_rules
+from robot_nlu.data.yamlfile import ConfigError
+from robot_nlu.executive.clarifying import Dialogue, Question, load_dialogue_rules, next_step
+from robot_nlu.executive.dispatching import load_dispatch_rules
 from robot_nlu.executive.inbox import Inbox
 from robot_nlu.executive.outcomes import Outcome, spoken
 from robot_nlu.ros.introspection import IntrospectionServer
@@ -23,14 +28,16 @@ from robot_nlu.ros.stages import Cancelled
 
 smach = import_smach()
 
-STATES = ("Listen", "Split", "Classify", "CheckOther", "FillSlots", "Dispatch")
+STATES = ("Listen", "Split", "Classify", "CheckOther", "FillSlots", "Dispatch", "Clarify")
 DISPATCH_OUTCOMES = (Outcome.SUCCEEDED, Outcome.FAILED, Outcome.CLARIFY, Outcome.PREEMPTED)
+ASK = "ask"
 FINAL_STATES = DISPATCH_OUTCOMES + (Outcome.NOT_UNDERSTOOD,)
 
 
 USERDATA = (("instruction", ""), ("tokens", []), ("phrases", []), ("labels", []), ("scores", []),
             ("actions", []), ("confidences", []), ("rejected", []), ("commands", []), ("done", []),
-            ("error", ""))
+            ("error", ""), ("pending", []), ("question", {}), ("dialogue", []), ("failed_answers", 0), ("skipped", []),
+            ("confirmed", False))
 
 
 class Cancel:
@@ -133,26 +140,32 @@ class CheckOther(_Stage):
 
 class FillSlots(_Stage):
     def __init__(self, stages, domain, cancel):
-        super().__init__(stages, domain, cancel, "filled", ["phrases", "actions", "confidences"], ["commands"])
+        super().__init__(stages, domain, cancel, "filled", ["phrases", "actions", "confidences"],
+                         ["commands", "pending"])
 
     def run(self, ud):
         commands = self.stages.fill_slots(ud.phrases, ud.actions, ud.confidences, self.domain)
-        ud.commands = [c.to_json(digits=None) for c in commands]
+        parsed = [c.to_json(digits=None) for c in commands]
+        ud.commands, ud.pending = parsed, list(parsed)  # pending: what Dispatch has still to do
         return "filled"
 
 
 class Dispatch(smach.State):
-    """Executes the commands as ``dispatching.dispatch_plan`` says: out-of-domain commands are
-    reported, not executed; a command its skill cannot run as it is (a missing slot, "it" with
-    nothing before it) stops the instruction for clarification."""
+    """Executes the commands in order: out-of-domain commands are reported, not executed; a
+    command its skill cannot run as it is (a missing slot, "it" with nothing before it, a place
+    not in the arena, an unsure other-check) goes to Clarify with its question when there is a
+    dialogue, and otherwise stops the instruction for clarification. The commands left to do
+    stay in ``commands``, so that Dispatch goes on after an answer where it stopped."""
 
-    def __init__(self, dispatcher: Dispatcher, domain: Domain, cancel: Cancel, say):
-        super().__init__(outcomes=[o.value for o in DISPATCH_OUTCOMES],
-                         input_keys=["commands", "instruction"], output_keys=["done", "error"])
+    def __init__(self, dispatcher: Dispatcher, domain: Domain, cancel: Cancel, say, dialogue=None):
+        super().__init__(outcomes=[o.value for o in DISPATCH_OUTCOMES] + [ASK],
+                         input_keys=["pending", "instruction", "done", "skipped", "confirmed"],
+                         output_keys=["done", "error", "pending", "question", "skipped"])
         self.dispatcher, self.domain, self.cancel, self.say = dispatcher, domain, cancel, say
+        self.dialogue = dialogue
 
     def execute(self, ud):
-        done = []
+        done = list(ud.done)
         ud.done, ud.error = done, ""
         try:
             return self._run(ud, done)
@@ -162,15 +175,33 @@ class Dispatch(smach.State):
             self.say(f"Sorry, something went wrong: {exc}")
             return Outcome.FAILED.value
 
+    def _ask(self, ud, question, pending) -> str:
+        ud.question = asdict(question)
+        ud.pending = [c.to_json(digits=None) for c in pending]
+        return ASK
+
     def _run(self, ud, done):
-        plan = dispatch_plan([Command.from_json(c) for c in ud.commands], self.dispatcher.rules, self.domain)
-        for cmd in plan.run:
+        commands = [Command.from_json(c) for c in ud.pending]
+        skipped = list(ud.skipped)
+        ud.skipped = skipped
+        if self.dialogue and self.dialogue.confirm_plan and not ud.confirmed and commands:
+            return self._ask(ud, self.dialogue.plan(commands), commands)
+        for i, cmd in enumerate(commands):
             if self.cancel():
                 ud.error = "cancelled"
                 return Outcome.PREEMPTED.value
+            step = next_step(cmd, self.dispatcher.rules, self.domain, self.dialogue)
+            if step.kind == "ask":
+                return self._ask(ud, step.question, commands[i:])
+            if step.kind != "run":
+                skipped.append(step.reason)
+                if step.kind == "stop":
+                    break
+                continue
             self.dispatcher.announce(cmd)
             outcome, message = self.dispatcher.execute(cmd, self.cancel)
-            done.append({"action": cmd.action, "outcome": outcome, "message": message})
+            done.append({"action": cmd.action, "outcome": outcome, "message": message,
+                         "command": cmd.to_json()})
             # A service skill cannot be interrupted: a cancel during it stops what comes after.
             if outcome == Outcome.PREEMPTED or self.cancel():
                 ud.error = "cancelled"
@@ -179,14 +210,75 @@ class Dispatch(smach.State):
                 ud.error = f"{cmd.action} failed: {message}"
                 self.say(f"Sorry, I could not {cmd.action}: {message}")
                 return Outcome.FAILED.value
-        if plan.clarify:
-            ud.error = plan.reason
+        ud.pending = []
+        if skipped:
+            ud.error = "; ".join(skipped)
             return Outcome.CLARIFY.value
         return Outcome.SUCCEEDED.value
 
 
+class Clarify(smach.State):
+    """Asks the question Dispatch left in ``question`` on ``~say``, listens for the answer (text
+    or speech, as Listen does), and completes the pending command with it
+    (executive/clarifying.py); back to Dispatch then, asked again after an answer it could not
+    use, and given up (the clarify outcome) after the dialogue's limit or no answer in time."""
+
+    def __init__(self, inbox: Inbox, cancel: Cancel, say, dialogue, answer_timeout: float):
+        super().__init__(outcomes=["answered", "again", Outcome.CLARIFY.value, Outcome.PREEMPTED.value],
+                         input_keys=["question", "pending", "failed_answers", "dialogue"],
+                         output_keys=["pending", "failed_answers", "dialogue", "error", "confirmed", "question"])
+        self.inbox, self.cancel, self.say = inbox, cancel, say
+        self.dialogue, self.answer_timeout = dialogue, answer_timeout
+
+    def _listen(self):
+        deadline = time.monotonic() + self.answer_timeout
+        while time.monotonic() < deadline and not rospy.is_shutdown():
+            if self.cancel() or self.preempt_requested():
+                return None
+            text = self.inbox.get(timeout=0.1)
+            if text is not None:
+                return text
+        return None
+
+    def execute(self, ud):
+        question = Question(**{**ud.question, "options": tuple(ud.question.get("options", ()))})
+        pending = [Command.from_json(c) for c in ud.pending]
+        failed = int(ud.failed_answers)
+        said = question.text if not failed else f"{self.dialogue.rules.again} {question.text}"
+        self.say(said)
+        dialogue = list(ud.dialogue) + [{"robot": said}]
+        ud.dialogue = dialogue
+        answer = self._listen()
+        if self.cancel() or self.preempt_requested():
+            ud.error = "cancelled"
+            return Outcome.PREEMPTED.value
+        if answer is None:
+            ud.error = f"{question.reason}; no answer in {self.answer_timeout:g} s to: {question.text}"
+            return Outcome.CLARIFY.value
+        dialogue.append({"person": answer})
+        try:
+            result = self.dialogue.answer(question, pending, answer)
+        except Exception as exc:  # noqa: BLE001 - the NLU gone while reading an answer
+            rospy.logwarn("Clarify: could not read the answer %r: %r", answer, exc)
+            result = None
+        if result is None:
+            ud.failed_answers = failed + 1
+            if failed + 1 >= self.dialogue.rules.max_failed_answers:
+                ud.error = f"{question.reason}; I could not use the answer {answer!r}"
+                return Outcome.CLARIFY.value
+            return "again"
+        ud.failed_answers = 0
+        if question.kind == "plan":
+            ud.confirmed = True
+        if not result and question.kind == "plan":
+            ud.error = "not confirmed: nothing done"
+            return Outcome.CLARIFY.value
+        ud.pending = [c.to_json(digits=None) for c in result]
+        return "answered"
+
+
 def build_state_machine(stages, dispatcher: Dispatcher, inbox: Inbox, cancel: Cancel, domain: Domain,
-                        publish_result, say):
+                        publish_result, say, dialogue=None, answer_timeout: float = 10.0):
     sm = smach.StateMachine(outcomes=["preempted"])
     for key, value in USERDATA:
         sm.userdata[key] = value
@@ -209,13 +301,51 @@ def build_state_machine(stages, dispatcher: Dispatcher, inbox: Inbox, cancel: Ca
             smach.StateMachine.add(name, state(stages, domain.name, cancel),
                                    transitions={done: nxt, Outcome.NOT_UNDERSTOOD.value: Outcome.NOT_UNDERSTOOD.state,
                                                 Outcome.PREEMPTED.value: Outcome.PREEMPTED.state})
-        smach.StateMachine.add("Dispatch", Dispatch(dispatcher, domain, cancel, say),
-                               transitions={o.value: o.state for o in DISPATCH_OUTCOMES})
+        smach.StateMachine.add("Dispatch", Dispatch(dispatcher, domain, cancel, say, dialogue),
+                               transitions={**{o.value: o.state for o in DISPATCH_OUTCOMES}, ASK: "Clarify"})
+        smach.StateMachine.add("Clarify", Clarify(inbox, cancel, say, dialogue, answer_timeout),
+                               transitions={"answered": "Dispatch", "again": "Clarify",
+                                            Outcome.CLARIFY.value: Outcome.CLARIFY.state,
+                                            Outcome.PREEMPTED.value: Outcome.PREEMPTED.state})
         for outcome in FINAL_STATES:
             smach.StateMachine.add(outcome.state, smach.CBState(finish(outcome), outcomes=["done"],
-                                                                input_keys=["error", "done", "commands", "instruction"]),
+                                                                input_keys=["error", "done", "commands", "instruction",
+                                                                            "dialogue"]),
                                    transitions={"done": "Listen"})
     return sm
+
+
+def _grounding_arena(model: str = ""):
+    """The arena ``~arena`` names (default: the model's, or the default arena without one)."""
+    from robot_nlu.nlu.grounding import arena_for
+    arena, note = arena_for(rospy.get_param("~arena", "") or ("" if model else "default"), model)
+    rospy.loginfo("gpsr_executive: %s", note)
+    return arena
+
+
+def _parse_with(stages, domain: str):
+    """The whole parse through the stages, for answers that are whole commands."""
+    def parse(text: str):
+        _, phrases = stages.split(text, domain)
+        _, scores = stages.classify(phrases, domain)
+        decided = stages.check_other(scores, domain)
+        return stages.fill_slots(phrases, decided.actions, decided.confidences, domain)
+    return parse
+
+
+def _dialogue(stages, domain: Domain, rules):
+    """The clarification dialogue (``~dialogue``, on by default), or None to stop at what is unclear."""
+    if not rospy.get_param("~dialogue", True):
+        return None
+    from robot_nlu.nlu.grounding import Grounder
+    try:
+        wording = load_dialogue_rules(domain, rospy.get_param("~dialogue_file", "") or None)
+        arena = _grounding_arena()
+    except ConfigError as exc:
+        rospy.logfatal("gpsr_executive cannot start: %s", exc)
+        raise SystemExit(1)
+    return Dialogue(wording, rules, domain, Grounder(arena, domain) if arena is not None else None,
+                    _parse_with(stages, domain.name), bool(rospy.get_param("~confirm", False)))
 
 
 def _stages(mode: str, domain: str, cancel: Cancel):
@@ -227,9 +357,11 @@ def _stages(mode: str, domain: str, cancel: Cancel):
         from robot_nlu.paths import models_dir
         from robot_nlu.ros.stages import LocalStages
         tune_for_parsing(rospy.get_param("~threads", 1))
+        model = rospy.get_param("~model", "") or str(models_dir() / domain)
         try:
-            parser = Parser.load(rospy.get_param("~model", "") or str(models_dir() / domain))
-        except BundleError as exc:
+            parser = Parser.load(model)
+            parser.ground_in(_grounding_arena(model))
+        except (BundleError, ConfigError) as exc:
             rospy.logfatal("gpsr_executive cannot start: %s", exc)
             raise SystemExit(1)
         return LocalStages({domain: parser}, domain), parser.domain
@@ -261,10 +393,10 @@ def main():
     def say(text):
         say_pub.publish(String(data=text))
 
-    def publish(outcome: Outcome, instruction, error, commands=(), done=()):
+    def publish(outcome: Outcome, instruction, error, commands=(), done=(), dialogue=()):
         result_pub.publish(String(data=json.dumps({
             "outcome": outcome.value, "instruction": instruction, "commands": list(commands),
-            "done": list(done), "error": error})))
+            "done": list(done), "error": error, "dialogue": list(dialogue)})))
 
     def hear(text):
         dropped = inbox.put(text)
@@ -281,11 +413,13 @@ def main():
     rospy.Subscriber("~instruction", String, lambda m: hear(m.data), queue_size=10)
     if rospy.get_param("~asr", False):
         from robot_nlu.ros.audio import listen_for_speech
-        listen_for_speech(hear, rospy.get_param("~arena", "default"), rospy.get_param("~asr_engine", "whisper"))
+        words = rospy.get_param("~arena", "") or "default"
+        listen_for_speech(hear, "default" if words == "none" else words, rospy.get_param("~asr_engine", "whisper"))
 
     sm = build_state_machine(stages, Dispatcher(rules), inbox, cancel, domain,
-                             lambda outcome, ud: publish(outcome, ud.instruction, ud.error, ud.commands, ud.done),
-                             say)
+                             lambda outcome, ud: publish(outcome, ud.instruction, ud.error, ud.commands, ud.done,
+                                                         ud.dialogue),
+                             say, _dialogue(stages, domain, rules), float(rospy.get_param("~answer_timeout", 10.0)))
     rospy.Subscriber("~cancel", Empty, on_cancel)
     intro = IntrospectionServer(rospy.get_name(), sm, "/GPSR",
                                 accept_initial_states=rospy.get_param("~accept_container_init", False))

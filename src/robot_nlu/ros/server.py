@@ -6,7 +6,9 @@ import json
 import rospy
 from std_msgs.msg import String
 
+from robot_nlu.data.yamlfile import ConfigError
 from robot_nlu.nlu.bundle import BundleError
+from robot_nlu.nlu.grounding import arena_for
 from robot_nlu.nlu.parser import Parser
 from robot_nlu.nlu.runtime import limit_malloc_arenas, tune_for_parsing
 from robot_nlu.paths import models_dir
@@ -23,9 +25,15 @@ def main():
     model = rospy.get_param("~model", "") or str(models_dir() / domain)
     extra = rospy.get_param("~extra_models", {})  # {"fbm3": "/path/to/models/fbm3"}
     tune_for_parsing(rospy.get_param("~threads", 1))
+    models = {domain: model, **extra}
     try:
-        parsers = {d: Parser.load(path) for d, path in {domain: model, **extra}.items()}
-    except BundleError as exc:
+        parsers = {d: Parser.load(path) for d, path in models.items()}
+        arena = rospy.get_param("~arena", "")  # the robot's semantic map; "none": no grounding
+        for d, p in parsers.items():
+            found, note = arena_for(arena, models[d])
+            p.ground_in(found)
+            rospy.loginfo("robot_nlu: %s slots grounded: %s", d, note)
+    except (BundleError, ConfigError) as exc:
         rospy.logfatal("robot_nlu cannot start: %s", exc)
         raise SystemExit(1)
     stages = LocalStages(parsers, domain)

@@ -56,7 +56,8 @@ def main():
         text = f"{'FAILED ' if fail else ''}{action}({what})"
         rospy.loginfo("sim_skills: %s", text)
         log.publish(String(data=json.dumps({"action": action, "slots": cmd.slot_values(),
-                                            "referents": cmd.referents(), "success": not fail})))
+                                            "referents": cmd.referents(), "success": not fail,
+                                            "grounded": {s.name: s.grounded for s in cmd.slots if s.grounded}})))
         return not fail, text
 
     for action, target in rules.targets.items():

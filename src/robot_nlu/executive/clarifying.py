@@ -1,0 +1,297 @@
+"""The clarification dialogue of the executive, without ROS: which question a command that
+cannot run as it is calls for, and how a person's short answer ("the kitchen", "to mary",
+"yes", "the second one") completes it.
+
+A command is asked about when its skill lacks a slot it requires, a pronoun points at nothing,
+a place is not in the arena, or the other-check was unsure of it; the question and its
+wording come from ``config/dialogue/DOMAIN.yaml``. The answer is read first as a fragment for
+the slot asked about, then, failing that, as a whole command of the same action.
+"""
+from __future__ import annotations
+
+import re
+from collections import defaultdict
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Callable, Optional, Sequence
+
+from robot_nlu.data.domain import Domain
+from robot_nlu.data.records import Command, Slot
+from robot_nlu.data.text import normalize
+from robot_nlu.data.words import ARTICLES
+from robot_nlu.data.yamlfile import load_mapping
+from robot_nlu.executive.dispatching import DispatchRules
+from robot_nlu.nlu.references import resolve, unresolved
+from robot_nlu.paths import config_dir
+
+YES = frozenset(("yes", "yeah", "yep", "yup", "sure", "correct", "right", "ok", "okay", "please", "do it",
+                 "go ahead", "of course", "affirmative", "yes please", "that's right", "exactly"))
+NO = frozenset(("no", "nope", "don't", "do not", "cancel", "never mind", "no thanks", "negative", "stop",
+                "not that", "wrong"))
+ORDINALS = {"first": 0, "one": 0, "second": 1, "two": 1, "third": 2, "three": 2, "last": -1}
+# Said around the value of an answer: "um, i mean the kitchen please".
+_AROUND = re.compile(r"^(?:(?:um|uh|er|hmm|huh|what|pardon|excuse me|well|oh|so|okay|ok|please|sorry|"
+                     r"i mean|i said|it is|it's|that is|"
+                     r"that's|to be honest|i want|i'd like|i would like|i need|i think|maybe|just)\b[ ,]*)+|"
+                     r"(?:[ ,]*\b(?:please|thanks|thank you|now|i think)\b)+$")
+_LEADING = ("to", "into", "in", "on", "onto", "at", "from", "for", "inside", "near", "towards", "by")
+
+
+@dataclass(frozen=True)
+class DialogueRules:
+    questions: dict              # slot -> action (or "default") -> question template
+    unknown: str
+    options: str
+    option: str
+    unsure: float
+    confirm: str
+    plan: str
+    again: str
+    ask_ungrounded: tuple[str, ...]
+    max_failed_answers: int
+
+
+@dataclass(frozen=True)
+class Question:
+    kind: str                    # "slot": the answer fills ``slot``; "confirm": yes or no for
+                                 # the command; "plan": yes or no for the whole instruction
+    text: str                    # what the robot says
+    slot: str = ""
+    options: tuple[str, ...] = ()  # entity names offered, in the order said
+    reason: str = ""             # why the command could not run as it was
+
+
+# What an answer did to the pending command.
+DROP = "drop"
+
+
+def default_dialogue_file(domain: str) -> Path:
+    return config_dir() / "dialogue" / f"{domain}.yaml"
+
+
+def load_dialogue_rules(domain: Domain, path: str | Path | None = None) -> DialogueRules:
+    """A dialogue file, or the shipped one for the domain (config/dialogue/DOMAIN.yaml)."""
+    path = Path(path) if path else default_dialogue_file(domain.name)
+    data, check = load_mapping(path, "a dialogue file")
+    questions = check.mapping(data, "questions")
+    for slot, table in questions.items():
+        if slot not in domain.slots:
+            check.fail(questions, slot, f"'{slot}' is not a slot of {domain.name} (slots: {', '.join(domain.slots)})")
+        if not isinstance(table, dict) or not isinstance(table.get("default"), str):
+            check.fail(questions, slot, f"questions for '{slot}' must be a mapping with a 'default' question")
+    texts = {k: data.get(k) for k in ("unknown", "options", "option", "confirm", "plan", "again")}
+    for k, v in texts.items():
+        if not isinstance(v, str) or not v.strip():
+            check.fail(data, k if k in data else None, f"'{k}' must be a sentence")
+    unsure, failures = data.get("unsure", 0.6), data.get("max_failed_answers", 2)
+    if not isinstance(unsure, (int, float)) or isinstance(unsure, bool) or not 0 <= unsure <= 1:
+        check.fail(data, "unsure", "'unsure' must be a confidence from 0 to 1")
+    if not isinstance(failures, int) or isinstance(failures, bool) or failures < 1:
+        check.fail(data, "max_failed_answers", "'max_failed_answers' must be a whole number of at least 1")
+    return DialogueRules(questions={str(k): dict(v) for k, v in questions.items()}, unsure=float(unsure),
+                         ask_ungrounded=tuple(check.strings(data, "ask_ungrounded", required=False)),
+                         max_failed_answers=failures, **texts)
+
+
+def _said(command: Command) -> dict:
+    """The command's values as the robot may repeat them ("the coke", not "the it")."""
+    out = defaultdict(lambda: "it")
+    out["person"] = "them"
+    for s in command.slots:
+        out[s.name] = s.referent or s.value
+    out["verb"] = command.phrase.split()[0] if command.phrase else "do"
+    return out
+
+
+def _to_listener(text: str) -> str:
+    """The speaker's words said back to them: "bring me my coke" -> "bring you your coke"."""
+    swap = {"me": "you", "my": "your", "mine": "yours", "i": "you", "myself": "yourself", "us": "you",
+            "our": "your"}
+    return " ".join(swap.get(w, w) for w in text.split())
+
+
+def slot_question(rules: DialogueRules, command: Command, slot: str, prefix: str = "") -> str:
+    table = rules.questions.get(slot, {"default": f"What is the {slot.replace('_', ' ')}?"})
+    text = table.get(command.action, table["default"]).format_map(_said(command))
+    return f"{prefix} {text}".strip()
+
+
+def question_for(command: Command, dispatch: DispatchRules, rules: DialogueRules, domain: Domain,
+                 grounder=None) -> Optional[Question]:
+    """The question that would let ``command`` run, or None when it can run as it is (or no
+    answer could help: out of domain, no skill)."""
+    if command.action == domain.other_action or command.action not in dispatch.targets:
+        return None
+    reason = dispatch.clarification(command, domain) or ""
+    have = {s.name for s in command.slots if s.value}
+    for slot in dispatch.targets[command.action].requires:
+        if slot not in have:
+            return Question("slot", slot_question(rules, command, slot), slot, reason=reason)
+    for s in unresolved(command, domain):
+        return Question("slot", slot_question(rules, command, s.name), s.name, reason=reason)
+    if grounder is not None:
+        for s in command.slots:
+            if s.name in rules.ask_ungrounded and not s.grounded:
+                g = grounder.ground_value(s.name, s.referent or s.value)
+                if g.entity:
+                    continue
+                value = s.referent or s.value
+                if g.alternatives:
+                    options = tuple(e.split(":", 1)[1] for e in g.alternatives[:3])
+                    ask = rules.option.format(option=options[0]) if len(options) == 1 else \
+                        rules.options.format(options=_either(options))
+                    text = rules.unknown.format(value=value) + " " + ask
+                    return Question("slot", text, s.name, options, f'"{value}" is not in the arena')
+                return Question("slot", slot_question(rules, command, s.name, rules.unknown.format(value=value)),
+                                s.name, reason=f'"{value}" is not in the arena')
+    if command.confidence < rules.unsure:
+        return Question("confirm", rules.confirm.format(phrase=_to_listener(command.phrase)),
+                        reason=f'unsure of "{command.phrase}"')
+    return None
+
+
+def plan_question(rules: DialogueRules, commands: Sequence[Command], domain: Domain) -> Question:
+    """The instruction said back before it runs: "I will go to the kitchen and find a coke. Shall I?"."""
+    phrases = [_to_listener(c.phrase) for c in commands if c.action != domain.other_action]
+    return Question("plan", rules.plan.format(plan=_either(phrases, "and")), reason="not confirmed")
+
+
+def _either(items: Sequence[str], word: str = "or") -> str:
+    items = list(items)
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + f" {word} " + items[-1]
+
+
+def yes_or_no(answer: str) -> Optional[bool]:
+    """True or False for an answer that begins with a yes or a no ("yeah sure", "no, the
+    kitchen"), None for any other."""
+    for text in (normalize(answer), _trimmed(answer)):
+        first = text.split()[:1]
+        if text in YES or (first and first[0] in YES):
+            return True
+        if text in NO or (first and first[0] in NO):
+            return False
+    return None
+
+
+def _trimmed(answer: str) -> str:
+    text = normalize(answer)
+    prev = None
+    while prev != text:
+        prev, text = text, _AROUND.sub("", text).strip(" ,")
+    return text
+
+
+def fragment_value(answer: str, question: Question) -> str:
+    """The slot value a short answer gives: an offered option by its name or its place in the
+    list ("the second one"), or the answer's words without fillers, articles and a leading
+    preposition ("to the kitchen" -> "kitchen"); "" when nothing is left."""
+    text = _trimmed(answer)
+    words = text.split()
+    if question.options and len(question.options) == 1 and yes_or_no(text):
+        return question.options[0]
+    if words and yes_or_no(words[0]) is not None:  # "no, the living room"
+        words = words[1:]
+    while words and (words[0] in ARTICLES or words[0] in _LEADING):
+        words = words[1:]
+    if question.options:
+        for w in words:
+            if w in ORDINALS and ("one" in words or w != "one"):
+                i = ORDINALS[w]
+                if -len(question.options) <= i < len(question.options):
+                    return question.options[i]
+        for option in question.options:
+            if option in " ".join(words):
+                return option
+    if words and words[-1] == "one" and len(words) <= 2:
+        return ""
+    return " ".join(words)
+
+
+def apply_answer(answer: str, question: Question, command: Command, domain: Domain,
+                 parse: Optional[Callable[[str], Sequence[Command]]] = None):
+    """``command`` completed by the answer, DROP (the person said no), or None (the answer did
+    not help). ``parse`` reads an answer that is a whole command ("bring me the milk")."""
+    if question.kind == "confirm":
+        said = yes_or_no(answer)
+        return None if said is None else (replace(command, confidence=1.0) if said else DROP)
+    if yes_or_no(answer) is False and len(_trimmed(answer).split()) <= 2:
+        return DROP
+    value = ""
+    if parse is not None and len(_trimmed(answer).split()) > 3:
+        try:
+            parsed = [c for c in parse(answer) if c.action == command.action]
+        except ValueError:
+            parsed = []
+        for c in parsed:
+            value = c.slot_values().get(question.slot, "")
+            if value:
+                break
+    value = value or fragment_value(answer, question)
+    if not value or (yes_or_no(value) is not None and value not in question.options):
+        return None
+    slots = [s for s in command.slots if s.name != question.slot] + [Slot(question.slot, value)]
+    order = {name: i for i, name in enumerate(domain.allowed_slots.get(command.action, ()))}
+    slots.sort(key=lambda s: order.get(s.name, len(order)))
+    # A command the person completed themselves needs no more confirming.
+    return replace(command, slots=slots, confidence=1.0)
+
+
+def with_answer(pending: Sequence[Command], index: int, completed: Command, domain: Domain,
+                grounder=None) -> list[Command]:
+    """The pending commands with ``completed`` in place of command ``index``, pronouns after it
+    resolved again (the "it" of a later command is now what the answer named) and grounded."""
+    cmds = list(pending)
+    cmds[index] = completed
+    out = resolve(cmds, domain)
+    return grounder.ground(out) if grounder is not None else out
+
+
+@dataclass
+class Dialogue:
+    """What the executive's Dispatch and Clarify states ask and how they read the answers."""
+    rules: DialogueRules
+    dispatch: DispatchRules
+    domain: Domain
+    grounder: object = None       # nlu.grounding.Grounder, or None: places are not checked
+    parse: Optional[Callable[[str], Sequence[Command]]] = None
+    confirm_plan: bool = False
+
+    def question(self, command: Command) -> Optional[Question]:
+        return question_for(command, self.dispatch, self.rules, self.domain, self.grounder)
+
+    def plan(self, commands: Sequence[Command]) -> Question:
+        return plan_question(self.rules, commands, self.domain)
+
+    def answer(self, question: Question, pending: Sequence[Command], text: str) -> Optional[list[Command]]:
+        """The pending commands after the person's answer: the first completed, or gone when
+        they said no (all of them, for the whole instruction); None when the answer did not help."""
+        if question.kind == "plan":
+            said = yes_or_no(text)
+            return None if said is None else (list(pending) if said else [])
+        result = apply_answer(text, question, pending[0], self.domain, self.parse)
+        if result is None:
+            return None
+        if result == DROP:
+            return list(pending[1:])
+        return with_answer(pending, 0, result, self.domain, self.grounder)
+
+
+@dataclass(frozen=True)
+class Step:
+    """What Dispatch does with the next command: ``run`` it; ``ask`` ``question`` about it;
+    ``skip`` it (out of domain: said, and the rest goes on); or ``stop`` there, since the
+    commands after an unclear one usually build on it ("find it and bring it to me")."""
+    kind: str
+    reason: str = ""
+    question: Optional[Question] = None
+
+
+def next_step(command: Command, dispatch: DispatchRules, domain: Domain,
+              dialogue: Optional[Dialogue] = None) -> Step:
+    question = dialogue.question(command) if dialogue is not None else None
+    if question is not None:
+        return Step("ask", question.reason, question)
+    reason = dispatch.clarification(command, domain)
+    if reason is None:
+        return Step("run")
+    return Step("skip" if command.action == domain.other_action else "stop", reason)

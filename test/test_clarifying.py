@@ -1,0 +1,140 @@
+"""The clarification dialogue without ROS: what the robot asks about a command it cannot run as
+it is, and how a person's short answer completes it."""
+import pytest
+
+from robot_nlu.data.arena import load_arena
+from robot_nlu.data.domain import load_domain
+from robot_nlu.data.records import Command, Slot
+from robot_nlu.data.yamlfile import ConfigError
+from robot_nlu.executive.clarifying import (DROP, Dialogue, Question, apply_answer, fragment_value, load_dialogue_rules,
+                                            next_step, question_for, with_answer, yes_or_no)
+from robot_nlu.executive.dispatching import load_dispatch_rules
+from robot_nlu.nlu.grounding import Grounder
+
+GPSR = load_domain("gpsr")
+RULES, DISPATCH = load_dialogue_rules(GPSR), load_dispatch_rules()
+GROUNDER = Grounder(load_arena("default"), GPSR)
+
+
+def cmd(action, phrase, confidence=1.0, **slots):
+    return Command(action, [Slot(k, *v) if isinstance(v, tuple) else Slot(k, v) for k, v in slots.items()],
+                   phrase, confidence)
+
+
+def ask(command, grounder=GROUNDER):
+    return question_for(command, DISPATCH, RULES, GPSR, grounder)
+
+
+def test_a_pronoun_with_nothing_before_it_asks_for_the_slot():
+    q = ask(cmd("take", "bring it to me", object="it", person="me"))
+    assert (q.kind, q.slot, q.text) == ("slot", "object", "What should I bring?")
+    assert '"it"' in q.reason
+    q = ask(cmd("guide", "guide him to the exit", person="him", destination="exit"))
+    assert (q.slot, q.text) == ("person", "Whom should I guide?")
+
+
+def test_a_missing_required_slot_is_asked_for_with_what_is_known():
+    q = ask(cmd("motion", "go"))
+    assert (q.slot, q.text) == ("destination", "Where should I go?")
+    q = ask(cmd("place", "put the coke there", object="coke", destination="there"))
+    assert q.text == "Where should I put the coke?"
+
+
+def test_a_place_not_in_the_arena_is_asked_about():
+    q = ask(cmd("motion", "go to the blorp", destination="blorp"))
+    assert q.text == "I do not know the blorp. Where should I go?" and q.options == ()
+    q = ask(cmd("motion", "go to the gara", destination="gara"))
+    assert q.options[:2] == ("garage", "garden") and q.text.endswith("garage or garden?")
+    q = ask(cmd("motion", "go to the kitch", destination="kitch"))
+    assert q.options == ("kitchen",) and q.text.endswith("Do you mean the kitchen?")
+    # without an arena nothing is known to be missing
+    assert ask(cmd("motion", "go to the blorp", destination="blorp"), grounder=None) is None
+
+
+def test_clear_commands_and_out_of_domain_ones_ask_nothing():
+    assert ask(cmd("take", "bring it to me", object=("it", "coke"), person="me")) is None
+    assert ask(cmd("motion", "go to the kitchn", destination="kitchn")) is None  # grounds to the kitchen
+    assert ask(cmd("other", "open the window")) is None
+
+
+def test_an_unsure_command_is_confirmed_in_the_listeners_words():
+    q = ask(cmd("take", "bring me my coke", confidence=0.4, object="coke", person="me"))
+    assert (q.kind, q.text) == ("confirm", "Do you want me to bring you your coke?")
+
+
+@pytest.mark.parametrize("answer, value", [
+    ("the milk", "milk"), ("um, the milk please", "milk"), ("to the kitchen", "kitchen"),
+    ("it is the apple", "apple"), ("no, the living room", "living room"), ("hmm", ""), ("what?", "")])
+def test_a_short_answer_gives_the_value(answer, value):
+    assert fragment_value(answer, Question("slot", "?", "object")) == value
+
+
+def test_an_offered_option_is_chosen_by_name_or_place():
+    q = Question("slot", "?", "destination", ("garage", "garden", "gazebo"))
+    assert [fragment_value(a, q) for a in ("the second one", "the last one", "garden please", "the first")] == [
+        "garden", "gazebo", "garden", "garage"]
+    assert fragment_value("yes", Question("slot", "?", "destination", ("kitchen",))) == "kitchen"
+
+
+def test_an_answer_completes_the_command_or_drops_it():
+    take = cmd("take", "bring it to me", object="it", person="me")
+    q = ask(take)
+    done = apply_answer("the milk", q, take, GPSR)
+    assert done.slot_values() == {"object": "milk", "person": "me"} and done.confidence == 1.0
+    assert apply_answer("no", q, take, GPSR) == DROP
+    assert apply_answer("hmm", q, take, GPSR) is None
+    confirm = Question("confirm", "Do you want me to ...?")
+    assert apply_answer("yes please", confirm, take, GPSR).confidence == 1.0
+    assert apply_answer("nope", confirm, take, GPSR) == DROP
+
+
+def test_an_answer_that_is_a_whole_command_gives_its_slot():
+    take = cmd("take", "bring it to me", object="it", person="me")
+    parse = lambda text: [cmd("take", text, object="banana", person="me")]  # noqa: E731
+    assert apply_answer("bring me the banana please", ask(take), take, GPSR, parse).slot_values()["object"] == "banana"
+
+
+def test_later_pronouns_follow_the_answer():
+    pending = [cmd("grasp", "take it", object="it"), cmd("take", "bring it to me", object="it", person="me")]
+    completed = apply_answer("the book", ask(pending[0]), pending[0], GPSR)
+    out = with_answer(pending, 0, completed, GPSR, GROUNDER)
+    assert out[1].referents() == {"object": "book"} and out[1].slots[0].grounded == "object:book"
+
+
+def test_the_whole_instruction_can_be_said_back_first():
+    d = Dialogue(RULES, DISPATCH, GPSR, GROUNDER, confirm_plan=True)
+    plan = [cmd("motion", "go to the kitchen", destination="kitchen"), cmd("take", "bring me a coke",
+                                                                              object="coke", person="me")]
+    q = d.plan(plan)
+    assert q.text == "I will go to the kitchen and bring you a coke. Shall I?"
+    assert d.answer(q, plan, "yes") == plan and d.answer(q, plan, "no") == [] and d.answer(q, plan, "hmm") is None
+
+
+def test_next_step_asks_before_it_stops():
+    d = Dialogue(RULES, DISPATCH, GPSR, GROUNDER)
+    step = next_step(cmd("take", "bring it", object="it"), DISPATCH, GPSR, d)
+    assert step.kind == "ask" and step.question.slot == "object"
+    assert next_step(cmd("take", "bring it", object="it"), DISPATCH, GPSR).kind == "stop"
+    assert next_step(cmd("other", "open the window"), DISPATCH, GPSR, d).kind == "skip"
+
+
+def test_yes_and_no_in_their_common_forms():
+    assert [yes_or_no(a) for a in ("yes", "yeah sure", "ok", "no", "no thanks", "nope", "the kitchen")] == [
+        True, True, True, False, False, False, None]
+
+
+def test_a_question_for_a_slot_the_domain_lacks_names_its_line(tmp_path):
+    bad = tmp_path / "dialogue.yaml"
+    text = (load_dialogue_rules.__globals__["default_dialogue_file"]("gpsr")).read_text()
+    bad.write_text(text.replace("  what_to_tell:", "  what_to_say:"))
+    line = bad.read_text().splitlines().index(next(x for x in bad.read_text().splitlines() if "what_to_say" in x)) + 1
+    with pytest.raises(ConfigError, match=rf"dialogue.yaml:{line}: 'what_to_say' is not a slot of gpsr"):
+        load_dialogue_rules(GPSR, bad)
+
+
+def test_fbm3_has_its_own_questions():
+    fbm3 = load_domain("fbm3")
+    rules = load_dialogue_rules(fbm3)
+    bring = Command("BRINGING", [Slot("theme", "it"), Slot("goal", "to the kitchen")], "bring it to the kitchen")
+    q = question_for(bring, load_dispatch_rules(domain="fbm3"), rules, fbm3, Grounder(load_arena("default"), fbm3))
+    assert (q.slot, q.text) == ("theme", "What should I bring?")
