@@ -6,8 +6,8 @@ from robot_nlu.data.arena import load_arena
 from robot_nlu.data.domain import load_domain
 from robot_nlu.data.records import Command, Slot
 from robot_nlu.data.yamlfile import ConfigError
-from robot_nlu.executive.clarifying import (DROP, Dialogue, Question, apply_answer, fragment_value, load_dialogue_rules,
-                                            next_step, question_for, with_answer, yes_or_no)
+from robot_nlu.executive.clarifying import (DROP, Answer, Dialogue, Question, apply_answer, fragment_value,
+                                            load_dialogue_rules, next_step, question_for, with_answer, yes_or_no)
 from robot_nlu.executive.dispatching import load_dispatch_rules
 from robot_nlu.nlu.grounding import Grounder
 
@@ -44,9 +44,9 @@ def test_a_place_not_in_the_arena_is_asked_about():
     q = ask(cmd("motion", "go to the blorp", destination="blorp"))
     assert q.text == "I do not know the blorp. Where should I go?" and q.options == ()
     q = ask(cmd("motion", "go to the gara", destination="gara"))
-    assert q.options[:2] == ("garage", "garden") and q.text.endswith("garage or garden?")
+    assert q.options[:2] == ("garage", "garden") and "garage, garden or" in q.text
     q = ask(cmd("motion", "go to the kitch", destination="kitch"))
-    assert q.options == ("kitchen",) and q.text.endswith("Do you mean the kitchen?")
+    assert q.options[0] == "kitchen" and q.text.startswith("I do not know the kitch. Which one do you mean, kitchen,")
     # without an arena nothing is known to be missing
     assert ask(cmd("motion", "go to the blorp", destination="blorp"), grounder=None) is None
 
@@ -107,7 +107,49 @@ def test_the_whole_instruction_can_be_said_back_first():
                                                                               object="coke", person="me")]
     q = d.plan(plan)
     assert q.text == "I will go to the kitchen and bring you a coke. Shall I?"
-    assert d.answer(q, plan, "yes") == plan and d.answer(q, plan, "no") == [] and d.answer(q, plan, "hmm") is None
+    assert d.answer(q, plan, "yes") == Answer(plan)
+    assert d.answer(q, plan, "no") == Answer([], ("go to the kitchen", "bring me a coke"))
+    assert d.answer(q, plan, "hmm") == Answer()
+    assert d.plan([cmd("other", "open the window")]) is None  # nothing to say back
+
+
+def test_stop_calls_everything_off_and_no_leaves_the_command_out():
+    d = Dialogue(RULES, DISPATCH, GPSR, GROUNDER)
+    pending = [cmd("take", "bring it to me", object="it", person="me"), cmd("motion", "go to the exit",
+                                                                            destination="exit")]
+    q = d.question(pending[0])
+    assert d.answer(q, pending, "stop") == Answer([], ("bring it to me", "go to the exit"))
+    assert d.answer(q, pending, "no") == Answer(pending[1:], ("bring it to me",))
+
+
+def test_a_no_to_an_offered_option_asks_the_open_question():
+    d = Dialogue(RULES, DISPATCH, GPSR, GROUNDER)
+    go = [cmd("motion", "go to the gazeb", destination="gazeb")]
+    q = d.question(go[0])
+    assert q.options and q.text.endswith("?")
+    again = d.answer(q, go, "no").ask
+    assert again.text == "Where should I go?" and again.options == ()
+    assert d.answer(again, go, "the garage").pending[0].slot_values() == {"destination": "garage"}
+    assert d.answer(q, go, "no, the garage").pending[0].slot_values() == {"destination": "garage"}
+
+
+@pytest.mark.parametrize("answer", ["i don't know", "what do you mean", "repeat please", "say that again", "hmm"])
+def test_an_answer_that_says_nothing_is_asked_again(answer):
+    take = cmd("take", "bring it to me", object="it", person="me")
+    assert apply_answer(answer, ask(take), take, GPSR) is None
+
+
+def test_an_option_is_matched_by_its_whole_words():
+    q = Question("slot", "?", "destination", ("bed", "bedside table"))
+    assert fragment_value("the bedside table", q) == "bedside table" and fragment_value("the bed", q) == "bed"
+
+
+def test_a_corrected_place_is_what_a_later_there_points_at():
+    pending = [cmd("motion", "go to the blorp", destination="blorp"),
+               cmd("find", "find mary there", person="mary", destination=("there", "blorp"))]
+    d = Dialogue(RULES, DISPATCH, GPSR, GROUNDER)
+    out = d.answer(d.question(pending[0]), pending, "the kitchen").pending
+    assert out[1].referents() == {"destination": "kitchen"} and d.question(out[1]) is None
 
 
 def test_next_step_asks_before_it_stops():
@@ -135,6 +177,10 @@ def test_a_question_for_a_slot_the_domain_lacks_names_its_line(tmp_path):
 def test_fbm3_has_its_own_questions():
     fbm3 = load_domain("fbm3")
     rules = load_dialogue_rules(fbm3)
+    grounder, fbm3_rules = Grounder(load_arena("default"), fbm3), load_dispatch_rules(domain="fbm3")
     bring = Command("BRINGING", [Slot("theme", "it"), Slot("goal", "to the kitchen")], "bring it to the kitchen")
-    q = question_for(bring, load_dispatch_rules(domain="fbm3"), rules, fbm3, Grounder(load_arena("default"), fbm3))
+    q = question_for(bring, fbm3_rules, rules, fbm3, grounder)
     assert (q.slot, q.text) == ("theme", "What should I bring?")
+    # the benchmark has no map: a place it does not know is no question
+    table = Command("BRINGING", [Slot("theme", "the mug"), Slot("goal", "to the table")], "bring the mug to the table")
+    assert question_for(table, fbm3_rules, rules, fbm3, grounder) is None

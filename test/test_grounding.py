@@ -27,7 +27,8 @@ def gpsr():
     ("object", "cokes", "object:coke", "lemma"),
     ("object", "red cup", "object:cup", "within"),
     ("person", "mary", "name:mary", "exact"),
-    ("person", "marry", "name:mary", "fuzzy"),
+    ("person", "elizabteh", "name:elizabeth", "fuzzy"),
+    ("object", "coke can", "object:coke", "within"),
 ])
 def test_values_ground_to_the_arena(gpsr, slot, value, entity, how):
     g = gpsr.ground_value(slot, value)
@@ -45,10 +46,19 @@ def test_what_names_no_entity_stays_ungrounded(gpsr, slot, value):
     assert gpsr.ground_value(slot, value).entity == ""
 
 
-def test_an_unknown_word_keeps_its_closest_entities_for_a_question(gpsr):
-    g = gpsr.ground_value("destination", "kitchin tble")
-    assert g.entity == "" or g.entity.startswith(("placement:", "room:"))
+def test_an_unknown_or_ambiguous_word_keeps_its_closest_entities_for_a_question(gpsr):
+    g = gpsr.ground_value("person", "marry")  # one letter from mary and from harry
+    assert g.entity == "" and set(g.alternatives) == {"name:mary", "name:harry"}
+    g = gpsr.ground_value("destination", "gara")  # too short to call a typo
+    assert g.entity == "" and g.alternatives[:2] == ("room:garage", "room:garden")
+    assert gpsr.ground_value("destination", "hall").entity == ""  # not the wall
     assert gpsr.ground_value("object", "zzzzqq").alternatives == ()
+
+
+def test_the_robots_own_places_are_not_asked_about(gpsr):
+    for place in ("home", "here", "there"):
+        g = gpsr.ground_value("destination", place)
+        assert g.entity == "" and g.alternatives == ()
 
 
 def test_a_pronoun_grounds_what_it_points_at(gpsr):
@@ -59,8 +69,7 @@ def test_a_pronoun_grounds_what_it_points_at(gpsr):
 def test_fbm3_spans_ground_without_their_prepositions():
     g = Grounder(load_arena("default"), load_domain("fbm3"))
     assert g.ground_value("goal", "to the living room").entity == "room:living room"
-    assert g.ground_value("theme", "my wallet").entity.startswith("object:") or \
-        g.ground_value("theme", "my wallet").entity == ""
+    assert g.ground_value("theme", "my wallet").entity == "object:wallet"
 
 
 def test_a_competition_template_folder_is_a_semantic_map():
@@ -75,8 +84,9 @@ def test_the_parser_grounds_what_it_parses(tiny):
     try:
         parser.ground_in(load_arena("default"))
         commands = parser.parse("go to the kitchen")
-        assert all(s.grounded.startswith("room:") for c in commands for s in c.slots if s.name == "destination")
-        assert "grounded" in json.dumps([c.to_json() for c in commands])
+        places = [s for c in commands for s in c.slots if s.name == "destination"]
+        assert places and all(s.grounded == "room:kitchen" and s.grounded_score == 1.0 for s in places)
+        assert '"grounded": "room:kitchen"' in json.dumps([c.to_json() for c in commands])
     finally:
         parser.ground_in(None)
     assert all(not s.grounded for c in parser.parse("go to the kitchen") for s in c.slots)
@@ -98,5 +108,9 @@ def test_parse_cli_prints_the_grounding(tiny, tmp_path, capsys, monkeypatch):
     monkeypatch.setattr("sys.stdin", io.TextIOWrapper(io.BytesIO(b"go to the kitchen\n")))
     assert cli.main(["parse", "--model", str(out)]) == 0
     line = json.loads(capsys.readouterr().out)
-    slots = [s for c in line["commands"] for s in c["slots"]]
-    assert all("grounded" in s and "grounded_score" in s for s in slots)
+    slots = [s for c in line["commands"] for s in c["slots"] if s["name"] == "destination"]
+    assert slots and slots[0]["grounded"] == "room:kitchen"
+    monkeypatch.setattr("sys.stdin", io.TextIOWrapper(io.BytesIO(b"go to the kitchen\n")))
+    assert cli.main(["parse", "--model", str(out), "--arena", "none"]) == 0
+    line = json.loads(capsys.readouterr().out)
+    assert all(s["grounded"] == "" for c in line["commands"] for s in c["slots"])

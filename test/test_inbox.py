@@ -51,3 +51,13 @@ def test_take_and_clear_are_atomic_with_their_callbacks():
     assert box.clear(on_clear=lambda: events.append(("cleared", len(box)))) == ["go home"]
     assert events == [("taken", 0), ("cleared", 0)]
     assert box.get(0.01, on_take=lambda: events.append("never")) is None and "never" not in events
+
+
+def test_an_answer_is_what_came_after_the_question():
+    inbox = Inbox(5)
+    inbox.put("go to the garage")        # an instruction waiting before the question
+    mark = len(inbox)
+    assert inbox.take_newer(mark, timeout=0.01) is None
+    inbox.put("the milk")
+    assert inbox.take_newer(mark, timeout=0.01) == "the milk"
+    assert inbox.get(timeout=0.01) == "go to the garage"

@@ -15,5 +15,8 @@ unsure: 0.6
 confirm: "Do you want me to {phrase}?"
 plan: "I will {plan}. Shall I?"
 again: "Sorry, I did not get that."
-ask_ungrounded: [goal, source]
+# FBM3 commands are scored as said (the benchmark has no map): no place is asked about.
+ask_ungrounded: []
 max_failed_answers: 2
+# Questions one instruction may take in all, before it is given up (clarify).
+max_questions: 4

@@ -27,3 +27,5 @@ again: "Sorry, I did not get that."
 # Slots whose value must be a place of the arena for the skill to go there.
 ask_ungrounded: [destination, source]
 max_failed_answers: 2
+# Questions one instruction may take in all, before it is given up (clarify).
+max_questions: 4

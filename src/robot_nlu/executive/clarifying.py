@@ -21,6 +21,7 @@ from robot_nlu.data.text import normalize
 from robot_nlu.data.words import ARTICLES
 from robot_nlu.data.yamlfile import load_mapping
 from robot_nlu.executive.dispatching import DispatchRules
+from robot_nlu.nlu.grounding import core
 from robot_nlu.nlu.references import resolve, unresolved
 from robot_nlu.paths import config_dir
 
@@ -28,6 +29,13 @@ YES = frozenset(("yes", "yeah", "yep", "yup", "sure", "correct", "right", "ok", 
                  "go ahead", "of course", "affirmative", "yes please", "that's right", "exactly"))
 NO = frozenset(("no", "nope", "don't", "do not", "cancel", "never mind", "no thanks", "negative", "stop",
                 "not that", "wrong"))
+# Answers that say nothing about the slot: asked again.
+NON_ANSWERS = re.compile(r"^(?:i don't know|i do not know|dunno|no idea|not sure|what do you mean|what|"
+                         r"repeat|say (?:it|that) again|again|come again|nothing|anything|whatever|"
+                         r"i forgot|never mind that|huh|pardon)(?: (?:please|again|it|that))*$")
+# Answers that call the whole instruction off.
+CALL_OFF = frozenset(("stop", "cancel", "cancel that", "never mind", "forget it", "forget about it",
+                      "nothing", "abort"))
 ORDINALS = {"first": 0, "one": 0, "second": 1, "two": 1, "third": 2, "three": 2, "last": -1}
 # Said around the value of an answer: "um, i mean the kitchen please".
 _AROUND = re.compile(r"^(?:(?:um|uh|er|hmm|huh|what|pardon|excuse me|well|oh|so|okay|ok|please|sorry|"
@@ -49,6 +57,7 @@ class DialogueRules:
     again: str
     ask_ungrounded: tuple[str, ...]
     max_failed_answers: int
+    max_questions: int
 
 
 @dataclass(frozen=True)
@@ -83,14 +92,23 @@ def load_dialogue_rules(domain: Domain, path: str | Path | None = None) -> Dialo
     for k, v in texts.items():
         if not isinstance(v, str) or not v.strip():
             check.fail(data, k if k in data else None, f"'{k}' must be a sentence")
-    unsure, failures = data.get("unsure", 0.6), data.get("max_failed_answers", 2)
+    unsure, failures, most = data.get("unsure", 0.6), data.get("max_failed_answers", 2), data.get("max_questions", 4)
     if not isinstance(unsure, (int, float)) or isinstance(unsure, bool) or not 0 <= unsure <= 1:
         check.fail(data, "unsure", "'unsure' must be a confidence from 0 to 1")
-    if not isinstance(failures, int) or isinstance(failures, bool) or failures < 1:
-        check.fail(data, "max_failed_answers", "'max_failed_answers' must be a whole number of at least 1")
+    for key, n in (("max_failed_answers", failures), ("max_questions", most)):
+        if not isinstance(n, int) or isinstance(n, bool) or n < 1:
+            check.fail(data, key, f"'{key}' must be a whole number of at least 1")
     return DialogueRules(questions={str(k): dict(v) for k, v in questions.items()}, unsure=float(unsure),
-                         ask_ungrounded=tuple(check.strings(data, "ask_ungrounded", required=False)),
-                         max_failed_answers=failures, **texts)
+                         ask_ungrounded=tuple(_names(check, data, "ask_ungrounded")),
+                         max_failed_answers=failures, max_questions=most, **texts)
+
+
+def _names(check, data: dict, key: str) -> list[str]:
+    """A list of slot names that may be empty."""
+    value = data.get(key, [])
+    if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+        check.fail(data, key, f"'{key}' must be a list of slot names")
+    return value
 
 
 def _said(command: Command) -> dict:
@@ -98,7 +116,7 @@ def _said(command: Command) -> dict:
     out = defaultdict(lambda: "it")
     out["person"] = "them"
     for s in command.slots:
-        out[s.name] = s.referent or s.value
+        out[s.name] = core(s.referent or s.value) or s.value
     out["verb"] = command.phrase.split()[0] if command.phrase else "do"
     return out
 
@@ -135,7 +153,7 @@ def question_for(command: Command, dispatch: DispatchRules, rules: DialogueRules
                 g = grounder.ground_value(s.name, s.referent or s.value)
                 if g.entity:
                     continue
-                value = s.referent or s.value
+                value = core(s.referent or s.value) or s.value
                 if g.alternatives:
                     options = tuple(e.split(":", 1)[1] for e in g.alternatives[:3])
                     ask = rules.option.format(option=options[0]) if len(options) == 1 else \
@@ -150,9 +168,12 @@ def question_for(command: Command, dispatch: DispatchRules, rules: DialogueRules
     return None
 
 
-def plan_question(rules: DialogueRules, commands: Sequence[Command], domain: Domain) -> Question:
-    """The instruction said back before it runs: "I will go to the kitchen and find a coke. Shall I?"."""
+def plan_question(rules: DialogueRules, commands: Sequence[Command], domain: Domain) -> Optional[Question]:
+    """The instruction said back before it runs: "I will go to the kitchen and find a coke.
+    Shall I?"; None when nothing of it is for the robot to do."""
     phrases = [_to_listener(c.phrase) for c in commands if c.action != domain.other_action]
+    if not phrases:
+        return None
     return Question("plan", rules.plan.format(plan=_either(phrases, "and")), reason="not confirmed")
 
 
@@ -199,8 +220,9 @@ def fragment_value(answer: str, question: Question) -> str:
                 i = ORDINALS[w]
                 if -len(question.options) <= i < len(question.options):
                     return question.options[i]
-        for option in question.options:
-            if option in " ".join(words):
+        said = f" {' '.join(words)} "
+        for option in sorted(question.options, key=len, reverse=True):
+            if f" {option} " in said:
                 return option
     if words and words[-1] == "one" and len(words) <= 2:
         return ""
@@ -214,8 +236,11 @@ def apply_answer(answer: str, question: Question, command: Command, domain: Doma
     if question.kind == "confirm":
         said = yes_or_no(answer)
         return None if said is None else (replace(command, confidence=1.0) if said else DROP)
-    if yes_or_no(answer) is False and len(_trimmed(answer).split()) <= 2:
+    text = _trimmed(answer) or normalize(answer)
+    if text in NO or text in CALL_OFF:
         return DROP
+    if NON_ANSWERS.match(text) or NON_ANSWERS.match(normalize(answer)):
+        return None
     value = ""
     if parse is not None and len(_trimmed(answer).split()) > 3:
         try:
@@ -239,11 +264,27 @@ def apply_answer(answer: str, question: Question, command: Command, domain: Doma
 def with_answer(pending: Sequence[Command], index: int, completed: Command, domain: Domain,
                 grounder=None) -> list[Command]:
     """The pending commands with ``completed`` in place of command ``index``, pronouns after it
-    resolved again (the "it" of a later command is now what the answer named) and grounded."""
+    resolved again (the "it" or "there" of a later command is now what the answer named) and
+    grounded."""
+    before = {s.name: s.referent or s.value for s in pending[index].slots}
+    after = {s.name: s.value for s in completed.slots}
+    changed = {v for k, v in before.items() if after.get(k) != v}
     cmds = list(pending)
     cmds[index] = completed
+    # A referent that was the replaced value is found again.
+    cmds = [c if i <= index else replace(c, slots=[replace(s, referent="") if s.referent in changed else s
+                                                   for s in c.slots]) for i, c in enumerate(cmds)]
     out = resolve(cmds, domain)
     return grounder.ground(out) if grounder is not None else out
+
+
+@dataclass(frozen=True)
+class Answer:
+    """What an answer did: the commands still to do (None: it did not help), the phrases the
+    person called off, or another question to ask instead (after a "no" to an offered option)."""
+    pending: Optional[list] = None
+    dropped: tuple[str, ...] = ()
+    ask: Optional[Question] = None
 
 
 @dataclass
@@ -259,21 +300,27 @@ class Dialogue:
     def question(self, command: Command) -> Optional[Question]:
         return question_for(command, self.dispatch, self.rules, self.domain, self.grounder)
 
-    def plan(self, commands: Sequence[Command]) -> Question:
+    def plan(self, commands: Sequence[Command]) -> Optional[Question]:
         return plan_question(self.rules, commands, self.domain)
 
-    def answer(self, question: Question, pending: Sequence[Command], text: str) -> Optional[list[Command]]:
-        """The pending commands after the person's answer: the first completed, or gone when
-        they said no (all of them, for the whole instruction); None when the answer did not help."""
+    def answer(self, question: Question, pending: Sequence[Command], text: str) -> Answer:
+        """The pending commands after the person's answer to ``question`` about ``pending[0]``."""
+        said = _trimmed(text) or normalize(text)
+        if said in CALL_OFF:
+            return Answer([], tuple(c.phrase for c in pending))
         if question.kind == "plan":
-            said = yes_or_no(text)
-            return None if said is None else (list(pending) if said else [])
+            yes = yes_or_no(text)
+            return Answer() if yes is None else Answer(list(pending)) if yes else \
+                Answer([], tuple(c.phrase for c in pending))
+        if question.options and said in NO:
+            # Not what was offered: the open question instead.
+            return Answer(ask=replace(question, options=(), text=slot_question(self.rules, pending[0], question.slot)))
         result = apply_answer(text, question, pending[0], self.domain, self.parse)
         if result is None:
-            return None
+            return Answer()
         if result == DROP:
-            return list(pending[1:])
-        return with_answer(pending, 0, result, self.domain, self.grounder)
+            return Answer(list(pending[1:]), (pending[0].phrase,))
+        return Answer(with_answer(pending, 0, result, self.domain, self.grounder))
 
 
 @dataclass(frozen=True)

@@ -41,6 +41,19 @@ class Inbox:
             on_take()
             return text
 
+    def take_newer(self, mark: int, timeout: float) -> Optional[str]:
+        """The oldest text that came after the first ``mark`` waiting ones (they stay queued),
+        or None within ``timeout`` seconds: an answer to a question, not an instruction said
+        before it was asked."""
+        with self._ready:
+            if len(self._items) <= mark:
+                self._ready.wait(timeout)
+            if len(self._items) <= mark:
+                return None
+            text = self._items[mark]
+            del self._items[mark]
+            return text
+
     def clear(self, on_clear: Callable[[], None] = lambda: None) -> List[str]:
         """Empties the queue and runs ``on_clear`` before anyone can take from it again; returns
         what was waiting, oldest first."""

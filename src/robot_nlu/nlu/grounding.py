@@ -9,10 +9,11 @@ categories and objects; persons name people. Matches are tried from the surest d
 - category: the value is a category's plural or singular, and stays a category;
 - lemma: the same, word by word lemmatised ("cokes", "the kitchen tables");
 - spacing: the same letters spaced otherwise ("bed side table", "livingroom");
-- within: an entity's name ends the value after at most two plain modifiers ("red cup");
+- within: the longest entity name inside a short value of plain words ("red cup", "coke can");
 - fuzzy: the one name within a typo's reach (Damerau-Levenshtein: one edit per five letters,
   a swap counting one), else RapidFuzz similarity above a threshold, so that ASR-style
-  misspellings ("kitchen tabel", "mlik") still ground, and an ambiguous one does not.
+  misspellings ("kitchen tabel") still ground, and an ambiguous or short one ("hall": wall?)
+  does not.
 
 An entity is written ``kind:name`` ("placement:kitchen table"); a value that grounds to
 nothing keeps ``grounded`` empty and carries the closest entities as alternatives, for a
@@ -38,6 +39,8 @@ ENTITY_KINDS = {"place": ("room", "location", "placement"), "object": ("object",
 SCORES = {"exact": 1.0, "category": 1.0, "lemma": 0.95, "spacing": 0.95, "within": 0.9}
 LEADING = frozenset(("to", "into", "in", "on", "onto", "at", "from", "for", "of", "inside", "near",
                      "towards", "toward", "by", "my", "your", "his", "her", "their", "our"))
+# Places every robot knows without a map entry ("go back home").
+OWN_PLACES = frozenset(("home", "back", "here", "there", "start", "starting point", "charging station"))
 # Words that make a value a description of something else ("the thing next to the pear").
 RELATIONAL = frozenset(("of", "next", "to", "near", "on", "in", "at", "behind", "under", "beside",
                         "with", "between", "from", "for", "left", "right", "front"))
@@ -53,6 +56,11 @@ class Grounding:
 
 def _lemmas(words: Sequence[str]) -> str:
     return " ".join(simplemma.lemmatize(w, lang="en") for w in words)
+
+
+def core(value: str) -> str:
+    """The value as a name: "to the living room" -> "living room", "my wallet" -> "wallet"."""
+    return " ".join(_core(value))
 
 
 def _core(value: str) -> list[str]:
@@ -89,7 +97,7 @@ class Grounder:
         pkind = self.kinds.get(slot)
         words = _core(value)
         if pkind not in self.entities or not words or " ".join(words) in POINTING.get(pkind, ()) \
-                or " ".join(words) in SPEAKER:
+                or " ".join(words) in SPEAKER or (pkind == "place" and " ".join(words) in OWN_PLACES):
             return Grounding()
         names, text = self.entities[pkind], " ".join(words)
         if text in names:
@@ -101,31 +109,53 @@ class Grounder:
         spaced = self._squashed[pkind].get(text.replace(" ", ""))
         if spaced:  # "bed side table", "livingroom": the words of a name, spaced otherwise
             return Grounding(spaced, SCORES["spacing"], "spacing")
+        typo = self._typo(pkind, text)
+        if typo.entity or typo.alternatives:
+            return typo
         within = self._within(pkind, words)
         if within:
             return Grounding(within, SCORES["within"], "within")
         return self._fuzzy(pkind, text)
 
     def _within(self, pkind: str, words: list[str]) -> Optional[str]:
-        for start in range(1, min(3, len(words) - 1) + 1):
-            head, modifiers = " ".join(words[start:]), words[:start]
-            if head in self.entities[pkind] and not RELATIONAL.intersection(modifiers):
-                return self.entities[pkind][head]
+        """The longest entity name inside a short value of plain words ("red cup" -> cup,
+        "coke can" -> coke, "exit door" -> exit: the first of two equally long)."""
+        if RELATIONAL.intersection(words) or len(words) > 4:
+            return None
+        names = self.entities[pkind]
+        for n in range(len(words) - 1, 0, -1):
+            for start in range(len(words) - n + 1):
+                found = names.get(" ".join(words[start:start + n]))
+                if found:
+                    return found
         return None
+
+    def _typo(self, pkind: str, text: str) -> Grounding:
+        """A typo is an edit per five letters (a swap counts one): the closest name within that
+        many edits, if no other name is as close (then both, as alternatives); shorter words
+        are too easily another word."""
+        allowed = len(text) // 5
+        if not allowed:
+            return Grounding()
+        near = process.extract(text, list(self.entities[pkind]), scorer=DamerauLevenshtein.distance,
+                               limit=2, score_cutoff=allowed)
+        if not near:
+            return Grounding()
+        if len(near) > 1 and near[1][1] == near[0][1]:
+            return Grounding(alternatives=tuple(self.entities[pkind][n] for n, _, _ in near))
+        name, edits = near[0][0], near[0][1]
+        return Grounding(self.entities[pkind][name], round(1 - edits / max(len(text), len(name)), 3), "fuzzy")
 
     def _fuzzy(self, pkind: str, text: str) -> Grounding:
         names = list(self.entities[pkind])
-        # A typo is an edit or two (a swap counts one): the closest name within that many
-        # edits wins, if no other name is as close.
-        near = process.extract(text, names, scorer=DamerauLevenshtein.distance, limit=2)
-        if near and near[0][1] <= max(1, len(text) // 5) and (len(near) == 1 or near[1][1] > near[0][1]):
-            name, edits = near[0][0], near[0][1]
-            return Grounding(self.entities[pkind][name], round(1 - edits / max(len(text), len(name)), 3), "fuzzy")
-        best = process.extract(text, names, scorer=fuzz.ratio, limit=3)
-        if best and best[0][1] >= 100 * self.threshold and (len(best) == 1 or best[1][1] < best[0][1]):
+        best = process.extract(text, names, scorer=fuzz.ratio, limit=2, score_cutoff=100 * self.threshold)
+        if best and (len(best) == 1 or best[1][1] < best[0][1]):
             return Grounding(self.entities[pkind][best[0][0]], round(best[0][1] / 100, 3), "fuzzy")
-        close = tuple(dict.fromkeys(self.entities[pkind][n] for n, score, _ in best if score >= 60))
-        return Grounding(alternatives=close)
+        # Offered in a question: what resembles the value at all (WRatio also sees a part of a
+        # name), ranked by that and by likeness as a whole together.
+        close = process.extract(text, names, scorer=fuzz.WRatio, limit=10, score_cutoff=60)
+        close = sorted(close, key=lambda c: -(c[1] + fuzz.ratio(text, c[0])))[:3]
+        return Grounding(alternatives=tuple(dict.fromkeys(self.entities[pkind][n] for n, _, _ in close)))
 
     def ground_slot(self, slot: Slot) -> Slot:
         """The slot with its grounding; a pronoun grounds what it refers to."""

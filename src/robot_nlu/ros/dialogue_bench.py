@@ -1,5 +1,6 @@
 """bench dialogue: scripted exchanges (data/dialogue/DOMAIN.jsonl: an instruction, the robot's
-question, the person's answers, the commands the skills must get) through the real
+question, the person's answers, the commands the skills must get and, where it matters, the
+outcome) through the real
 gpsr_executive with sim_skills on a private master, and how well slot values ground."""
 from __future__ import annotations
 
@@ -109,7 +110,8 @@ def _one(ex, pub, results, says, skills, timeout, String) -> dict:
                 pub.publish(String(data=answers.pop(0)))
     time.sleep(0.3)  # the last skill's log
     got = [_as_done(d) for d in _drain(skills)]
-    ok = result is not None and _matches(ex["dispatched"], got)
+    ok = result is not None and _matches(ex["dispatched"], got) \
+        and result["outcome"] == ex.get("outcome", result["outcome"])
     return {"id": ex.get("id", ""), "instruction": ex["instruction"], "completed": ok, "questions": asked,
             "question_as_scripted": (not ex.get("question") and not asked)
             or bool(asked and ex.get("question") and ex["question"] in asked[0]),

@@ -16,7 +16,7 @@ from std_msgs.msg import Empty, String
 from robot_nlu.data.domain import Domain
 from robot_nlu.data.records import Command
 from robot_nlu.data.yamlfile import ConfigError
-from robot_nlu.executive.clarifying import Dialogue, Question, load_dialogue_rules, next_step
+from robot_nlu.executive.clarifying import Answer, Dialogue, Question, load_dialogue_rules, next_step
 from robot_nlu.executive.dispatching import load_dispatch_rules
 from robot_nlu.executive.inbox import Inbox
 from robot_nlu.executive.outcomes import Outcome, spoken
@@ -184,8 +184,10 @@ class Dispatch(smach.State):
         commands = [Command.from_json(c) for c in ud.pending]
         skipped = list(ud.skipped)
         ud.skipped = skipped
-        if self.dialogue and self.dialogue.confirm_plan and not ud.confirmed and commands:
-            return self._ask(ud, self.dialogue.plan(commands), commands)
+        plan = self.dialogue.plan(commands) if self.dialogue and self.dialogue.confirm_plan and not ud.confirmed \
+            else None
+        if plan is not None:
+            return self._ask(ud, plan, commands)
         for i, cmd in enumerate(commands):
             if self.cancel():
                 ud.error = "cancelled"
@@ -219,23 +221,25 @@ class Dispatch(smach.State):
 
 class Clarify(smach.State):
     """Asks the question Dispatch left in ``question`` on ``~say``, listens for the answer (text
-    or speech, as Listen does), and completes the pending command with it
-    (executive/clarifying.py); back to Dispatch then, asked again after an answer it could not
-    use, and given up (the clarify outcome) after the dialogue's limit or no answer in time."""
+    or speech, as Listen does; what was waiting before the question stays an instruction), and
+    completes the pending command with it (executive/clarifying.py); back to Dispatch then,
+    asked again after an answer it could not use, and given up (the clarify outcome) after
+    the dialogue's limits or no answer in time."""
 
     def __init__(self, inbox: Inbox, cancel: Cancel, say, dialogue, answer_timeout: float):
         super().__init__(outcomes=["answered", "again", Outcome.CLARIFY.value, Outcome.PREEMPTED.value],
-                         input_keys=["question", "pending", "failed_answers", "dialogue"],
-                         output_keys=["pending", "failed_answers", "dialogue", "error", "confirmed", "question"])
+                         input_keys=["question", "pending", "failed_answers", "dialogue", "skipped"],
+                         output_keys=["pending", "failed_answers", "dialogue", "error", "confirmed", "question",
+                                      "skipped"])
         self.inbox, self.cancel, self.say = inbox, cancel, say
         self.dialogue, self.answer_timeout = dialogue, answer_timeout
 
-    def _listen(self):
+    def _listen(self, mark: int):
         deadline = time.monotonic() + self.answer_timeout
         while time.monotonic() < deadline and not rospy.is_shutdown():
             if self.cancel() or self.preempt_requested():
                 return None
-            text = self.inbox.get(timeout=0.1)
+            text = self.inbox.take_newer(mark, timeout=0.1)
             if text is not None:
                 return text
         return None
@@ -243,12 +247,17 @@ class Clarify(smach.State):
     def execute(self, ud):
         question = Question(**{**ud.question, "options": tuple(ud.question.get("options", ()))})
         pending = [Command.from_json(c) for c in ud.pending]
-        failed = int(ud.failed_answers)
-        said = question.text if not failed else f"{self.dialogue.rules.again} {question.text}"
-        self.say(said)
-        dialogue = list(ud.dialogue) + [{"robot": said}]
+        failed, rules = int(ud.failed_answers), self.dialogue.rules
+        dialogue = list(ud.dialogue)
         ud.dialogue = dialogue
-        answer = self._listen()
+        if sum("robot" in turn for turn in dialogue) >= rules.max_questions:
+            ud.error = f"{question.reason}; still unclear after {rules.max_questions} questions"
+            return Outcome.CLARIFY.value
+        said = question.text if not failed else f"{rules.again} {question.text}"
+        mark = len(self.inbox)
+        self.say(said)
+        dialogue.append({"robot": said})
+        answer = self._listen(mark)
         if self.cancel() or self.preempt_requested():
             ud.error = "cancelled"
             return Outcome.PREEMPTED.value
@@ -260,20 +269,21 @@ class Clarify(smach.State):
             result = self.dialogue.answer(question, pending, answer)
         except Exception as exc:  # noqa: BLE001 - the NLU gone while reading an answer
             rospy.logwarn("Clarify: could not read the answer %r: %r", answer, exc)
-            result = None
-        if result is None:
+            result = Answer()
+        if result.ask is not None:
+            ud.question = asdict(result.ask)
+            return "again"
+        if result.pending is None:
             ud.failed_answers = failed + 1
-            if failed + 1 >= self.dialogue.rules.max_failed_answers:
+            if failed + 1 >= rules.max_failed_answers:
                 ud.error = f"{question.reason}; I could not use the answer {answer!r}"
                 return Outcome.CLARIFY.value
             return "again"
         ud.failed_answers = 0
+        ud.skipped = list(ud.skipped) + [f'not done, as you said: "{p}"' for p in result.dropped]
         if question.kind == "plan":
             ud.confirmed = True
-        if not result and question.kind == "plan":
-            ud.error = "not confirmed: nothing done"
-            return Outcome.CLARIFY.value
-        ud.pending = [c.to_json(digits=None) for c in result]
+        ud.pending = [c.to_json(digits=None) for c in result.pending]
         return "answered"
 
 
@@ -333,14 +343,14 @@ def _parse_with(stages, domain: str):
     return parse
 
 
-def _dialogue(stages, domain: Domain, rules):
+def _dialogue(stages, domain: Domain, rules, model: str = ""):
     """The clarification dialogue (``~dialogue``, on by default), or None to stop at what is unclear."""
     if not rospy.get_param("~dialogue", True):
         return None
     from robot_nlu.nlu.grounding import Grounder
     try:
         wording = load_dialogue_rules(domain, rospy.get_param("~dialogue_file", "") or None)
-        arena = _grounding_arena()
+        arena = _grounding_arena(model)
     except ConfigError as exc:
         rospy.logfatal("gpsr_executive cannot start: %s", exc)
         raise SystemExit(1)
@@ -364,7 +374,7 @@ def _stages(mode: str, domain: str, cancel: Cancel):
         except (BundleError, ConfigError) as exc:
             rospy.logfatal("gpsr_executive cannot start: %s", exc)
             raise SystemExit(1)
-        return LocalStages({domain: parser}, domain), parser.domain
+        return LocalStages({domain: parser}, domain), parser.domain, model
     if mode != "remote":
         rospy.logfatal("gpsr_executive: ~mode must be remote or in_process, not %r", mode)
         raise SystemExit(1)
@@ -377,14 +387,14 @@ def _stages(mode: str, domain: str, cancel: Cancel):
     rospy.loginfo("gpsr_executive: waiting for %s stage services", rospy.resolve_name(nlu_ns))
     stages = RemoteStages(nlu_ns, timeout=rospy.get_param("~wait", 60.0),
                           call_wait=rospy.get_param("~call_wait", 15.0), cancelled=cancel)
-    return stages, load_domain(domain)
+    return stages, load_domain(domain), ""
 
 
 def main():
     rospy.init_node("gpsr_executive")
     mode = rospy.get_param("~mode", "remote")          # remote: nlu_server's stage services
     cancel = Cancel()
-    stages, domain = _stages(mode, rospy.get_param("~domain", "gpsr"), cancel)
+    stages, domain, model = _stages(mode, rospy.get_param("~domain", "gpsr"), cancel)
     rules = load_dispatch_rules(rospy.get_param("~dispatch", "") or None, domain.name)
     inbox = Inbox(int(rospy.get_param("~queue_size", 3)))
     result_pub = rospy.Publisher("~result", String, queue_size=10)
@@ -419,7 +429,7 @@ def main():
     sm = build_state_machine(stages, Dispatcher(rules), inbox, cancel, domain,
                              lambda outcome, ud: publish(outcome, ud.instruction, ud.error, ud.commands, ud.done,
                                                          ud.dialogue),
-                             say, _dialogue(stages, domain, rules), float(rospy.get_param("~answer_timeout", 10.0)))
+                             say, _dialogue(stages, domain, rules, model), float(rospy.get_param("~answer_timeout", 10.0)))
     rospy.Subscriber("~cancel", Empty, on_cancel)
     intro = IntrospectionServer(rospy.get_name(), sm, "/GPSR",
                                 accept_initial_states=rospy.get_param("~accept_container_init", False))
