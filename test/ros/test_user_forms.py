@@ -6,6 +6,7 @@ import time
 
 import pytest
 import rospy
+import yaml
 from roshelpers import Executive
 
 from robot_nlu.srv import Parse
@@ -37,6 +38,12 @@ def test_rosrun_finds_the_node_without_walking_a_loop(ros_env, ros_node):
         rospy.wait_for_service("/nlu_rosrun/parse", timeout=60)
         resp = rospy.ServiceProxy("/nlu_rosrun/parse", Parse)(text="go to the kitchen", domain="")
         assert resp.ok and [c.action for c in resp.commands] == ["motion"]
+        # grounded in the model's arena, misspelling and all (issue 21)
+        out = subprocess.run(["rosservice", "call", "/nlu_rosrun/parse",
+                              "text: 'bring me a cola from the kitchen tabel'"],
+                             env=ros_env, capture_output=True, text=True, timeout=60)
+        source = [s for s in yaml.safe_load(out.stdout)["commands"][0]["slots"] if s["name"] == "source"]
+        assert source and source[0]["grounded"] == "placement:kitchen table", out.stdout
     finally:
         out = _end(proc)
     assert "loop detected" not in out and "non-unique" not in out, out
