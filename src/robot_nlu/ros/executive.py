@@ -155,7 +155,7 @@ class Dispatch(smach.State):
     command its skill cannot run as it is (a missing slot, "it" with nothing before it, a place
     not in the arena, an unsure other-check) goes to Clarify with its question when there is a
     dialogue, and otherwise stops the instruction for clarification. The commands left to do
-    stay in ``commands``, so that Dispatch goes on after an answer where it stopped."""
+    stay in ``pending``, so that Dispatch goes on after an answer where it stopped."""
 
     def __init__(self, dispatcher: Dispatcher, domain: Domain, cancel: Cancel, say, dialogue=None):
         super().__init__(outcomes=[o.value for o in DISPATCH_OUTCOMES] + [ASK],
@@ -343,23 +343,27 @@ def _parse_with(stages, domain: str):
     return parse
 
 
-def _dialogue(stages, domain: Domain, rules, model: str = ""):
-    """The clarification dialogue (``~dialogue``, on by default), or None to stop at what is unclear."""
+def _dialogue(stages, domain: Domain, rules, grounder=None):
+    """The clarification dialogue (``~dialogue``, on by default), or None to stop at what is
+    unclear. ``grounder``: the in-process parser's; remote, the executive grounds in ``~arena``."""
     if not rospy.get_param("~dialogue", True):
         return None
     from robot_nlu.nlu.grounding import Grounder
     try:
         wording = load_dialogue_rules(domain, rospy.get_param("~dialogue_file", "") or None)
-        arena = _grounding_arena(model)
+        if grounder is None:
+            arena = _grounding_arena()
+            grounder = Grounder(arena, domain) if arena is not None else None
     except ConfigError as exc:
         rospy.logfatal("gpsr_executive cannot start: %s", exc)
         raise SystemExit(1)
-    return Dialogue(wording, rules, domain, Grounder(arena, domain) if arena is not None else None,
-                    _parse_with(stages, domain.name), bool(rospy.get_param("~confirm", False)))
+    return Dialogue(wording, rules, domain, grounder, _parse_with(stages, domain.name),
+                    bool(rospy.get_param("~confirm", False)))
 
 
 def _stages(mode: str, domain: str, cancel: Cancel):
-    """The NLU stages and the domain they parse: nlu_server's services or the library."""
+    """The NLU stages, the domain they parse and the in-process parser's grounder (None
+    remote): nlu_server's services or the library."""
     if mode == "in_process":
         from robot_nlu.nlu.bundle import BundleError
         from robot_nlu.nlu.parser import Parser
@@ -374,7 +378,7 @@ def _stages(mode: str, domain: str, cancel: Cancel):
         except (BundleError, ConfigError) as exc:
             rospy.logfatal("gpsr_executive cannot start: %s", exc)
             raise SystemExit(1)
-        return LocalStages({domain: parser}, domain), parser.domain, model
+        return LocalStages({domain: parser}, domain), parser.domain, parser.grounder
     if mode != "remote":
         rospy.logfatal("gpsr_executive: ~mode must be remote or in_process, not %r", mode)
         raise SystemExit(1)
@@ -387,14 +391,14 @@ def _stages(mode: str, domain: str, cancel: Cancel):
     rospy.loginfo("gpsr_executive: waiting for %s stage services", rospy.resolve_name(nlu_ns))
     stages = RemoteStages(nlu_ns, timeout=rospy.get_param("~wait", 60.0),
                           call_wait=rospy.get_param("~call_wait", 15.0), cancelled=cancel)
-    return stages, load_domain(domain), ""
+    return stages, load_domain(domain), None
 
 
 def main():
     rospy.init_node("gpsr_executive")
     mode = rospy.get_param("~mode", "remote")          # remote: nlu_server's stage services
     cancel = Cancel()
-    stages, domain, model = _stages(mode, rospy.get_param("~domain", "gpsr"), cancel)
+    stages, domain, grounder = _stages(mode, rospy.get_param("~domain", "gpsr"), cancel)
     rules = load_dispatch_rules(rospy.get_param("~dispatch", "") or None, domain.name)
     inbox = Inbox(int(rospy.get_param("~queue_size", 3)))
     result_pub = rospy.Publisher("~result", String, queue_size=10)
@@ -429,7 +433,7 @@ def main():
     sm = build_state_machine(stages, Dispatcher(rules), inbox, cancel, domain,
                              lambda outcome, ud: publish(outcome, ud.instruction, ud.error, ud.commands, ud.done,
                                                          ud.dialogue),
-                             say, _dialogue(stages, domain, rules, model), float(rospy.get_param("~answer_timeout", 10.0)))
+                             say, _dialogue(stages, domain, rules, grounder), float(rospy.get_param("~answer_timeout", 10.0)))
     rospy.Subscriber("~cancel", Empty, on_cancel)
     intro = IntrospectionServer(rospy.get_name(), sm, "/GPSR",
                                 accept_initial_states=rospy.get_param("~accept_container_init", False))
