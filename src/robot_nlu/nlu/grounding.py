@@ -39,8 +39,9 @@ ENTITY_KINDS = {"place": ("room", "location", "placement"), "object": ("object",
 SCORES = {"exact": 1.0, "category": 1.0, "lemma": 0.95, "spacing": 0.95, "within": 0.9}
 LEADING = frozenset(("to", "into", "in", "on", "onto", "at", "from", "for", "of", "inside", "near",
                      "towards", "toward", "by", "my", "your", "his", "her", "their", "our"))
-# Places every robot knows without a map entry ("go back home").
-OWN_PLACES = frozenset(("home", "back", "here", "there", "start", "starting point", "charging station"))
+# Places every robot knows without a map entry ("go back home"); "here" and "there" are
+# pointing words (words.POINTING) and never ground anyway.
+OWN_PLACES = frozenset(("home", "back", "start", "starting point", "charging station"))
 # Words that make a value a description of something else ("the thing next to the pear").
 RELATIONAL = frozenset(("of", "next", "to", "near", "on", "in", "at", "behind", "under", "beside",
                         "with", "between", "from", "for", "left", "right", "front"))
@@ -91,15 +92,17 @@ class Grounder:
             self.entities[pkind] = names
             self.lemmas[pkind] = {_lemmas(n.split()): e for n, e in names.items()}
         self._squashed = {k: {n.replace(" ", ""): e for n, e in names.items()} for k, names in self.entities.items()}
+        self._names = {k: list(names) for k, names in self.entities.items()}  # what RapidFuzz searches
 
     def ground_value(self, slot: str, value: str) -> Grounding:
         """The arena entity ``value`` names as the slot's kind, or an empty Grounding."""
         pkind = self.kinds.get(slot)
         words = _core(value)
-        if pkind not in self.entities or not words or " ".join(words) in POINTING.get(pkind, ()) \
-                or " ".join(words) in SPEAKER or (pkind == "place" and " ".join(words) in OWN_PLACES):
+        text = " ".join(words)
+        if pkind not in self.entities or not words or text in POINTING.get(pkind, ()) or text in SPEAKER \
+                or (pkind == "place" and text in OWN_PLACES):
             return Grounding()
-        names, text = self.entities[pkind], " ".join(words)
+        names = self.entities[pkind]
         if text in names:
             e = names[text]
             return Grounding(e, 1.0, "category" if e.startswith("category:") else "exact")
@@ -137,7 +140,7 @@ class Grounder:
         allowed = len(text) // 5
         if not allowed:
             return Grounding()
-        near = process.extract(text, list(self.entities[pkind]), scorer=DamerauLevenshtein.distance,
+        near = process.extract(text, self._names[pkind], scorer=DamerauLevenshtein.distance,
                                limit=2, score_cutoff=allowed)
         if not near:
             return Grounding()
@@ -147,7 +150,7 @@ class Grounder:
         return Grounding(self.entities[pkind][name], round(1 - edits / max(len(text), len(name)), 3), "fuzzy")
 
     def _fuzzy(self, pkind: str, text: str) -> Grounding:
-        names = list(self.entities[pkind])
+        names = self._names[pkind]
         best = process.extract(text, names, scorer=fuzz.ratio, limit=2, score_cutoff=100 * self.threshold)
         if best and (len(best) == 1 or best[1][1] < best[0][1]):
             return Grounding(self.entities[pkind][best[0][0]], round(best[0][1] / 100, 3), "fuzzy")

@@ -153,8 +153,3 @@ class CompetitionSampler:
             if len(said) == len(set(said)):
                 break
         return CompetitionCommand(command_type, instruction, tuple(mentions))
-
-
-def command_types(competition: CompetitionGrammar) -> list[str]:
-    return sorted(competition.commands)
-
