@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from robot_nlu.nlu.embeddings import UNK, Embeddings, Vocabulary, char_vocabulary, load_embeddings, load_glove
-from robot_nlu.nlu.models import Featurizer
+from robot_nlu.nlu.features import Featurizer
 from robot_nlu.training import word_vectors as et
 
 SENTENCES = [s.split() for s in [

@@ -26,3 +26,8 @@ def test_parser_slots_are_the_runs_the_metric_scores(tags):
     tokens = [f"w{i}" for i in range(len(tags))]
     expected = [(name, " ".join(tokens[a:b + 1])) for name, a, b in get_entities(tags)]
     assert [(s.name, s.value) for s in slots_from_tags(tokens, tags)] == expected
+
+
+@given(TAGS)
+def test_runs_read_tags_as_seqeval_does(tags):
+    assert runs(tags) == [Run(name, a, b + 1) for name, a, b in get_entities(list(tags))]

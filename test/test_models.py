@@ -8,11 +8,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import torch
 
 from robot_nlu import cli
 from robot_nlu.nlu.bundle import FILES, FORMAT, BundleError
-from robot_nlu.nlu.models import iob_transitions, viterbi, viterbi_one_run_per_slot
+from robot_nlu.nlu.decoding import iob_transitions, viterbi, viterbi_one_run_per_slot
 from robot_nlu.nlu.parser import Parser, slots_from_tags
 
 
@@ -55,7 +54,7 @@ def test_a_command_never_carries_the_same_slot_twice(tiny):
                                "find mary john and anna in the kitchen in the office",
                                "put the apple on the table on the shelf on the bed"] * 3
                for ph in [text.split()]]
-    plain = parser.taggers["*"].decode(parser.featurizer.batch(phrases))
+    plain = parser.taggers["*"].decode(parser.featurizer.features(phrases))
     for commands in ([parser.build_commands([ph], [a], [1.0])[0] for ph in phrases]
                      for a in parser.domain.actions):
         for c in commands:
@@ -142,11 +141,11 @@ def test_broken_bundles_are_refused_clearly(tiny, tmp_path):
         Parser.load(tmp_path / "nothing")
     copy = tmp_path / "copy"
     shutil.copytree(folder, copy)
-    (copy / "weights.pt").write_bytes((copy / "weights.pt").read_bytes()[:100])
-    with pytest.raises(BundleError, match="weights.pt: corrupt or truncated"):
+    (copy / "weights.npz").write_bytes((copy / "weights.npz").read_bytes()[:100])
+    with pytest.raises(BundleError, match="weights.npz: corrupt or truncated"):
         Parser.load(copy)
-    (copy / "weights.pt").unlink()
-    with pytest.raises(BundleError, match="weights.pt: missing"):
+    (copy / "weights.npz").unlink()
+    with pytest.raises(BundleError, match="weights.npz: missing"):
         Parser.load(copy)
     manifest = json.loads((folder / "manifest.json").read_text())
     manifest["format"] = 99
@@ -158,11 +157,10 @@ def test_broken_bundles_are_refused_clearly(tiny, tmp_path):
 def test_constrained_decoding_never_outputs_invalid_iob():
     tags = ["O", "B-object", "I-object", "B-person", "I-person"]
     trans, start = iob_transitions(tags)
-    torch.manual_seed(0)
-    em = torch.randn(200, 9, len(tags)) * 5
-    lengths = torch.randint(1, 10, (200,))
-    for path, n in zip(viterbi(em, lengths, torch.tensor(trans), torch.tensor(start),
-                               torch.zeros(len(tags))), lengths.tolist()):
+    rng = np.random.default_rng(0)
+    em = rng.normal(size=(200, 9, len(tags))).astype(np.float32) * 5
+    lengths = rng.integers(1, 10, 200)
+    for path, n in zip(viterbi(em, lengths, trans, start, np.zeros(len(tags), np.float32)), lengths.tolist()):
         assert len(path) == n
         names = [tags[i] for i in path]
         for prev, cur in zip(["O"] + names, names):

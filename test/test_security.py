@@ -13,7 +13,8 @@ import torch
 from sklearn.svm import SVC
 
 from robot_nlu import cli
-from robot_nlu.nlu.bundle import FILES, FORMAT, MANIFEST, BundleError, check_bundle, sha256
+from robot_nlu.nlu.bundle import (FILES, FORMAT, MANIFEST, WEIGHTS, BundleError, check_bundle, load_weights,
+                                  save_weights, sha256)
 from robot_nlu.nlu.parser import Parser
 from robot_nlu.nlu.rejection import METHODS, OtherRejector, RbfSvm
 from robot_nlu.paths import models_dir
@@ -75,7 +76,7 @@ def _pickle_listed_in_format_1(folder, marker):
     _write_manifest(folder, manifest)
 
 
-def _pickle_listed_in_format_2(folder, marker):
+def _pickle_listed_in_current_format(folder, marker):
     _plant(folder, "rejector.joblib", marker)
     _list_with_checksums(folder, "rejector.joblib")
 
@@ -110,14 +111,55 @@ def _manifest_is_a_list(folder, marker):
     (folder / MANIFEST).write_text(json.dumps(sorted(_manifest(folder)["files"])))
 
 
+def as_format_2(folder):
+    """The bundle as format 2 wrote it: the network weights in torch's weights.pt."""
+    nets = load_weights(folder / WEIGHTS)
+    tensors = {k: {n: torch.from_numpy(a).half() for n, a in v.items()} for k, v in nets.items()}
+    torch.save({"splitter": tensors.pop("splitter"), "detector": tensors.pop("detector"),
+                "taggers": {k[len("tagger["):-1]: v for k, v in tensors.items()}}, folder / "weights.pt")
+    (folder / WEIGHTS).unlink()
+    manifest = _manifest(folder)
+    del manifest["files"][WEIGHTS]
+    manifest["format"] = 2
+    _write_manifest(folder, manifest)
+    _list_with_checksums(folder, "weights.pt")
+
+
 def _weights_with_code(folder, marker):
+    as_format_2(folder)
     torch.save({"splitter": Payload(marker)}, folder / "weights.pt")
     _list_with_checksums(folder, "weights.pt")
 
 
 def _weights_as_plain_pickle(folder, marker):
+    as_format_2(folder)
     _plant(folder, "weights.pt", marker)
     _list_with_checksums(folder, "weights.pt")
+
+
+def _pickle_as_weights_npz(folder, marker):
+    _plant(folder, WEIGHTS, marker)
+    _list_with_checksums(folder, WEIGHTS)
+
+
+def _object_array_in_weights_npz(folder, marker):
+    np.savez(folder / WEIGHTS, **{"splitter/out.weight": np.array([Payload(marker)], dtype=object)})
+    _list_with_checksums(folder, WEIGHTS)
+
+
+def _weights_of_the_wrong_shape(folder, marker):
+    nets = load_weights(folder / WEIGHTS)
+    nets["detector"]["out.weight"] = nets["detector"]["out.weight"][:, :7]
+    save_weights(folder / WEIGHTS, nets)
+    _list_with_checksums(folder, WEIGHTS)
+
+
+def _weights_in_a_format_2_bundle(folder, marker):
+    # Format 2 held torch weights: an .npz there is an unknown file, whatever it holds.
+    _list_with_checksums(folder, WEIGHTS)
+    manifest = _manifest(folder)
+    manifest["format"] = 2
+    _write_manifest(folder, manifest)
 
 
 def _path_outside_the_folder(folder, marker):
@@ -144,13 +186,15 @@ def _truncated_rejector_npz(folder, marker):
 
 
 def _empty_weights(folder, marker):
+    as_format_2(folder)
     (folder / "weights.pt").write_bytes(b"")
     _list_with_checksums(folder, "weights.pt")
 
 
 MALICIOUS = {
     "pickle with matching sha, format 1": (_pickle_listed_in_format_1, r"bundle format 1.*pickle.*[Rr]etrain.*convert"),
-    "pickle with matching sha, format 2": (_pickle_listed_in_format_2, r"lists 'rejector.joblib', which is no file"),
+    "pickle with matching sha, current format": (_pickle_listed_in_current_format,
+                                                 r"lists 'rejector.joblib', which is no file"),
     "pickle as rejector.npz": (_pickle_as_rejector_npz, r"rejector.npz: not a .npz archive of arrays"),
     "object array in rejector.npz": (_object_array_in_rejector_npz, r"rejector.npz: not a rejector's arrays.*[Oo]bject arrays"),
     "pickle with its manifest entry deleted": (_pickle_with_entry_deleted, r"rejector.joblib: not listed in the manifest"),
@@ -164,6 +208,10 @@ MALICIOUS = {
     "rejector not listed": (_rejector_not_listed, r"no complete file list \(rejector.json is not listed\)"),
     "truncated rejector.npz": (_truncated_rejector_npz, r"rejector.npz"),
     "empty weights.pt": (_empty_weights, r"weights.pt: not readable as torch weights"),
+    "pickle as weights.npz": (_pickle_as_weights_npz, r"weights.npz: not a .npz archive of arrays"),
+    "object array in weights.npz": (_object_array_in_weights_npz, r"weights.npz: not a bundle's weights.*[Oo]bject arrays"),
+    "weights of the wrong shape": (_weights_of_the_wrong_shape, r"cannot build the models"),
+    "weights.npz in a format-2 bundle": (_weights_in_a_format_2_bundle, r"lists 'weights.npz', which is no file of a format-2"),
 }
 
 
@@ -201,12 +249,21 @@ def test_shipped_bundles_hold_no_pickle_and_pass_the_check():
     for domain in ("gpsr", "fbm3"):
         folder = models_dir() / domain
         manifest = check_bundle(folder)
-        assert manifest["format"] == FORMAT == 2
+        assert manifest["format"] == FORMAT == 3
         assert set(manifest["files"]) == set(FILES)
         assert {p.name for p in folder.iterdir()} == set(FILES) | {MANIFEST}
-        assert "converted" not in manifest  # trained as format 2, not converted from format 1
-        with np.load(folder / "rejector.npz", allow_pickle=False) as arrays:
-            assert all(arrays[k].dtype.kind == "f" for k in arrays.files)
+        # trained as format 2 (not converted from format 1's pickle), its weights then kept as arrays
+        assert manifest.get("converted", "").startswith("format 2 -> 3")
+        for arrays_file in ("rejector.npz", WEIGHTS):
+            with np.load(folder / arrays_file, allow_pickle=False) as arrays:
+                assert all(arrays[k].dtype.kind == "f" for k in arrays.files)
+
+
+def test_a_format_2_bundle_still_parses_the_same(bundle):
+    text = "go to the kitchen, find the apple and bring it to mary"
+    expected = [c.to_json() for c in Parser.load(bundle).parse(text)]
+    as_format_2(bundle)
+    assert [c.to_json() for c in Parser.load(bundle).parse(text)] == expected
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])

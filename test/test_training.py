@@ -9,7 +9,8 @@ import torch
 from robot_nlu.data.domain import load_domain
 from robot_nlu.data.records import Command, Instruction, Slot
 from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary
-from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, Featurizer, Tagger
+from robot_nlu.nlu.features import Featurizer
+from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, Tagger
 from robot_nlu.nlu.parser import REFERRED_LATER, detector_phrases
 from robot_nlu.paths import config_dir, models_dir
 from robot_nlu.training.config import SETTINGS, DataConfig, EmbeddingsConfig, TrainConfig, TrainingConfig

@@ -199,7 +199,7 @@ def cmd_bench(args) -> int:
         result = bench.bench_hostile(args.model or _default_model(args.domain), count, seed)
     elif args.what == "latency":
         result = bench.bench_latency(args.model or _default_model(args.domain), args.repeats, args.threads,
-                                     peers=args.peers, tuned=not args.untuned)
+                                     peers=args.peers, backend=args.backend)
     elif args.what == "split":
         result = bench.bench_split(args.model or _default_model(args.domain), args.gold or [])
     elif args.what == "speech":
@@ -358,7 +358,8 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--repeats", type=int, default=300)
     b.add_argument("--threads", type=int, default=1, help="torch threads for in-process parsing")
     b.add_argument("--peers", action="store_true", help="latency: also time the spaCy and CRF peers (ratios)")
-    b.add_argument("--untuned", action="store_true", help="latency: torch defaults (oneDNN on), for comparison")
+    b.add_argument("--backend", choices=("auto", "onnx", "numpy"), default="auto",
+                   help="latency: how the networks run (auto: ONNX Runtime where installed, else numpy)")
     b.add_argument("--gold", nargs="*", help="split: gold JSONL files to score on; dialogue: the exchanges "
                                              "(default data/dialogue/gpsr.jsonl)")
     b.add_argument("--json", help="also write the result here")

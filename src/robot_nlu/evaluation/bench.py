@@ -23,6 +23,10 @@ INSTRUCTIONS = {
 }
 
 
+# What a parse should not need (issue #20): seen in sys.modules after parsing, it is reported.
+HEAVY_MODULES = ("torch", "sklearn", "scipy", "seqeval", "spacy", "gensim", "matplotlib", "robot_nlu.training")
+
+
 def _pct(values, q):
     values = sorted(values)
     return values[min(len(values) - 1, int(round(q * (len(values) - 1))))]
@@ -78,35 +82,35 @@ def _card_training_seconds(model: str):
 
 
 def bench_latency(model: str, repeats: int = 200, threads: int = 1, peers: bool = False,
-                  tuned: bool = True) -> dict:
-    """In-process parse latency; with ``peers``, the spaCy and CRF peers (trained here on
-    generated data) are timed in the same run and reported as ratios to ours."""
-    import torch
+                  backend: str = "auto") -> dict:
+    """In-process parse latency on ``backend`` (``inference.BACKENDS``), with the modules the
+    parse imported and the process's RSS; with ``peers``, the spaCy and CRF peers (trained
+    here on generated data) are timed in the same run and reported as ratios to ours."""
+    import sys
 
     from robot_nlu.nlu.parser import Parser
-    from robot_nlu.nlu.runtime import tune_for_parsing
-    if tuned:
-        tune_for_parsing(threads)
-    else:
-        torch.set_num_threads(threads)
     t0 = time.perf_counter()
-    parser = Parser.load(model)
+    parser = Parser.load(model, backend=backend, threads=threads)
     load_s = time.perf_counter() - t0
-    out = {"model": model, "threads": threads, "tuned": tuned, "load_seconds": round(load_s, 3),
-           "training_seconds": _card_training_seconds(model)}
+    out = {"model": model, "threads": threads, "backend": parser.splitter.encoder.backend,
+           "load_seconds": round(load_s, 3), "training_seconds": _card_training_seconds(model)}
     out.update(_latencies(parser.parse, repeats))
     out["rss_mb"] = round(rss_mb(), 1)
+    out["heavy_imports"] = sorted(m for m in HEAVY_MODULES if m in sys.modules)
     if peers:
         from robot_nlu.evaluation.peers import CrfPeer, SpacyPeer
+        from robot_nlu.nlu.runtime import tune_for_parsing
         from robot_nlu.training.config import DataConfig, EmbeddingsConfig, TrainConfig
         from robot_nlu.training.trainer import Trainer
+        tune_for_parsing(threads)  # the peers' torch, once the trainer loaded it
         cfg = TrainConfig(domain=parser.domain.name, data=DataConfig(train=2000, dev=100, test=100),
                           embeddings=EmbeddingsConfig(kind="onehot", cap=0))
         tr = Trainer(cfg, progress=False)
         for peer in (CrfPeer(parser).fit(tr.phrases["train"], tr.slot_tags),
                      SpacyPeer(parser).fit(tr.phrases["train"], tr.slot_tags, epochs=4)):
             lat = _latencies(peer.parse, repeats)
-            out[f"peer {peer.name}"] = {k: {**v, "ratio_to_ours_p50": round(v["p50_ms"] / out[k]["p50_ms"], 2)}
+            out[f"peer {peer.name}"] = {k: {**v, "ratio_to_ours_p50": round(v["p50_ms"] / out[k]["p50_ms"], 2),
+                                            "ratio_to_ours_mean": round(v["mean_ms"] / out[k]["mean_ms"], 2)}
                                         for k, v in lat.items()}
     return out
 

@@ -5,9 +5,11 @@ message that says which file and what is wrong, before any model is built.
 
 Model folders are passed between teams, and the manifest is an unsigned hash beside the files:
 it proves a file is intact, not that whoever made it is honest. So a bundle is safe to load by
-what it can hold, not by its checksums: since format 2 only JSON, numpy arrays read without
-pickle and torch weights read with ``weights_only=True``, and nothing the manifest does not
-list (format 1 held a pickled rejector, which runs code when loaded).
+what it can hold, not by its checksums: only JSON and numpy arrays read without pickle, and
+nothing the manifest does not list (format 1 held a pickled rejector, which runs code when
+loaded). Format 3 keeps the network weights as arrays too (weights.npz), so that a parser is
+built without torch; format 2's weights.pt is still read, through torch's ``weights_only``
+loader, where torch is installed.
 """
 from __future__ import annotations
 
@@ -17,27 +19,32 @@ import pickle
 import platform
 import re
 import time
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-import torch
+import numpy as np
 
 from robot_nlu.data.domain import Domain
 from robot_nlu.nlu.embeddings import Embeddings, Vocabulary
-from robot_nlu.nlu.models import (ActionDetector, Encoder, EncoderConfig, Featurizer, Tagger, frozen_table,
-                                  load_trained_state, trained_state)
+from robot_nlu.nlu.encoder_config import EncoderConfig
+from robot_nlu.nlu.features import Featurizer
+from robot_nlu.nlu.inference import InferenceDetector, InferenceEncoder, InferenceTagger
 from robot_nlu.nlu.rejection import OtherRejector
 
 if TYPE_CHECKING:
     from robot_nlu.nlu.parser import Parser
 
-FORMAT = 2
+FORMAT = 3
+READ_FORMATS = (2, 3)
 MANIFEST = "manifest.json"
+WEIGHTS, FORMAT_2_WEIGHTS = "weights.npz", "weights.pt"
 # What the loader reads, then what it never reads but training writes for people.
-LOADED = ("config.json", "vocab.json", "pretrained.npy", "pretrained.json", "weights.pt",
+LOADED = ("config.json", "vocab.json", "pretrained.npy", "pretrained.json", WEIGHTS,
           "rejector.json", "rejector.npz")
 FILES = LOADED + ("curves.json", "metrics.json", "METRICS.md")
+FORMAT_2_FILES = tuple(FORMAT_2_WEIGHTS if f == WEIGHTS else f for f in FILES)
 FORMAT_1_REJECTOR = "rejector.joblib"  # a pickle: never loaded, only recognised and refused
 _SHA256 = re.compile(r"^[0-9a-f]{64}$")
 
@@ -55,12 +62,12 @@ def sha256(path: Path) -> str:
 
 
 def library_versions() -> dict:
-    import numpy
     import sklearn
+    import torch
 
     from robot_nlu import __version__
     return {"robot_nlu": __version__, "python": platform.python_version(), "torch": torch.__version__,
-            "numpy": numpy.__version__, "scikit-learn": sklearn.__version__}
+            "numpy": np.__version__, "scikit-learn": sklearn.__version__}
 
 
 def manifest_files(folder: Path, files) -> dict:
@@ -96,9 +103,9 @@ def _read_manifest(folder: Path) -> dict:
                           "with `python -m robot_nlu train`, or, if you trust whoever made it, convert "
                           "it: load rejector.joblib, save it with OtherRejector.save, delete it and "
                           "rewrite the manifest")
-    if version != FORMAT:
-        raise BundleError(f"{path}: bundle format {version!r}, this robot_nlu reads "
-                          f"format {FORMAT}; retrain with `python -m robot_nlu train`")
+    if version not in READ_FORMATS:
+        raise BundleError(f"{path}: bundle format {version!r}, this robot_nlu reads formats "
+                          f"{' and '.join(map(str, READ_FORMATS))}; retrain with `python -m robot_nlu train`")
     files = manifest.get("files")
     if not isinstance(files, dict) or not all(isinstance(d, str) and _SHA256.match(d) for d in files.values()):
         raise BundleError(f"{path}: no complete file list ('files' must map every file of the "
@@ -112,12 +119,13 @@ def check_bundle(folder: str | Path) -> dict:
     if not folder.is_dir():
         raise BundleError(f"{folder}: no model bundle here (not a directory)")
     manifest = _read_manifest(folder)
-    listed = manifest["files"]
+    listed, version = manifest["files"], manifest["format"]
+    files, loaded = _files_of(version)
     for name in listed:
-        if name not in FILES:  # also any path: "../x", "sub/x" are not in FILES
-            raise BundleError(f"{folder / MANIFEST}: lists {name!r}, which is no file of a format-{FORMAT} "
-                              f"bundle (those are {', '.join(FILES)})")
-    for name in LOADED:
+        if name not in files:  # also any path: "../x", "sub/x" are not in FILES
+            raise BundleError(f"{folder / MANIFEST}: lists {name!r}, which is no file of a format-{version} "
+                              f"bundle (those are {', '.join(files)})")
+    for name in loaded:
         if name not in listed:
             raise BundleError(f"{folder / MANIFEST}: no complete file list ({name} is not listed)")
     for entry in sorted(p.name for p in folder.iterdir()):
@@ -133,6 +141,13 @@ def check_bundle(folder: str | Path) -> dict:
         if sha256(f) != digest:
             raise BundleError(f"{f}: corrupt or truncated (checksum does not match the manifest)")
     return manifest
+
+
+def _files_of(version: int) -> tuple[tuple, tuple]:
+    """(every file, the files the loader reads) of a bundle of that format."""
+    if version == 2:
+        return FORMAT_2_FILES, tuple(FORMAT_2_WEIGHTS if f == WEIGHTS else f for f in LOADED)
+    return FILES, LOADED
 
 
 # ---- a Parser to and from a bundle -------------------------------------------------------
@@ -156,7 +171,7 @@ def check_output_folder(folder: str | Path) -> None:
     if folder.exists() and not folder.is_dir():
         raise ValueError(f"{folder}: not a directory, cannot hold a model bundle")
     strangers = sorted(p.name for p in folder.iterdir()) if folder.is_dir() else []
-    strangers = [n for n in strangers if n not in FILES + (MANIFEST, FORMAT_1_REJECTOR)]
+    strangers = [n for n in strangers if n not in FILES + (MANIFEST, FORMAT_1_REJECTOR, FORMAT_2_WEIGHTS)]
     if strangers:
         raise ValueError(f"{folder}: holds {', '.join(strangers[:5])}, which no bundle holds; "
                          "train into an empty or new folder")
@@ -167,38 +182,40 @@ def save(parser: "Parser", folder: str | Path, provenance: Provenance) -> dict:
     from robot_nlu.nlu.parser import SHARED
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
-    # Retraining into a format-1 bundle's folder: its pickle would be an unlisted file, and the
-    # new bundle refused.
+    # Retraining into an older bundle's folder: its rejector pickle (format 1) or torch weights
+    # (format 2) would be unlisted files, and the new bundle refused.
     (out / FORMAT_1_REJECTOR).unlink(missing_ok=True)
+    (out / FORMAT_2_WEIGHTS).unlink(missing_ok=True)
     files = parser.pretrained.save(out)
     d, any_tagger = parser.domain, next(iter(parser.taggers.values()))
     config = {"train_config": provenance.train_config,
               "models": {"splitter": parser.splitter.encoder.cfg.to_dict(),
                          "detector": parser.detector.encoder.cfg.to_dict(),
                          "tagger": any_tagger.encoder.cfg.to_dict()},
-              "crf": any_tagger.crf is not None, "approach": 1 if SHARED in parser.taggers else 2,
+              "crf": bool(any_tagger.crf), "approach": 1 if SHARED in parser.taggers else 2,
               "detector_marks_referred": parser.marks_referred,
               "domain": d.to_dict()}
     _write_json(out / "config.json", config, indent=2)
     _write_json(out / "vocab.json", {"words": parser.featurizer.words.words, "chars": parser.featurizer.chars.words,
                                      "slot_tags": any_tagger.tags, "labels": list(d.labels)})
-    torch.save({"splitter": trained_state(parser.splitter), "detector": trained_state(parser.detector),
-                "taggers": {k: trained_state(t) for k, t in parser.taggers.items()}}, out / "weights.pt")
+    save_weights(out / WEIGHTS, {"splitter": parser.splitter.state, "detector": parser.detector.state,
+                                 **{tagger_key(k): t.state for k, t in parser.taggers.items()}})
     files += parser.rejector.save(out)
     _write_json(out / "curves.json", provenance.curves, indent=2)
     _write_json(out / "metrics.json", provenance.metrics, indent=2)
     (out / "METRICS.md").write_text(provenance.card, encoding="utf-8")
-    files += ["config.json", "vocab.json", "weights.pt", "curves.json", "metrics.json", "METRICS.md"]
+    files += ["config.json", "vocab.json", WEIGHTS, "curves.json", "metrics.json", "METRICS.md"]
     return write_manifest(out, files, {"domain": d.name, "command": provenance.command, "seed": provenance.seed})
 
 
-def load(folder: str | Path) -> "Parser":
+def load(folder: str | Path, backend: str = "auto", threads: int = 1) -> "Parser":
     """The Parser a bundle holds, once ``check_bundle`` found the folder whole; anything of the
-    wrong shape inside is a BundleError naming the folder."""
+    wrong shape inside is a BundleError naming the folder. ``backend``: how the networks run
+    (``inference.BACKENDS``), on ``threads`` threads (one: the robot's other nodes keep theirs)."""
     folder = Path(folder)
     check_bundle(folder)
     try:
-        return _build(folder)
+        return _build(folder, backend, threads)
     except BundleError:
         raise
     # What a bundle's JSON or arrays of the wrong shape raise while the models are built.
@@ -220,15 +237,58 @@ def _write_json(path: Path, obj, indent=None) -> None:
     path.write_text(json.dumps(obj, indent=indent), encoding="utf-8")
 
 
-def _load_weights(path: Path) -> dict:
+def tagger_key(key: str) -> str:
+    """The name of a slot tagger's weights: ``tagger[*]`` (approach 1) or ``tagger[ACTION]``."""
+    return f"tagger[{key}]"
+
+
+def save_weights(path: Path, networks: dict[str, dict]) -> None:
+    """Every network's arrays in one .npz, as float16 (half the size; parsing is unchanged
+    within the tests' tolerance), named ``NETWORK/PARAMETER``."""
+    np.savez(path, **{f"{net}/{name}": np.asarray(a, np.float16) for net, state in networks.items()
+                      for name, a in state.items()})
+
+
+def load_weights(path: Path) -> dict[str, dict]:
+    """What ``save_weights`` wrote, as float32 arrays per network; read without pickle."""
+    with open(path, "rb") as fh:
+        if fh.read(4) != b"PK\x03\x04":  # else np.load would go on to see whether it is a pickle
+            raise BundleError(f"{path}: not a .npz archive of arrays")
+    networks: dict[str, dict] = {}
+    try:
+        with np.load(path, allow_pickle=False) as arrays:
+            for key in arrays.files:
+                net, sep, name = key.partition("/")
+                a = arrays[key]
+                if not sep or a.dtype.kind != "f":
+                    raise ValueError(f"{key!r} is not NETWORK/PARAMETER holding numbers")
+                networks.setdefault(net, {})[name] = a.astype(np.float32)
+    except (ValueError, KeyError, TypeError, OSError, EOFError, zipfile.BadZipFile) as exc:
+        raise BundleError(f"{path}: not a bundle's weights ({exc})") from None
+    return networks
+
+
+def _load_format_2_weights(path: Path) -> dict[str, dict]:
     """weights.pt through torch's safe unpickler: tensors and plain containers, never code."""
     try:
-        return torch.load(path, map_location="cpu", weights_only=True)
+        import torch
+    except ImportError:
+        raise BundleError(f"{path}: a format-2 bundle's torch weights need torch; retrain, or load it "
+                          "once where torch is installed and save it again") from None
+    try:
+        state = torch.load(path, map_location="cpu", weights_only=True)
     except pickle.UnpicklingError as exc:
         raise BundleError(f"{path}: refused by torch's safe loader, which reads only tensors and plain "
                           f"containers ({_torch_reason(exc)}); loading it any other way could run code") from None
     except (RuntimeError, EOFError, ValueError, OSError) as exc:  # truncated, empty or not torch's
         raise BundleError(f"{path}: not readable as torch weights ({_torch_reason(exc)})") from None
+    if not isinstance(state, dict) or not isinstance(state.get("taggers"), dict):
+        raise BundleError(f"{path}: not a bundle's weights (needs splitter, detector and taggers)")
+
+    def arrays(sd) -> dict:
+        return {k: v.float().numpy() for k, v in sd.items() if not k.endswith("_mask")}
+    return {"splitter": arrays(state["splitter"]), "detector": arrays(state["detector"]),
+            **{tagger_key(k): arrays(sd) for k, sd in state["taggers"].items()}}
 
 
 # torch's message is mostly advice on how to turn the check off, worded differently from one
@@ -241,27 +301,32 @@ def _torch_reason(exc: Exception) -> str:
     return found.group(0) if found else (str(exc).strip().splitlines() or [type(exc).__name__])[0]
 
 
-def _build(folder: Path) -> "Parser":
+def _build(folder: Path, backend: str, threads: int) -> "Parser":
     from robot_nlu.nlu.parser import SPLIT_TAGS, Parser
     config = json.loads((folder / "config.json").read_text(encoding="utf-8"))
     vocab = json.loads((folder / "vocab.json").read_text(encoding="utf-8"))
     domain = Domain.from_dict(config["domain"])
     pretrained = Embeddings.load(folder)
     featurizer = Featurizer(Vocabulary(vocab["words"]), pretrained.vocab, Vocabulary(vocab["chars"]))
-    state = _load_weights(folder / "weights.pt")
+    weights = (load_weights(folder / WEIGHTS) if (folder / WEIGHTS).exists()
+               else _load_format_2_weights(folder / FORMAT_2_WEIGHTS))
 
-    table = frozen_table(pretrained.vectors)
+    def encoder(name, state):
+        return InferenceEncoder(EncoderConfig.from_dict(config["models"][name]), state, pretrained.vectors,
+                                featurizer.unknown_word, backend=backend, threads=threads)
 
-    def encoder(name):
-        return Encoder(EncoderConfig.from_dict(config["models"][name]), len(featurizer.words),
-                       len(featurizer.chars), table)
+    def network(key: str) -> dict:
+        if key not in weights:
+            raise BundleError(f"{folder}: the weights hold no {key} network")
+        return weights[key]
 
-    restore = load_trained_state
-
-    splitter = restore(Tagger(encoder("splitter"), SPLIT_TAGS), state["splitter"])
-    detector = restore(ActionDetector(encoder("detector"), len(domain.labels)), state["detector"])
-    taggers = {key: restore(Tagger(encoder("tagger"), vocab["slot_tags"], crf=config["crf"]), sd)
-               for key, sd in state["taggers"].items()}
+    splitter = InferenceTagger(encoder("splitter", network("splitter")), network("splitter"), SPLIT_TAGS)
+    detector = InferenceDetector(encoder("detector", network("detector")), network("detector"))
+    taggers = {key[len("tagger["):-1]: InferenceTagger(encoder("tagger", state), state, vocab["slot_tags"],
+                                                       crf=config["crf"])
+               for key, state in weights.items() if key.startswith("tagger[") and key.endswith("]")}
+    if not taggers:
+        raise BundleError(f"{folder}: the weights hold no slot tagger")
     try:
         rejector = OtherRejector.load(folder)
     except ValueError as exc:  # its message names the file
@@ -269,5 +334,19 @@ def _build(folder: Path) -> "Parser":
     if rejector.n_actions != len(domain.actions):
         raise BundleError(f"{folder}/rejector.json: made for {rejector.n_actions} actions, the domain has "
                           f"{len(domain.actions)}")
+    _check_shapes(featurizer, splitter, detector, taggers, len(domain.labels))
     return Parser(domain, featurizer, pretrained, splitter, detector, taggers, rejector,
                   marks_referred=bool(config.get("detector_marks_referred", False)))
+
+
+def _check_shapes(featurizer, splitter, detector, taggers, n_labels: int) -> None:
+    """Every network run once on one word: weights of the wrong shape fail here, at load
+    time, not on the first request. numpy's messages name no file, so the caller's does."""
+    one = featurizer.features([["the"]])
+    if splitter.emissions(one).shape[-1] != len(splitter.tags):
+        raise ValueError("the splitter's output does not fit its tags")
+    if detector(one).shape[-1] != n_labels:
+        raise ValueError(f"the detector's output does not fit the domain's {n_labels} labels")
+    for tagger in taggers.values():
+        if tagger.emissions(one).shape[-1] != len(tagger.tags):
+            raise ValueError("a slot tagger's output does not fit the slot tags")

@@ -9,7 +9,6 @@ from pathlib import Path
 from typing import List, Protocol, Sequence, Tuple
 
 import numpy as np
-import torch
 
 from robot_nlu.data.domain import Domain
 from robot_nlu.data.iob import runs
@@ -17,8 +16,9 @@ from robot_nlu.data.records import Command, Slot
 from robot_nlu.data.text import tokenize
 from robot_nlu.data.words import PRONOUNS
 from robot_nlu.nlu.embeddings import Embeddings
+from robot_nlu.nlu.features import Featurizer
+from robot_nlu.nlu.inference import InferenceDetector, InferenceTagger
 from robot_nlu.nlu.limits import MAX_CHARS, MAX_TOKENS
-from robot_nlu.nlu.models import ActionDetector, Featurizer, Tagger
 from robot_nlu.nlu.references import resolve
 from robot_nlu.nlu.rejection import OtherRejector
 from robot_nlu.nlu.splitting import Splitter
@@ -52,6 +52,11 @@ def spans_from_tags(tags: Sequence[str]) -> list[tuple[int, int]]:
     return [(r.start, r.end) for r in runs(tags)]
 
 
+def softmax(scores: np.ndarray) -> np.ndarray:
+    e = np.exp(scores - scores.max(axis=1, keepdims=True))
+    return e / e.sum(axis=1, keepdims=True)
+
+
 # How far below ``other`` a phrase of unknown words puts its actions' raw scores.
 NO_EVIDENCE_MARGIN = 30.0
 
@@ -81,16 +86,14 @@ class PhraseParser(Protocol):
 
 
 class Parser:
-    def __init__(self, domain: Domain, featurizer: Featurizer, pretrained: Embeddings, splitter: Tagger,
-                 detector: ActionDetector, taggers: dict[str, Tagger], rejector: OtherRejector,
+    def __init__(self, domain: Domain, featurizer: Featurizer, pretrained: Embeddings, splitter: InferenceTagger,
+                 detector: InferenceDetector, taggers: dict[str, InferenceTagger], rejector: OtherRejector,
                  marks_referred: bool = True):
         self.domain, self.featurizer, self.pretrained = domain, featurizer, pretrained
         self.splitter, self.detector, self.taggers, self.rejector = splitter, detector, taggers, rejector
         self.marks_referred = marks_referred  # False: a bundle from before REFERRED_LATER
         self.phrase_splitter = None  # None: the bundle's learned splitter
         self.grounder = None  # None: slot values are not grounded in an arena
-        for m in [splitter, detector, *taggers.values()]:
-            m.eval()
 
     def ground_in(self, arena) -> "Parser":
         """Grounds every slot value in ``arena`` (an Arena, or None for none) from now on."""
@@ -122,14 +125,12 @@ class Parser:
             return self.phrase_splitter.split(tokens) or [(0, len(tokens))]
         return self.learned_split(tokens)
 
-    @torch.inference_mode()
     def learned_split(self, tokens: Sequence[str]) -> list[tuple[int, int]]:
-        tags = self.splitter.decode(self.featurizer.batch([tokens]))[0]
+        tags = self.splitter.decode(self.featurizer.features([tokens]))[0]
         spans = spans_from_tags([SPLIT_TAGS[t] for t in tags])
         # Never drop what was said: with no phrase found, the whole instruction is one.
         return spans or [(0, len(tokens))]
 
-    @torch.inference_mode()
     def classify(self, phrases: Sequence[Sequence[str]]) -> np.ndarray:
         """Raw detector scores, (phrases, labels): the domain's actions, then ``other``.
         ``phrases`` are all the phrases of one instruction, in order. A phrase without one word
@@ -142,17 +143,16 @@ class Parser:
                 scores[i, :n] = min(scores[i].min(), scores[i, n]) - NO_EVIDENCE_MARGIN
         return scores
 
-    @torch.inference_mode()
     def detector_scores(self, read: Sequence[Sequence[str]]) -> np.ndarray:
         """Raw detector scores of phrases already as the detector reads them (``detector_phrases``)."""
         if not read:
             return np.zeros((0, len(self.domain.labels)), np.float32)
-        return self.detector(self.featurizer.batch(read)).numpy()
+        return self.detector(self.featurizer.features(read))
 
     def check_other(self, scores: np.ndarray) -> list[Classification]:
         rejected = self.rejector.reject(scores)
         n = len(self.domain.actions)
-        probs = torch.softmax(torch.from_numpy(scores), dim=1).numpy() if len(scores) else scores
+        probs = softmax(scores) if len(scores) else scores
         out = []
         for row, prob, rej in zip(scores, probs, rejected):
             best = int(row[:n].argmax())
@@ -162,7 +162,6 @@ class Parser:
                 out.append(Classification(self.domain.actions[best], float(prob[best]), False))
         return out
 
-    @torch.inference_mode()
     def phrase_tags(self, phrases: Sequence[Sequence[str]], actions: Sequence[str]) -> list[list[str]]:
         """IOB tags of each phrase, from its action's tagger (approach 2) or the shared one."""
         tags: list = [None] * len(phrases)
@@ -171,7 +170,7 @@ class Parser:
             groups.setdefault(a if a in self.taggers else SHARED, []).append(i)
         for key, idx in groups.items():
             tagger = self.taggers[key]
-            decoded = tagger.decode(self.featurizer.batch([phrases[i] for i in idx]), one_run_per_slot=True)
+            decoded = tagger.decode(self.featurizer.features([phrases[i] for i in idx]), one_run_per_slot=True)
             for i, path in zip(idx, decoded):
                 tags[i] = [tagger.tags[t] for t in path]
         return tags
@@ -216,7 +215,7 @@ class Parser:
 
     # ---- loading ------------------------------------------------------------------------
     @classmethod
-    def load(cls, folder: str | Path) -> "Parser":
+    def load(cls, folder: str | Path, backend: str = "auto", threads: int = 1) -> "Parser":
         """The parser of a model bundle (``bundle.load``)."""
         from robot_nlu.nlu.bundle import load
-        return load(folder)
+        return load(folder, backend, threads)

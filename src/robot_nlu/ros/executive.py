@@ -370,10 +370,11 @@ def _stages(mode: str, domain: str, cancel: Cancel):
         from robot_nlu.nlu.runtime import tune_for_parsing
         from robot_nlu.paths import models_dir
         from robot_nlu.ros.stages import LocalStages
-        tune_for_parsing(rospy.get_param("~threads", 1))
+        threads = rospy.get_param("~threads", 1)
+        tune_for_parsing(threads)
         model = rospy.get_param("~model", "") or str(models_dir() / domain)
         try:
-            parser = Parser.load(model)
+            parser = Parser.load(model, threads=threads)
             parser.ground_in(_grounding_arena(model))
         except (BundleError, ConfigError) as exc:
             rospy.logfatal("gpsr_executive cannot start: %s", exc)

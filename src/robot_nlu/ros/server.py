@@ -24,10 +24,11 @@ def main():
     domain = rospy.get_param("~domain", "gpsr")
     model = rospy.get_param("~model", "") or str(models_dir() / domain)
     extra = rospy.get_param("~extra_models", {})  # {"fbm3": "/path/to/models/fbm3"}
-    tune_for_parsing(rospy.get_param("~threads", 1))
+    threads = rospy.get_param("~threads", 1)
+    tune_for_parsing(threads)
     models = {domain: model, **extra}
     try:
-        parsers = {d: Parser.load(path) for d, path in models.items()}
+        parsers = {d: Parser.load(path, threads=threads) for d, path in models.items()}
         arena = rospy.get_param("~arena", "")  # the robot's semantic map; "none": no grounding
         for d, p in parsers.items():
             found, note = arena_for(arena, models[d])

@@ -7,7 +7,7 @@ from pathlib import Path
 from typing import Optional
 
 from robot_nlu.data.yamlfile import Checker, load_mapping
-from robot_nlu.nlu.models import CELLS, EncoderConfig
+from robot_nlu.nlu.encoder_config import CELL_NAMES, EncoderConfig
 from robot_nlu.nlu.rejection import METHODS
 
 
@@ -101,7 +101,7 @@ def _one_of(*values):
 _SHARE = (float, lambda v: 0 <= v < 1, "a number from 0 up to (not including) 1")
 _TEXT = (str, lambda v: bool(v.strip()), "a non-empty string")
 _FLAG = (bool, lambda v: True, "true or false")
-_ENCODER = {"cell": _one_of(*CELLS), "layers": _whole(1), "hidden": _whole(1), "bidirectional": _FLAG,
+_ENCODER = {"cell": _one_of(*CELL_NAMES), "layers": _whole(1), "hidden": _whole(1), "bidirectional": _FLAG,
             "word_dim": _whole(0), "char_dim": _whole(0), "char_filters": _whole(1), "dropout": _SHARE}
 SETTINGS = {
     "domain": _TEXT, "arena": _TEXT, "seed": _whole(0), "approach": _one_of(1, 2), "crf": _FLAG,

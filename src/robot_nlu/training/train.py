@@ -12,6 +12,7 @@ import numpy as np
 from robot_nlu.evaluation.harness import evaluate_parser
 from robot_nlu.evaluation.metrics import Metrics
 from robot_nlu.nlu.bundle import Provenance, check_output_folder, save
+from robot_nlu.nlu.inference import from_modules
 from robot_nlu.nlu.parser import Parser
 from robot_nlu.nlu.rejection import METHODS, OtherRejector
 from robot_nlu.training.card import render_card
@@ -62,7 +63,8 @@ def train(cfg: TrainConfig, out_dir: str | Path, splits: Optional[dict] = None, 
     is_other = np.array([e.label == n_act for e in ph_dev])
     rejector = OtherRejector(n_act, cfg.rejection).fit(tr.scores(detector, ph_dev), is_other, cfg.seed)
 
-    parser = Parser(tr.domain, tr.feat, tr.emb, splitter, detector, taggers, rejector)
+    parser = Parser(tr.domain, tr.feat, tr.emb, *from_modules(splitter, detector, taggers, tr.emb.vectors, tr.feat.unknown_word),
+                    rejector)
     train_seconds = time.perf_counter() - t_start
 
     test_ph = tr.phrases.get("test", ph_dev)

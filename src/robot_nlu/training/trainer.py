@@ -18,7 +18,8 @@ from tqdm import tqdm
 from robot_nlu.data.arena import load_arena
 from robot_nlu.data.domain import load_domain
 from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary, load_embeddings
-from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, Featurizer, Tagger, frozen_table
+from robot_nlu.nlu.features import Featurizer
+from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, Tagger, frozen_table
 from robot_nlu.nlu.parser import REFERRED_LATER, SHARED, SPLIT_TAGS
 from robot_nlu.training.config import TrainConfig, TrainingConfig
 from robot_nlu.training.examples import PhraseExample, make_splits, phrase_examples, split_examples

@@ -1,0 +1,86 @@
+"""Parsing runs the trained networks in numpy or ONNX Runtime, not in torch: both give torch's
+outputs, for every encoder variant of the paper, on batches of phrases of unequal length."""
+import numpy as np
+import pytest
+import torch
+
+from robot_nlu.nlu import onnx_recurrent
+from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary
+from robot_nlu.nlu.features import Featurizer
+from robot_nlu.nlu.inference import InferenceDetector, InferenceEncoder, InferenceTagger, network_state
+from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, Tagger, frozen_table
+
+WORDS = "go to the kitchen find a coke and bring it to mary <referred-later>".split()
+PHRASES = [["go", "to", "the", "kitchen"], ["find", "a", "zzyzx"], ["bring", "it", "to", "mary", "now", "please"], ["go"]]
+VARIANTS = {
+    "DBLSTM (the default)": dict(cell="lstm", layers=2, bidirectional=True),
+    "LSTM": dict(cell="lstm", layers=1, bidirectional=False),
+    "BGRU": dict(cell="gru", layers=1, bidirectional=True),
+    "DRNN": dict(cell="rnn", layers=2, bidirectional=False),
+}
+BACKENDS = ["numpy"] + (["onnx"] if onnx_recurrent.available() else [])
+
+
+def _parts(variant, seed=0):
+    torch.manual_seed(seed)
+    rng = np.random.default_rng(seed)
+    pretrained = Vocabulary(["<pad>"] + WORDS[:8])
+    vectors = np.vstack([np.zeros((1, 6)), rng.normal(size=(8, 6))]).astype(np.float32)
+    feat = Featurizer(Vocabulary.build(WORDS), pretrained, char_vocabulary())
+    cfg = EncoderConfig(hidden=12, word_dim=5, char_dim=4, char_filters=7, **VARIANTS[variant])
+
+    def encoder():
+        return Encoder(cfg, len(feat.words), len(feat.chars), frozen_table(vectors))
+    return feat, vectors, encoder
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+@pytest.mark.parametrize("variant", list(VARIANTS))
+def test_detector_scores_and_tag_emissions_equal_torchs(variant, backend):
+    feat, vectors, encoder = _parts(variant)
+    detector = ActionDetector(encoder(), 5).eval()
+    tagger = Tagger(encoder(), ["O", "B-x", "I-x", "B-y", "I-y"]).eval()
+    for m in (detector, tagger):  # trained weights are not near zero
+        for p in m.parameters():
+            if p.requires_grad:
+                p.data.normal_(0, 0.5)
+    batch, f = feat.batch(PHRASES), feat.features(PHRASES)
+
+    def fast(module):
+        state = network_state(module)
+        return InferenceEncoder(module.encoder.cfg, state, vectors, feat.unknown_word, backend=backend), state
+    with torch.inference_mode():
+        want_scores, want_em = detector(batch).numpy(), tagger.emissions(batch).numpy()
+    got_scores = InferenceDetector(*fast(detector))(f)
+    fast_tagger = InferenceTagger(*fast(tagger), tagger.tags)
+    got_em = fast_tagger.emissions(f)
+    np.testing.assert_allclose(got_scores, want_scores, rtol=1e-5, atol=1e-5)
+    valid = f.lengths[:, None] > np.arange(f.words.shape[1])[None, :]
+    np.testing.assert_allclose(got_em[valid], want_em[valid], rtol=1e-5, atol=1e-5)
+    assert fast_tagger.decode(f, one_run_per_slot=True) == tagger.decode(batch, one_run_per_slot=True)
+    # The second call reads known words' inputs from the encoder's rows: the same outputs.
+    np.testing.assert_allclose(fast_tagger.emissions(f), got_em, rtol=0, atol=0)
+
+
+def test_a_crf_taggers_paths_equal_torchs():
+    feat, vectors, encoder = _parts("DBLSTM (the default)", seed=3)
+    tagger = Tagger(encoder(), ["O", "B-x", "I-x", "B-y", "I-y"], crf=True).eval()
+    for p in tagger.parameters():
+        if p.requires_grad:
+            p.data.normal_(0, 0.5)
+    state = network_state(tagger)
+    fast = InferenceTagger(InferenceEncoder(tagger.encoder.cfg, state, vectors, feat.unknown_word, backend="numpy"),
+                           state, tagger.tags, crf=True)
+    assert fast.decode(feat.features(PHRASES), True) == tagger.decode(feat.batch(PHRASES), True)
+
+
+def test_unknown_words_are_not_kept_so_random_text_does_not_grow_the_server():
+    feat, vectors, encoder = _parts("LSTM")
+    module = Tagger(encoder(), ["O", "B-x", "I-x"]).eval()
+    state = network_state(module)
+    fast = InferenceEncoder(module.encoder.cfg, state, vectors, feat.unknown_word, backend="numpy")
+    fast.outputs(feat.features([["go", "to", "the", "kitchen"]]))
+    kept = len(fast._rows)
+    for i in range(50):
+        fast.outputs(feat.features([[f"qx{i}", f"zv{i}"]]))
+    assert len(fast._rows) == kept
