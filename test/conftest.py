@@ -16,3 +16,14 @@ def tiny(tmp_path_factory):
     cfg.training.threads = 1
     metrics = train(cfg, out, progress=False, command="test")
     return out, metrics, Parser.load(out)
+
+
+@pytest.fixture(scope="session")
+def tiny_joint(tmp_path_factory):
+    """The same, in the joint architecture (one encoder, three heads)."""
+    torch.set_num_threads(1)
+    out = tmp_path_factory.mktemp("tiny_joint") / "gpsr"
+    cfg = TrainConfig.load(config_dir() / "train" / "tiny-joint.yaml", domain="gpsr")
+    cfg.training.threads = 1
+    metrics = train(cfg, out, progress=False, command="test")
+    return out, metrics, Parser.load(out)

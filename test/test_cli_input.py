@@ -195,7 +195,7 @@ def test_training_config_with_a_wrong_value(case, tmp_path, capsys):
 
 
 def test_shipped_training_configs_still_load():
-    for name in ("gpsr", "fbm3", "tiny"):
+    for name in ("gpsr", "fbm3", "gpsr-separate", "fbm3-separate", "tiny", "tiny-joint"):
         cfg = TrainConfig.load(config_dir() / "train" / f"{name}.yaml")
         assert cfg.training.epochs >= 1 and cfg.models["tagger"].hidden >= 1
     path = config_dir() / "train" / "tiny.yaml"

@@ -5,10 +5,13 @@ import pytest
 import torch
 
 from robot_nlu.nlu import onnx_recurrent
+from robot_nlu.nlu.decoding import best_paths
 from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary
 from robot_nlu.nlu.features import Featurizer
-from robot_nlu.nlu.inference import InferenceDetector, InferenceEncoder, InferenceTagger, network_state
-from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, Tagger, frozen_table
+from robot_nlu.nlu.inference import (InferenceDetector, InferenceEncoder, InferenceTagger, joint_from_module,
+                                     network_state)
+from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, JointModel, Tagger, frozen_table
+from robot_nlu.nlu.parser import SPLIT_TAGS, JointParser, Parser, find_spans
 
 WORDS = "go to the kitchen find a coke and bring it to mary <referred-later>".split()
 PHRASES = [["go", "to", "the", "kitchen"], ["find", "a", "zzyzx"], ["bring", "it", "to", "mary", "now", "please"], ["go"]]
@@ -84,3 +87,45 @@ def test_unknown_words_are_not_kept_so_random_text_does_not_grow_the_server():
     for i in range(50):
         fast.outputs(feat.features([[f"qx{i}", f"zv{i}"]]))
     assert len(fast._rows) == kept
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_the_joint_networks_heads_equal_torchs(backend):
+    feat, vectors, encoder = _parts("DBLSTM (the default)", seed=5)
+    model = JointModel(encoder(), ["O", "B-x", "I-x", "B-y", "I-y"], 4, SPLIT_TAGS).eval()
+    for p in model.parameters():
+        if p.requires_grad:
+            p.data.normal_(0, 0.5)
+    words = "go to the kitchen and find a zzyzx".split()
+    spans = [(0, 4), (5, 8), (2, 3)]
+    with torch.inference_mode():
+        out = model(feat.batch([words]))
+        boundary, slots, actions = model.heads(out, [(0, a, b) for a, b in spans])
+    fast = joint_from_module(model, vectors, feat.unknown_word, backend=backend)
+    states = fast.encode(feat.features([words]))[0]
+    np.testing.assert_allclose(states, out[0].numpy(), rtol=1e-5, atol=1e-5)
+    np.testing.assert_allclose(fast.action_scores(states, spans), actions.numpy(), rtol=1e-5, atol=1e-5)
+    assert fast.slot_tags_of(states, spans) == [
+        best_paths(torch.log_softmax(slots, -1).numpy()[:, a:b], [b - a], *fast.slot_path, fast.slot_tags, True)[0]
+        for a, b in spans]
+
+
+def test_a_joint_bundle_parses_through_the_same_stages(tiny_joint):
+    folder, metrics, parser = tiny_joint
+    assert isinstance(parser, JointParser) and metrics.sets["test_iid"].action_accuracy > 0.5
+    text = "go to the kitchen and find the milk then bring it to me"
+    again = Parser.load(folder)
+    assert [c.to_json() for c in again.parse(text)] == [c.to_json() for c in parser.parse(text)]
+    # The executive's stages, one after the other, give what parse gives.
+    tokens = parser.tokens(text)
+    phrases = [tokens[a:b] for a, b in parser.split(tokens)]
+    decided = parser.check_other(parser.classify(phrases))
+    staged = parser.build_commands(phrases, [d.action for d in decided], [d.confidence for d in decided])
+    assert [c.to_json() for c in staged] == [c.to_json() for c in parser.parse(text)]
+    # Phrases from elsewhere are read as the instruction their words make.
+    other = [["find", "the", "apple"], ["go", "to", "the", "bedroom"]]
+    alone = parser.classify(other)
+    parser.split(other[0] + other[1])
+    np.testing.assert_array_equal(parser.classify(other), alone)
+    assert find_spans(["a", "b", "c", "b"], [["b"], ["b"]]) == [(1, 2), (3, 4)]
+    assert find_spans(["a", "b"], [["b"], ["a"]]) is None

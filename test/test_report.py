@@ -23,7 +23,8 @@ def test_quick_report_has_every_table_and_the_peers(tmp_path):
     assert all(0.0 <= r["action"][0] <= 1.0 for r in tables["vectors"].values())
     peers = results["peers"]["gpsr"]
     ours = "robot_nlu (default config, same data)"
-    assert {ours, "crf+logreg", "spacy textcat+ner", "robot_nlu (shipped model, its own larger split)"} == set(peers)
+    separate = "robot_nlu, the paper's separate networks (same data)"
+    assert {ours, separate, "crf+logreg", "spacy textcat+ner", "robot_nlu (shipped model, its own larger split)"} == set(peers)
     assert peers["crf+logreg"]["phrase_level"]["action_accuracy"] > 0.5
     assert peers[ours]["train_seconds"] > 0 and 0.0 <= peers[ours]["phrase_level"]["slot_f1"] <= 1.0
     assert "Produced by `python -m robot_nlu report`" in text

@@ -112,7 +112,10 @@ def _manifest_is_a_list(folder, marker):
 
 
 def as_format_2(folder):
-    """The bundle as format 2 wrote it: the network weights in torch's weights.pt."""
+    """The separate networks' bundle as format 2 wrote it: their weights in torch's weights.pt
+    (format 2 had no joint architecture)."""
+    shutil.rmtree(folder)
+    shutil.copytree(models_dir() / "gpsr-separate", folder)
     nets = load_weights(folder / WEIGHTS)
     tensors = {k: {n: torch.from_numpy(a).half() for n, a in v.items()} for k, v in nets.items()}
     torch.save({"splitter": tensors.pop("splitter"), "detector": tensors.pop("detector"),
@@ -149,7 +152,7 @@ def _object_array_in_weights_npz(folder, marker):
 
 def _weights_of_the_wrong_shape(folder, marker):
     nets = load_weights(folder / WEIGHTS)
-    nets["detector"]["out.weight"] = nets["detector"]["out.weight"][:, :7]
+    nets["joint"]["action.weight"] = nets["joint"]["action.weight"][:, :7]
     save_weights(folder / WEIGHTS, nets)
     _list_with_checksums(folder, WEIGHTS)
 
@@ -246,22 +249,28 @@ def test_the_issue_reproduction_runs_no_code(case, bundle, marker):
 
 
 def test_shipped_bundles_hold_no_pickle_and_pass_the_check():
-    for domain in ("gpsr", "fbm3"):
-        folder = models_dir() / domain
+    for name in ("gpsr", "fbm3", "gpsr-separate", "fbm3-separate"):
+        folder = models_dir() / name
         manifest = check_bundle(folder)
         assert manifest["format"] == FORMAT == 3
         assert set(manifest["files"]) == set(FILES)
         assert {p.name for p in folder.iterdir()} == set(FILES) | {MANIFEST}
-        # trained as format 2 (not converted from format 1's pickle), its weights then kept as arrays
-        assert manifest.get("converted", "").startswith("format 2 -> 3")
+        assert ("converted" in manifest) == name.endswith("-separate")  # the defaults trained as format 3
         for arrays_file in ("rejector.npz", WEIGHTS):
             with np.load(folder / arrays_file, allow_pickle=False) as arrays:
                 assert all(arrays[k].dtype.kind == "f" for k in arrays.files)
 
 
+def test_the_shipped_separate_networks_were_converted_not_retrained():
+    for domain in ("gpsr-separate", "fbm3-separate"):
+        manifest = check_bundle(models_dir() / domain)
+        # trained as format 2 (not converted from format 1's pickle), its weights then kept as arrays
+        assert manifest["format"] == 3 and manifest["converted"].startswith("format 2 -> 3")
+
+
 def test_a_format_2_bundle_still_parses_the_same(bundle):
     text = "go to the kitchen, find the apple and bring it to mary"
-    expected = [c.to_json() for c in Parser.load(bundle).parse(text)]
+    expected = [c.to_json() for c in Parser.load(models_dir() / "gpsr-separate").parse(text)]
     as_format_2(bundle)
     assert [c.to_json() for c in Parser.load(bundle).parse(text)] == expected
 

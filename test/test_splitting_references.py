@@ -41,22 +41,12 @@ def test_shipped_learned_splitter_handles_commas_connectives_and_run_ons():
                     ("go to the kitchen then find a coke then grasp it and bring it to mary", 4),
                     ("bring me the salt and pepper", 1),
                     ("i lost my wallet, find it in the bedroom", 2),
-                    ("i am thirsty could you bring me a coke", 2)]:
+                    ("i am thirsty could you bring me a coke", 2),
+                    # the separate networks' splitter read these two as two commands (README)
+                    ("go to the kitchen, find the milk and bring it to me", 3),
+                    ("go to the kitchen find the milk bring it to me", 3)]:
         tokens = parser.tokens(text)
         assert len(parser.split(tokens)) == n, text
-
-
-@pytest.mark.golden
-@pytest.mark.xfail(strict=True, reason="known misses of the shipped GPSR splitter (README): a motion "
-                   "and a bare 'find' said without a connective before 'bring it' stay one phrase; "
-                   "strict, so a retrain that fixes them says so")
-@pytest.mark.parametrize("text", ["go to the kitchen, find the milk and bring it to me",
-                                  "go to the kitchen find the milk bring it to me"])
-def test_shipped_learned_splitter_known_misses(text):
-    from robot_nlu.nlu.parser import Parser
-    from robot_nlu.paths import models_dir
-    parser = Parser.load(models_dir() / "gpsr")
-    assert len(parser.split(parser.tokens(text))) == 3
 
 
 GPSR = load_domain("gpsr")

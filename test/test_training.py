@@ -46,7 +46,7 @@ def test_settings_a_config_leaves_out_keep_their_defaults(tmp_path):
 
 
 def test_the_plain_dict_a_bundle_stores_reads_back_into_the_same_config():
-    cfg = TrainConfig.load(config_dir() / "train" / "gpsr.yaml")
+    cfg = TrainConfig.load(config_dir() / "train" / "gpsr-separate.yaml")
     stored = json.loads(json.dumps(asdict(cfg)))
     assert stored["training"]["epochs"] == cfg.training.epochs and stored["models"]["tagger"]["layers"] == 2
     assert TrainConfig.from_dict(stored) == cfg
@@ -133,4 +133,6 @@ def test_a_shipped_bundles_train_config_reads_back_and_describes_its_networks(do
     config = json.loads((models_dir() / domain / "config.json").read_text())
     cfg = TrainConfig.from_dict(config["train_config"])
     assert cfg.domain == domain
-    assert cfg.models == {name: EncoderConfig.from_dict(m) for name, m in config["models"].items()}
+    assert config["architecture"] == cfg.architecture == "joint"
+    assert {name: cfg.models[name] for name in config["models"]} == {
+        name: EncoderConfig.from_dict(m) for name, m in config["models"].items()}

@@ -1,4 +1,4 @@
-# Default FBM3 model: `python -m robot_nlu train --config config/train/fbm3.yaml --out models/fbm3`
+# Default FBM3 model (joint architecture): `python -m robot_nlu train --config config/train/fbm3.yaml --out models/fbm3`
 domain: fbm3
 arena: default
 seed: 1
@@ -8,9 +8,8 @@ embeddings: {kind: glove, cap: 50000}
 approach: 1
 crf: false
 rejection: auto
+architecture: joint
 models:
-  splitter: {cell: lstm, layers: 1, hidden: 128, bidirectional: true}
-  detector: {cell: lstm, layers: 1, hidden: 128, bidirectional: true}
-  tagger: {cell: lstm, layers: 2, hidden: 128, bidirectional: true}
+  encoder: {cell: lstm, layers: 2, hidden: 128, bidirectional: true}
 training: {epochs: 6, batch_size: 64, lr: 0.002, patience: 2, word_dropout: 0.15, min_count: 2, threads: 2,
-           network_epochs: {splitter: 10, detector: 4, tagger: 5}}
+           network_epochs: {joint: 10}}

@@ -81,8 +81,29 @@ def _card_training_seconds(model: str):
         return None
 
 
+def bench_parse_input(model: str, lines: int = 2000) -> dict:
+    """``python -m robot_nlu parse --input FILE`` (as a user runs it, grounding in the model's
+    arena included) over ``lines`` three-command lines and over one: the cost per line with
+    the start-up subtracted."""
+    import subprocess
+    import sys
+    import tempfile
+    texts = INSTRUCTIONS[3]
+    with tempfile.TemporaryDirectory() as tmp:
+        seconds = {}
+        for n in (1, lines):
+            path = Path(tmp) / f"{n}.txt"
+            path.write_text("".join(texts[i % len(texts)] + "\n" for i in range(n)), encoding="utf-8")
+            t0 = time.perf_counter()
+            subprocess.run([sys.executable, "-m", "robot_nlu", "parse", "--model", model, "--input", str(path)],
+                           check=True, stdout=subprocess.DEVNULL)
+            seconds[n] = time.perf_counter() - t0
+    return {"lines": lines, "startup_seconds": round(seconds[1], 3), "total_seconds": round(seconds[lines], 3),
+            "per_line_ms": round((seconds[lines] - seconds[1]) * 1000 / (lines - 1), 3)}
+
+
 def bench_latency(model: str, repeats: int = 200, threads: int = 1, peers: bool = False,
-                  backend: str = "auto") -> dict:
+                  backend: str = "auto", cli_lines: int = 2000) -> dict:
     """In-process parse latency on ``backend`` (``inference.BACKENDS``), with the modules the
     parse imported and the process's RSS; with ``peers``, the spaCy and CRF peers (trained
     here on generated data) are timed in the same run and reported as ratios to ours."""
@@ -92,11 +113,13 @@ def bench_latency(model: str, repeats: int = 200, threads: int = 1, peers: bool 
     t0 = time.perf_counter()
     parser = Parser.load(model, backend=backend, threads=threads)
     load_s = time.perf_counter() - t0
-    out = {"model": model, "threads": threads, "backend": parser.splitter.encoder.backend,
+    out = {"model": model, "threads": threads, "backend": parser.backend,
            "load_seconds": round(load_s, 3), "training_seconds": _card_training_seconds(model)}
     out.update(_latencies(parser.parse, repeats))
     out["rss_mb"] = round(rss_mb(), 1)
     out["heavy_imports"] = sorted(m for m in HEAVY_MODULES if m in sys.modules)
+    if cli_lines:
+        out["parse_input"] = bench_parse_input(model, cli_lines)
     if peers:
         from robot_nlu.evaluation.peers import CrfPeer, SpacyPeer
         from robot_nlu.nlu.runtime import tune_for_parsing

@@ -14,7 +14,7 @@ import numpy as np
 
 from robot_nlu.data.iob import runs
 from robot_nlu.data.records import Command
-from robot_nlu.nlu.parser import Parser, slots_from_tags
+from robot_nlu.nlu.parser import JointParser, Parser, slots_from_tags
 from robot_nlu.nlu.references import resolve
 
 
@@ -147,7 +147,11 @@ def phrase_level(model: PeerParser | Parser, examples, tags) -> dict:
     Parser the action is the one after the `other` check."""
     from seqeval.metrics import f1_score
     phrases = [list(e.tokens) for e in examples]
-    if isinstance(model, Parser):
+    if isinstance(model, JointParser):
+        # The joint model reads phrases within an instruction: each gold phrase is one here.
+        actions = [model.check_other(model.detector_scores([p]))[0].action for p in phrases]
+        pred = [model.phrase_tags([p], [a])[0] for p, a in zip(phrases, actions)]
+    elif isinstance(model, Parser):
         # Each phrase as the detector read it within its own instruction, not as one long list.
         read = [list(e.detector_tokens) if model.marks_referred else list(e.tokens) for e in examples]
         actions = [d.action for d in model.check_other(model.detector_scores(read))]

@@ -171,6 +171,14 @@ def run_peers(ex: Experiments, size: Size, work: Path, command: str) -> dict:
     train(cfg, work / ex.domain, splits=ex.splits, progress=False, command=command)
     ours = Parser.load(work / ex.domain)
     candidates = [("robot_nlu (default config, same data)", ours, time.perf_counter() - t0)]
+    # The other architecture of the same config, on the same split: shared encoder vs separate networks.
+    other = config_dir() / "train" / f"{ex.domain}-separate.yaml"
+    if other.is_file():
+        t0 = time.perf_counter()
+        train(TrainConfig.load(other, data=ex.cfg.data, seed=ex.cfg.seed), work / f"{ex.domain}-separate",
+              splits=ex.splits, progress=False, command=command)
+        candidates.append(("robot_nlu, the paper's separate networks (same data)",
+                           Parser.load(work / f"{ex.domain}-separate"), time.perf_counter() - t0))
     for peer_cls in (CrfPeer, SpacyPeer):
         t0 = time.perf_counter()
         kwargs = {"epochs": max(2, size.epochs * 2)} if peer_cls is SpacyPeer else {}

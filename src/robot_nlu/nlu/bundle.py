@@ -30,7 +30,7 @@ from robot_nlu.data.domain import Domain
 from robot_nlu.nlu.embeddings import Embeddings, Vocabulary
 from robot_nlu.nlu.encoder_config import EncoderConfig
 from robot_nlu.nlu.features import Featurizer
-from robot_nlu.nlu.inference import InferenceDetector, InferenceEncoder, InferenceTagger
+from robot_nlu.nlu.inference import InferenceDetector, InferenceEncoder, InferenceJoint, InferenceTagger
 from robot_nlu.nlu.rejection import OtherRejector
 
 if TYPE_CHECKING:
@@ -187,19 +187,29 @@ def save(parser: "Parser", folder: str | Path, provenance: Provenance) -> dict:
     (out / FORMAT_1_REJECTOR).unlink(missing_ok=True)
     (out / FORMAT_2_WEIGHTS).unlink(missing_ok=True)
     files = parser.pretrained.save(out)
-    d, any_tagger = parser.domain, next(iter(parser.taggers.values()))
-    config = {"train_config": provenance.train_config,
-              "models": {"splitter": parser.splitter.encoder.cfg.to_dict(),
-                         "detector": parser.detector.encoder.cfg.to_dict(),
-                         "tagger": any_tagger.encoder.cfg.to_dict()},
-              "crf": bool(any_tagger.crf), "approach": 1 if SHARED in parser.taggers else 2,
-              "detector_marks_referred": parser.marks_referred,
-              "domain": d.to_dict()}
+    d = parser.domain
+    joint = getattr(parser, "joint", None)
+    if joint is not None:
+        networks = {"joint": joint.state}
+        config = {"architecture": "joint", "models": {"encoder": joint.encoder.cfg.to_dict()}, "crf": False,
+                  "approach": 1}
+        slot_tags = joint.slot_tags
+    else:
+        any_tagger = next(iter(parser.taggers.values()))
+        networks = {"splitter": parser.splitter.state, "detector": parser.detector.state,
+                    **{tagger_key(k): t.state for k, t in parser.taggers.items()}}
+        config = {"architecture": "separate",
+                  "models": {"splitter": parser.splitter.encoder.cfg.to_dict(),
+                             "detector": parser.detector.encoder.cfg.to_dict(),
+                             "tagger": any_tagger.encoder.cfg.to_dict()},
+                  "crf": bool(any_tagger.crf), "approach": 1 if SHARED in parser.taggers else 2}
+        slot_tags = any_tagger.tags
+    config = {"train_config": provenance.train_config, **config,
+              "detector_marks_referred": parser.marks_referred, "domain": d.to_dict()}
     _write_json(out / "config.json", config, indent=2)
     _write_json(out / "vocab.json", {"words": parser.featurizer.words.words, "chars": parser.featurizer.chars.words,
-                                     "slot_tags": any_tagger.tags, "labels": list(d.labels)})
-    save_weights(out / WEIGHTS, {"splitter": parser.splitter.state, "detector": parser.detector.state,
-                                 **{tagger_key(k): t.state for k, t in parser.taggers.items()}})
+                                     "slot_tags": slot_tags, "labels": list(d.labels)})
+    save_weights(out / WEIGHTS, networks)
     files += parser.rejector.save(out)
     _write_json(out / "curves.json", provenance.curves, indent=2)
     _write_json(out / "metrics.json", provenance.metrics, indent=2)
@@ -302,7 +312,7 @@ def _torch_reason(exc: Exception) -> str:
 
 
 def _build(folder: Path, backend: str, threads: int) -> "Parser":
-    from robot_nlu.nlu.parser import SPLIT_TAGS, Parser
+    from robot_nlu.nlu.parser import SPLIT_TAGS, JointParser, Parser
     config = json.loads((folder / "config.json").read_text(encoding="utf-8"))
     vocab = json.loads((folder / "vocab.json").read_text(encoding="utf-8"))
     domain = Domain.from_dict(config["domain"])
@@ -320,13 +330,6 @@ def _build(folder: Path, backend: str, threads: int) -> "Parser":
             raise BundleError(f"{folder}: the weights hold no {key} network")
         return weights[key]
 
-    splitter = InferenceTagger(encoder("splitter", network("splitter")), network("splitter"), SPLIT_TAGS)
-    detector = InferenceDetector(encoder("detector", network("detector")), network("detector"))
-    taggers = {key[len("tagger["):-1]: InferenceTagger(encoder("tagger", state), state, vocab["slot_tags"],
-                                                       crf=config["crf"])
-               for key, state in weights.items() if key.startswith("tagger[") and key.endswith("]")}
-    if not taggers:
-        raise BundleError(f"{folder}: the weights hold no slot tagger")
     try:
         rejector = OtherRejector.load(folder)
     except ValueError as exc:  # its message names the file
@@ -334,6 +337,21 @@ def _build(folder: Path, backend: str, threads: int) -> "Parser":
     if rejector.n_actions != len(domain.actions):
         raise BundleError(f"{folder}/rejector.json: made for {rejector.n_actions} actions, the domain has "
                           f"{len(domain.actions)}")
+    if config.get("architecture", "separate") == "joint":
+        joint = InferenceJoint(encoder("encoder", network("joint")), network("joint"), SPLIT_TAGS, vocab["slot_tags"])
+        one = joint.encode(featurizer.features([["the"]]))[0]
+        if joint.action_scores(one, [(0, 1)]).shape[-1] != len(domain.labels) or \
+                len(joint.slot_tags_of(one, [(0, 1)])[0]) != 1 or len(joint.boundaries(one, 1)) != 1:
+            raise ValueError("the joint network's heads do not fit the domain's labels and tags")
+        return JointParser(domain, featurizer, pretrained, joint, rejector)
+
+    splitter = InferenceTagger(encoder("splitter", network("splitter")), network("splitter"), SPLIT_TAGS)
+    detector = InferenceDetector(encoder("detector", network("detector")), network("detector"))
+    taggers = {key[len("tagger["):-1]: InferenceTagger(encoder("tagger", state), state, vocab["slot_tags"],
+                                                       crf=config["crf"])
+               for key, state in weights.items() if key.startswith("tagger[") and key.endswith("]")}
+    if not taggers:
+        raise BundleError(f"{folder}: the weights hold no slot tagger")
     _check_shapes(featurizer, splitter, detector, taggers, len(domain.labels))
     return Parser(domain, featurizer, pretrained, splitter, detector, taggers, rejector,
                   marks_referred=bool(config.get("detector_marks_referred", False)))

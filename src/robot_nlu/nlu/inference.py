@@ -264,3 +264,58 @@ def from_modules(splitter, detector, taggers: dict, pretrained: Optional[np.ndar
             InferenceDetector(encoder(detector, d), d),
             {k: InferenceTagger(encoder(t, st), st, t.tags, crf=t.crf is not None)
              for k, t in taggers.items() for st in [network_state(t)]})
+
+
+class InferenceJoint:
+    """``models.JointModel``: one encoder pass per instruction, then its three heads."""
+
+    def __init__(self, encoder: InferenceEncoder, state: dict, split_tags: Sequence[str], slot_tags: Sequence[str]):
+        self.encoder, self.state = encoder, state
+        self.split_tags, self.slot_tags = list(split_tags), list(slot_tags)
+
+        def linear(name):
+            return np.asarray(state[f"{name}.weight"], np.float32).T, np.asarray(state[f"{name}.bias"], np.float32)
+        self.boundary, self.slots, self.action = linear("boundary"), linear("slots"), linear("action")
+        trans, start = iob_transitions(self.split_tags)
+        self.split_path = (trans, start, np.zeros(len(self.split_tags), np.float32))
+        trans, start = iob_transitions(self.slot_tags)
+        self.slot_path = (trans, start, np.zeros(len(self.slot_tags), np.float32))
+
+    def encode(self, f: Features) -> np.ndarray:
+        """Per-word states (B, T, out) of the instructions in ``f``."""
+        return self.encoder.outputs(f)
+
+    def boundaries(self, out: np.ndarray, length: int) -> list[int]:
+        """Boundary tag ids of one instruction's words (``out``: T x out)."""
+        w, b = self.boundary
+        em = log_softmax(out[None, :length] @ w + b)
+        return best_paths(em, [length], *self.split_path, self.split_tags)[0]
+
+    def action_scores(self, out: np.ndarray, spans: Sequence[tuple[int, int]]) -> np.ndarray:
+        """Raw action scores (spans, labels) of token spans of one instruction."""
+        w, b = self.action
+        h = out.shape[-1] // 2 if self.encoder.cfg.bidirectional else None
+        rows = []
+        for a, e in spans:
+            if e <= a:  # an empty phrase: no words, no evidence
+                rows.append(np.zeros(w.shape[0], np.float32))
+                continue
+            last = out[e - 1]
+            final = np.concatenate([last[:h], out[a, h:]]) if h is not None else last
+            rows.append(np.concatenate([final, out[a:e].max(axis=0)]))
+        return np.stack(rows) @ w + b if rows else np.zeros((0, len(b)), np.float32)
+
+    def slot_tags_of(self, out: np.ndarray, spans: Sequence[tuple[int, int]]) -> list[list[int]]:
+        """Slot tag ids of each span, decoded on its own: no slot name begins twice in one."""
+        w, b = self.slots
+        em = log_softmax(out @ w + b)
+        return [best_paths(em[None, a:e], [e - a], *self.slot_path, self.slot_tags, one_run_per_slot=True)[0]
+                if e > a else [] for a, e in spans]
+
+
+def joint_from_module(joint, pretrained: Optional[np.ndarray], unknown_word: int, backend: str = "auto",
+                      threads: int = 1) -> InferenceJoint:
+    """The joint network to parse with, from a trained ``models.JointModel``."""
+    state = network_state(joint)
+    encoder = InferenceEncoder(joint.encoder.cfg, state, pretrained, unknown_word, backend=backend, threads=threads)
+    return InferenceJoint(encoder, state, joint.split_tags, joint.slot_tags)

@@ -153,3 +153,52 @@ class Tagger(nn.Module):
             trans, start, end = self.trans_mask, self.start_mask, torch.zeros_like(self.start_mask)
         return best_paths(em.numpy(), b.lengths.tolist(), trans.numpy(), start.numpy(), end.numpy(),
                           self.tags, one_run_per_slot)
+
+
+def span_pool(out: torch.Tensor, rows: torch.Tensor, starts: torch.Tensor, ends: torch.Tensor,
+              bidirectional: bool) -> torch.Tensor:
+    """(spans, 2 out) for token spans [start, end) of the instructions ``rows``: the forward
+    state at the span's last word, the backward state at its first (bidirectional), and the
+    max over its words."""
+    seq = out[rows]                                                    # (S, T, D)
+    t = torch.arange(seq.shape[1])[None, :]
+    inside = (t >= starts[:, None]) & (t < ends[:, None])
+    pooled = seq.masked_fill(~inside.unsqueeze(-1), -1e4).max(dim=1).values
+    last = seq[torch.arange(len(rows)), ends - 1]
+    if bidirectional:
+        h = seq.shape[-1] // 2
+        first = seq[torch.arange(len(rows)), starts]
+        final = torch.cat([last[:, :h], first[:, h:]], dim=-1)
+    else:
+        final = last
+    return torch.cat([final, pooled], dim=-1)
+
+
+class JointModel(nn.Module):
+    """One encoder pass over the whole instruction and three heads on it: phrase boundaries
+    (B/I/O per word), the action of each phrase (from its words' states, which have seen the
+    rest of the instruction) and the IOB slot tags of each word. Trained with the sum of the
+    three losses."""
+
+    def __init__(self, encoder: Encoder, slot_tags: Sequence[str], n_labels: int, split_tags: Sequence[str]):
+        super().__init__()
+        self.encoder = encoder
+        self.split_tags, self.slot_tags = list(split_tags), list(slot_tags)
+        self.boundary = nn.Linear(encoder.out_dim, len(split_tags))
+        self.slots = nn.Linear(encoder.out_dim, len(slot_tags))
+        self.action = nn.Linear(encoder.pooled_dim, n_labels)
+
+    def forward(self, b: Batch):
+        return self.encoder(b)[0]
+
+    def heads(self, out: torch.Tensor, spans) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """(boundary emissions, slot emissions, action scores of ``spans``: (row, start, end) triples)."""
+        rows, starts, ends = (torch.tensor(c, dtype=torch.long) for c in zip(*spans))
+        pooled = span_pool(out, rows, starts, ends, self.encoder.cfg.bidirectional)
+        return self.boundary(out), self.slots(out), self.action(pooled)
+
+    def loss(self, b: Batch, split_gold: torch.Tensor, slot_gold: torch.Tensor, spans, labels: torch.Tensor):
+        boundary, slots, actions = self.heads(self(b), spans)
+        return (nn.functional.cross_entropy(boundary[b.mask], split_gold[b.mask])
+                + nn.functional.cross_entropy(slots[b.mask], slot_gold[b.mask])
+                + nn.functional.cross_entropy(actions, labels))

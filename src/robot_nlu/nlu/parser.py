@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import List, Protocol, Sequence, Tuple
+from typing import List, Optional, Protocol, Sequence, Tuple
 
 import numpy as np
 
@@ -17,7 +17,7 @@ from robot_nlu.data.text import tokenize
 from robot_nlu.data.words import PRONOUNS
 from robot_nlu.nlu.embeddings import Embeddings
 from robot_nlu.nlu.features import Featurizer
-from robot_nlu.nlu.inference import InferenceDetector, InferenceTagger
+from robot_nlu.nlu.inference import InferenceDetector, InferenceJoint, InferenceTagger
 from robot_nlu.nlu.limits import MAX_CHARS, MAX_TOKENS
 from robot_nlu.nlu.references import resolve
 from robot_nlu.nlu.rejection import OtherRejector
@@ -95,6 +95,11 @@ class Parser:
         self.phrase_splitter = None  # None: the bundle's learned splitter
         self.grounder = None  # None: slot values are not grounded in an arena
 
+    @property
+    def backend(self) -> str:
+        """How the networks run: ``onnx`` or ``numpy`` (``inference.BACKENDS``)."""
+        return self.detector.encoder.backend
+
     def ground_in(self, arena) -> "Parser":
         """Grounds every slot value in ``arena`` (an Arena, or None for none) from now on."""
         from robot_nlu.nlu.grounding import Grounder
@@ -136,7 +141,11 @@ class Parser:
         ``phrases`` are all the phrases of one instruction, in order. A phrase without one word
         the model knows ("éèê 你好") carries no evidence for any action: its in-domain scores
         are put far below its ``other`` score, so every other-check calls it out of domain."""
-        scores = self.detector_scores(detector_phrases(phrases) if self.marks_referred else phrases)
+        return self.without_evidence(phrases, self.detector_scores(
+            detector_phrases(phrases) if self.marks_referred else phrases))
+
+    def without_evidence(self, phrases: Sequence[Sequence[str]], scores: np.ndarray) -> np.ndarray:
+        """``scores`` with the in-domain scores of phrases of only unknown words put below ``other``."""
         n = len(self.domain.actions)
         for i, phrase in enumerate(phrases):
             if not any(self.featurizer.knows(w) for w in phrase):
@@ -175,10 +184,11 @@ class Parser:
                 tags[i] = [tagger.tags[t] for t in path]
         return tags
 
-    def fill_slots(self, phrases: Sequence[Sequence[str]], actions: Sequence[str]
-                   ) -> tuple[list[list[Slot]], list[list[Slot]]]:
-        """(slots of each command, other things named in each phrase)."""
-        tags = self.phrase_tags(phrases, actions)
+    def fill_slots(self, phrases: Sequence[Sequence[str]], actions: Sequence[str],
+                   tags: Optional[Sequence[Sequence[str]]] = None) -> tuple[list[list[Slot]], list[list[Slot]]]:
+        """(slots of each command, other things named in each phrase); ``tags``: the phrases'
+        IOB tags where already known, else the tagger's."""
+        tags = self.phrase_tags(phrases, actions) if tags is None else tags
         slots, mentions = [], []
         for phrase, tag_seq, action in zip(phrases, tags, actions):
             allowed = set(self.domain.allowed_slots.get(action, ()))
@@ -190,12 +200,12 @@ class Parser:
         return slots, mentions
 
     def build_commands(self, phrases: Sequence[Sequence[str]], actions: Sequence[str],
-                       confidences: Sequence[float]) -> list[Command]:
+                       confidences: Sequence[float], tags: Optional[Sequence[Sequence[str]]] = None) -> list[Command]:
         """The last stage: slots for each phrase's action, then references resolved."""
         for a in actions:
             if a not in self.domain.labels:
                 raise ValueError(f"unknown action {a!r} for domain {self.domain.name}")
-        slots, mentions = self.fill_slots(phrases, actions)
+        slots, mentions = self.fill_slots(phrases, actions, tags)
         commands = [Command(a, s, " ".join(p), float(c))
                     for a, c, s, p in zip(actions, confidences, slots, phrases)]
         commands = resolve(commands, self.domain, mentions)
@@ -219,3 +229,83 @@ class Parser:
         """The parser of a model bundle (``bundle.load``)."""
         from robot_nlu.nlu.bundle import load
         return load(folder, backend, threads)
+
+
+def find_spans(tokens: Sequence[str], phrases: Sequence[Sequence[str]]) -> Optional[list[tuple[int, int]]]:
+    """Where ``phrases`` stand in ``tokens``, in order and apart; None where they do not."""
+    spans, pos = [], 0
+    for phrase in phrases:
+        n = len(phrase)
+        for start in range(pos, len(tokens) - n + 1):
+            if list(tokens[start:start + n]) == list(phrase):
+                spans.append((start, start + n))
+                pos = start + n
+                break
+        else:
+            return None
+    return spans
+
+
+class JointParser(Parser):
+    """The parser of a joint bundle (``models.JointModel``): one encoder pass over the whole
+    instruction gives the phrase boundaries, each phrase's action and its slots.
+
+    ``parse`` encodes the instruction once and runs the three heads on it. The stages keep
+    their signatures: ``classify`` and ``fill_slots`` are given phrases, and read their words'
+    states from the encoding of the instruction they were split from (the last one ``split``
+    encoded, as the executive calls them: split, classify, fill). Phrases that come from
+    elsewhere (a stage service called with phrases of its own, or after another instruction
+    was split in between) are read as the instruction their words make in order."""
+
+    def __init__(self, domain: Domain, featurizer: Featurizer, pretrained: Embeddings, joint: InferenceJoint,
+                 rejector: OtherRejector):
+        super().__init__(domain, featurizer, pretrained, None, None, {}, rejector, marks_referred=False)
+        self.joint = joint
+        self._context: Optional[tuple[tuple, np.ndarray]] = None  # the last instruction and its states
+
+    @property
+    def backend(self) -> str:
+        return self.joint.encoder.backend
+
+    def _states(self, tokens: Sequence[str]) -> np.ndarray:
+        key = tuple(tokens)
+        context = self._context
+        if context is None or context[0] != key:
+            context = (key, self.joint.encode(self.featurizer.features([list(tokens)]))[0])
+            self._context = context  # one assignment: a request in another thread sees old or new
+        return context[1]
+
+    def _phrase_states(self, phrases: Sequence[Sequence[str]]) -> tuple[np.ndarray, list[tuple[int, int]]]:
+        context = self._context
+        spans = find_spans(context[0], phrases) if context is not None else None
+        if spans is not None:
+            return context[1], spans
+        tokens = [t for p in phrases for t in p]
+        starts = np.cumsum([0] + [len(p) for p in phrases])
+        return self._states(tokens), [(int(a), int(b)) for a, b in zip(starts[:-1], starts[1:])]
+
+    def split(self, tokens: Sequence[str]) -> list[tuple[int, int]]:
+        self._states(tokens)  # the phrases' context, also when another splitter cuts them
+        return super().split(tokens)
+
+    def learned_split(self, tokens: Sequence[str]) -> list[tuple[int, int]]:
+        tags = self.joint.boundaries(self._states(tokens), len(tokens))
+        return spans_from_tags([SPLIT_TAGS[t] for t in tags]) or [(0, len(tokens))]
+
+    def detector_scores(self, read: Sequence[Sequence[str]]) -> np.ndarray:
+        if not read:
+            return np.zeros((0, len(self.domain.labels)), np.float32)
+        return self.joint.action_scores(*self._phrase_states(read))
+
+    def phrase_tags(self, phrases: Sequence[Sequence[str]], actions: Sequence[str]) -> list[list[str]]:
+        paths = self.joint.slot_tags_of(*self._phrase_states(phrases))
+        return [[self.joint.slot_tags[t] for t in path] for path in paths]
+
+    def parse_spans(self, tokens: Sequence[str], spans: Sequence[tuple[int, int]]) -> list[Command]:
+        # The states in hand, not the shared last context: a request in another thread may
+        # replace that between two heads.
+        states = self._states(tokens)
+        phrases = [list(tokens[a:b]) for a, b in spans]
+        decisions = self.check_other(self.without_evidence(phrases, self.joint.action_scores(states, spans)))
+        tags = [[self.joint.slot_tags[t] for t in path] for path in self.joint.slot_tags_of(states, spans)]
+        return self.build_commands(phrases, [d.action for d in decisions], [d.confidence for d in decisions], tags)

@@ -12,6 +12,8 @@ from typing import Callable
 from robot_nlu.evaluation.bench import INSTRUCTIONS, _summary, hostile_lines
 from robot_nlu.ros.master import private_node, start_nlu_server
 
+AFTER_CALLS = 10000  # bench ros reads nlu_server's RSS after start and after this many calls
+
 
 def _rss_mb(pid: int) -> float:
     with open(f"/proc/{pid}/status") as fh:
@@ -44,7 +46,8 @@ def bench_ros(model: str, repeats: int = 300) -> dict:
     texts = INSTRUCTIONS[3]
     t0 = time.perf_counter()
     with served_nlu(model, "robot_nlu_bench") as server:
-        out = {"model": model, "server_start_seconds": round(time.perf_counter() - t0, 2)}
+        out = {"model": model, "server_start_seconds": round(time.perf_counter() - t0, 2),
+               "nlu_server_rss_mb_after_start": round(_rss_mb(server.pid), 1)}
         persistent = rospy.ServiceProxy("/robot_nlu/parse", Parse, persistent=True)
         for t in texts:
             persistent(text=t, domain="")
@@ -82,7 +85,10 @@ def bench_ros(model: str, repeats: int = 300) -> dict:
             secs = time.perf_counter() - s
             out[f"throughput_{clients}_clients"] = {"requests": done[0], "per_second": round(done[0] / secs, 1),
                                                     "errors": len(errors)}
-        out["nlu_server_rss_mb"] = round(_rss_mb(server.pid), 1)
+        calls = len(texts) + 2 * repeats + sum(max(20, repeats // c) * c for c in (1, 4, 16))
+        for i in range(max(0, AFTER_CALLS - calls)):
+            persistent(text=texts[i % len(texts)], domain="")
+        out[f"nlu_server_rss_mb_after_{max(calls, AFTER_CALLS)}_calls"] = round(_rss_mb(server.pid), 1)
     return out
 
 

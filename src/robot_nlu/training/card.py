@@ -9,6 +9,9 @@ if TYPE_CHECKING:  # train.py imports this module
     from robot_nlu.training.config import TrainConfig
     from robot_nlu.training.train import TrainMetrics
 
+ARCHITECTURE_WORDS = {"joint": "one encoder over the instruction, three heads",
+                      "separate": "the paper's splitter, detector and tagger networks"}
+
 
 def _fmt(v):
     return "n/a" if v is None else f"{v:.3f}"
@@ -32,7 +35,8 @@ def render_card(domain: str, cfg: TrainConfig, metrics: TrainMetrics, command: s
     lines = [f"# robot_nlu model card: {domain}", "",
              f"Trained by: `{command or '(library call)'}`", "",
              f"Training time: {metrics.train_seconds} s on this machine; seed {cfg.seed}; "
-             f"embeddings {embeddings}; approach {cfg.approach}; CRF {cfg.crf}; "
+             f"embeddings {embeddings}; architecture {cfg.architecture} ({ARCHITECTURE_WORDS[cfg.architecture]}); "
+             f"approach {cfg.approach}; CRF {cfg.crf}; "
              f"rejection {cfg.rejection} -> {metrics.rejection_method}.", "",
              "Data sizes: " + ", ".join(f"{k} {v}" for k, v in metrics.sizes.items()), "",
              _real_data_line(cfg, metrics.sizes), "",

@@ -56,7 +56,12 @@ class TrainingConfig:
 
 def _default_models() -> dict[str, EncoderConfig]:
     return {"splitter": EncoderConfig(hidden=96), "detector": EncoderConfig(hidden=128),
-            "tagger": EncoderConfig(hidden=128)}
+            "tagger": EncoderConfig(hidden=128), "encoder": EncoderConfig(hidden=128, layers=2)}
+
+
+# separate: the paper's three networks (splitter, detector, tagger), each its own encoder;
+# joint: one encoder ("encoder") over the whole instruction with three heads (models.JointModel).
+ARCHITECTURES = ("separate", "joint")
 
 
 @dataclass
@@ -69,6 +74,7 @@ class TrainConfig:
     approach: int = 1            # 1: one tagger, disallowed slots dropped; 2: one tagger per action
     crf: bool = False
     rejection: str = "auto"      # svm (the paper's), svm_scores, class (explicit other label), or auto
+    architecture: str = "separate"
     models: dict[str, EncoderConfig] = field(default_factory=_default_models)
     training: TrainingConfig = field(default_factory=TrainingConfig)
 
@@ -105,7 +111,7 @@ _ENCODER = {"cell": _one_of(*CELL_NAMES), "layers": _whole(1), "hidden": _whole(
             "word_dim": _whole(0), "char_dim": _whole(0), "char_filters": _whole(1), "dropout": _SHARE}
 SETTINGS = {
     "domain": _TEXT, "arena": _TEXT, "seed": _whole(0), "approach": _one_of(1, 2), "crf": _FLAG,
-    "rejection": _one_of(*METHODS, "auto"),
+    "rejection": _one_of(*METHODS, "auto"), "architecture": _one_of(*ARCHITECTURES),
     "data": {"train": _whole(1), "dev": _whole(1), "test": _whole(1),
              "noise": (float, lambda v: 0 <= v <= 1, "a number from 0 to 1"),
              "typos": (float, lambda v: 0 <= v <= 1, "a number from 0 to 1"),
@@ -114,10 +120,10 @@ SETTINGS = {
              "real_repeat": _whole(1), "real_dev": _SHARE,
              "competition": (float, lambda v: 0 <= v <= 1, "a share from 0 to 1")},
     "embeddings": {"kind": _one_of("onehot", "glove", "file"), "cap": _whole(0), "path": _TEXT},
-    "models": {name: _ENCODER for name in ("splitter", "detector", "tagger")},
+    "models": {name: _ENCODER for name in ("splitter", "detector", "tagger", "encoder")},
     "training": {"epochs": _whole(1), "batch_size": _whole(1), "lr": (float, lambda v: v > 0, "a number above 0"),
                  "patience": _whole(1), "word_dropout": _SHARE, "min_count": _whole(1), "threads": _whole(1),
-                 "network_epochs": {name: _whole(1) for name in ("splitter", "detector", "tagger")}},
+                 "network_epochs": {name: _whole(1) for name in ("splitter", "detector", "tagger", "joint")}},
 }
 
 

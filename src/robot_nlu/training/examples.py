@@ -107,6 +107,29 @@ def phrase_examples(instructions: Sequence[Instruction], domain: Domain, tag_ind
     return out
 
 
+@dataclass(frozen=True)
+class JointExample:
+    """One instruction for the joint model: its tokens, boundary and slot tag ids per token,
+    and each command's token span with its action's label id."""
+    tokens: Sequence[str]
+    split_tags: Sequence[int]
+    slot_tags: Sequence[int]
+    spans: Sequence[tuple[int, int]]
+    labels: Sequence[int]
+
+
+def joint_examples(instructions: Sequence[Instruction], domain: Domain, tag_index: dict) -> list[JointExample]:
+    labels = {a: i for i, a in enumerate(domain.labels)}
+    out = []
+    for ins, split in zip(instructions, split_examples(instructions)):
+        tags = list(ins.tags)
+        for a, b, name in ins.mentions:
+            tags[a:b] = [f"B-{name}"] + [f"I-{name}"] * (b - a - 1)
+        out.append(JointExample(ins.tokens, split.tags, [tag_index[t] for t in tags], list(ins.spans),
+                                [labels[c.action] for c in ins.commands]))
+    return out
+
+
 def split_examples(instructions: Sequence[Instruction]) -> list[SplitExample]:
     out = []
     for ins in instructions:

@@ -12,7 +12,7 @@ import numpy as np
 from robot_nlu.evaluation.harness import evaluate_parser
 from robot_nlu.evaluation.metrics import Metrics
 from robot_nlu.nlu.bundle import Provenance, check_output_folder, save
-from robot_nlu.nlu.inference import from_modules
+from robot_nlu.nlu.inference import from_modules, joint_from_module
 from robot_nlu.nlu.parser import Parser
 from robot_nlu.nlu.rejection import METHODS, OtherRejector
 from robot_nlu.training.card import render_card
@@ -51,34 +51,61 @@ def train(cfg: TrainConfig, out_dir: str | Path, splits: Optional[dict] = None, 
     check_output_folder(out_dir)
     t_start = time.perf_counter()
     tr = Trainer(cfg, splits, progress)
-    curves = {}
-    splitter, curves["splitter"] = tr.train_splitter()
-    detector, curves["detector"] = tr.train_detector()
-    taggers, tagger_curves = tr.train_taggers(cfg.approach, cfg.crf)
-    curves.update(tagger_curves)
-
-    # Fitted on dev phrases: on the phrases it was trained on the detector is overconfident.
     n_act = len(tr.domain.actions)
-    ph_dev = tr.phrases["dev"]
-    is_other = np.array([e.label == n_act for e in ph_dev])
-    rejector = OtherRejector(n_act, cfg.rejection).fit(tr.scores(detector, ph_dev), is_other, cfg.seed)
-
-    parser = Parser(tr.domain, tr.feat, tr.emb, *from_modules(splitter, detector, taggers, tr.emb.vectors, tr.feat.unknown_word),
-                    rejector)
+    if cfg.architecture == "joint":
+        parser, curves, test_scores = _train_joint(tr, cfg)
+    else:
+        parser, curves, test_scores = _train_separate(tr, cfg)
     train_seconds = time.perf_counter() - t_start
+    rejector = parser.rejector
 
-    test_ph = tr.phrases.get("test", ph_dev)
+    test_ph = tr.phrases.get("test", tr.phrases["dev"])
     sets = {k: v for k, v in tr.splits.items() if k.startswith("test")}
     sets.update(evaluate_on or {})
     metrics = TrainMetrics(
         train_seconds=round(train_seconds, 1), embeddings_load_seconds=round(tr.emb.load_seconds, 2),
         sizes={k: len(v) for k, v in tr.splits.items()},
-        rejection=rejection_scores(rejector, tr.scores(detector, test_ph), np.array([e.label == n_act for e in test_ph])),
+        rejection=rejection_scores(rejector, test_scores, np.array([e.label == n_act for e in test_ph])),
         sets={name: evaluate_parser(parser, gold) for name, gold in sets.items()},
         rejection_method=rejector.method)
     save(parser, out_dir, Provenance(asdict(cfg), metrics.to_json(STORED_FAILURES), curves, command, cfg.seed,
                                      render_card(tr.domain.name, cfg, metrics, command)))
     return metrics
+
+
+def _train_separate(tr: Trainer, cfg: TrainConfig):
+    """(parser, curves, detector scores of the test phrases) of the paper's three networks."""
+    curves = {}
+    splitter, curves["splitter"] = tr.train_splitter()
+    detector, curves["detector"] = tr.train_detector()
+    taggers, tagger_curves = tr.train_taggers(cfg.approach, cfg.crf)
+    curves.update(tagger_curves)
+    # Fitted on dev phrases: on the phrases it was trained on the detector is overconfident.
+    n_act = len(tr.domain.actions)
+    ph_dev = tr.phrases["dev"]
+    is_other = np.array([e.label == n_act for e in ph_dev])
+    rejector = OtherRejector(n_act, cfg.rejection).fit(tr.scores(detector, ph_dev), is_other, cfg.seed)
+    parser = Parser(tr.domain, tr.feat, tr.emb, *from_modules(splitter, detector, taggers, tr.emb.vectors,
+                                                              tr.feat.unknown_word), rejector)
+    return parser, curves, tr.scores(detector, tr.phrases.get("test", ph_dev))
+
+
+def _train_joint(tr: Trainer, cfg: TrainConfig):
+    """(parser, curves, action scores of the test phrases) of the joint model."""
+    from robot_nlu.nlu.parser import JointParser
+    from robot_nlu.training.examples import joint_examples
+    if cfg.approach != 1 or cfg.crf:
+        raise ValueError("the joint architecture has one slot head (approach 1) without a CRF")
+    model, curve = tr.train_joint()
+    n_act = len(tr.domain.actions)
+    _, dev_scores, _ = tr.joint_outputs(model, tr.joint_dev)
+    is_other = np.array([x == n_act for e in tr.joint_dev for x in e.labels])
+    rejector = OtherRejector(n_act, cfg.rejection).fit(dev_scores, is_other, cfg.seed)
+    parser = JointParser(tr.domain, tr.feat, tr.emb, joint_from_module(model, tr.emb.vectors, tr.feat.unknown_word),
+                         rejector)
+    test = tr.splits.get("test", tr.splits["dev"])
+    _, test_scores, _ = tr.joint_outputs(model, joint_examples(test, tr.domain, tr.tag_index))
+    return parser, {"joint": curve}, test_scores
 
 
 def rejection_scores(rejector: OtherRejector, scores: np.ndarray, truth: np.ndarray) -> dict[str, RejectionScore]:

@@ -17,12 +17,14 @@ from tqdm import tqdm
 
 from robot_nlu.data.arena import load_arena
 from robot_nlu.data.domain import load_domain
+from robot_nlu.nlu.decoding import best_paths
 from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary, load_embeddings
 from robot_nlu.nlu.features import Featurizer
-from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, Tagger, frozen_table
+from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, JointModel, Tagger, frozen_table
 from robot_nlu.nlu.parser import REFERRED_LATER, SHARED, SPLIT_TAGS
 from robot_nlu.training.config import TrainConfig, TrainingConfig
-from robot_nlu.training.examples import PhraseExample, make_splits, phrase_examples, split_examples
+from robot_nlu.training.examples import (JointExample, PhraseExample, joint_examples, make_splits, phrase_examples,
+                                         split_examples)
 
 
 def _seed(seed: int):
@@ -205,6 +207,51 @@ class Trainer:
             curves[f"tagger[{key}]"] = self._fit(f"tagger[{key}]", tagger, tr, self._tag_loss, score, scale)
             taggers[key] = tagger
         return taggers, curves
+
+    # ---- the joint model: one encoder, three heads -------------------------------------------
+    def _joint_loss(self, model: JointModel, chunk: Sequence[JointExample], training: bool):
+        spans = [(i, a, b) for i, e in enumerate(chunk) for a, b in e.spans]
+        return model.loss(self._batch([e.tokens for e in chunk], training), _gold_tensor([e.split_tags for e in chunk]),
+                          _gold_tensor([e.slot_tags for e in chunk]), spans,
+                          torch.tensor([label for e in chunk for label in e.labels]))
+
+    def joint_outputs(self, model: JointModel, examples: Sequence[JointExample], size: int = 256):
+        """(boundary paths, action scores of the gold spans, slot paths of the gold spans)."""
+        boundary, scores, slots = [], [], []
+        with torch.inference_mode():
+            for i in range(0, len(examples), size):
+                chunk = examples[i:i + size]
+                b = self.feat.batch([e.tokens for e in chunk])
+                out = model(b)
+                spans = [(j, a, e_) for j, e in enumerate(chunk) for a, e_ in e.spans]
+                em_split, em_slots, actions = model.heads(out, spans)
+                boundary += best_paths(torch.log_softmax(em_split, -1).numpy(), b.lengths.tolist(),
+                                       *self._split_path, SPLIT_TAGS)
+                scores.append(actions.numpy())
+                em = torch.log_softmax(em_slots, -1).numpy()
+                slots += [best_paths(em[j:j + 1, a:e_], [e_ - a], *self._slot_path, self.slot_tags, True)[0]
+                          for j, a, e_ in spans]
+        return boundary, (np.concatenate(scores) if scores else np.zeros((0, len(self.domain.labels)))), slots
+
+    def joint_score(self, model: JointModel, examples: Sequence[JointExample]) -> float:
+        """The dev score early stopping reads: the mean of the three heads' shares right
+        (instructions split right, phrases with the right action, phrases tagged right)."""
+        boundary, scores, slots = self.joint_outputs(model, examples)
+        gold_slots = [list(e.slot_tags[a:b]) for e in examples for a, b in e.spans]
+        return float(np.mean([_share_right(boundary, [list(e.split_tags) for e in examples]),
+                              _share_right(scores.argmax(1), [x for e in examples for x in e.labels]),
+                              _share_right(slots, gold_slots)]))
+
+    def train_joint(self, override=None):
+        from robot_nlu.nlu.decoding import iob_transitions
+        tr = joint_examples(self.splits["train"], self.domain, self.tag_index)
+        dv = joint_examples(self.splits["dev"], self.domain, self.tag_index)
+        for name, tags in (("_split_path", SPLIT_TAGS), ("_slot_path", self.slot_tags)):
+            trans, start = iob_transitions(tags)
+            setattr(self, name, (trans, start, np.zeros(len(tags), np.float32)))
+        model = JointModel(self.encoder("encoder", override), self.slot_tags, len(self.domain.labels), SPLIT_TAGS)
+        self.joint_dev = dv
+        return model, self._fit("joint", model, tr, self._joint_loss, lambda m: self.joint_score(m, dv))
 
     def slot_f1(self, taggers: dict, examples: Sequence[PhraseExample]) -> float:
         """seqeval F1 of the tagger(s) over phrases (approach 2 picks the tagger by gold action)."""
