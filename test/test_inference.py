@@ -11,7 +11,7 @@ from robot_nlu.nlu.features import Featurizer
 from robot_nlu.nlu.inference import (InferenceDetector, InferenceEncoder, InferenceTagger, joint_from_module,
                                      network_state)
 from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, JointModel, Tagger, frozen_table
-from robot_nlu.nlu.parser import SPLIT_TAGS, JointParser, Parser, find_spans
+from robot_nlu.nlu.parser import SPLIT_TAGS, JointParser, Parser
 
 WORDS = "go to the kitchen find a coke and bring it to mary <referred-later>".split()
 PHRASES = [["go", "to", "the", "kitchen"], ["find", "a", "zzyzx"], ["bring", "it", "to", "mary", "now", "please"], ["go"]]
@@ -119,13 +119,28 @@ def test_a_joint_bundle_parses_through_the_same_stages(tiny_joint):
     # The executive's stages, one after the other, give what parse gives.
     tokens = parser.tokens(text)
     phrases = [tokens[a:b] for a, b in parser.split(tokens)]
-    decided = parser.check_other(parser.classify(phrases))
+    decided_scores = parser.classify(phrases)
+    decided = parser.check_other(decided_scores.copy())
     staged = parser.build_commands(phrases, [d.action for d in decided], [d.confidence for d in decided])
     assert [c.to_json() for c in staged] == [c.to_json() for c in parser.parse(text)]
-    # Phrases from elsewhere are read as the instruction their words make.
-    other = [["find", "the", "apple"], ["go", "to", "the", "bedroom"]]
+    # Another request in between changes nothing: the stages find their split's states.
+    parser.parse("bring me the coke from the kitchen and go to the bedroom")
+    np.testing.assert_array_equal(parser.classify(phrases), decided_scores)
+    # Phrases from elsewhere are read as the instruction their words make, whatever came before.
+    other = [["go", "to", "the", "bedroom"]]
     alone = parser.classify(other)
-    parser.split(other[0] + other[1])
+    parser.parse("bring me the coke from the kitchen and go to the bedroom")
     np.testing.assert_array_equal(parser.classify(other), alone)
-    assert find_spans(["a", "b", "c", "b"], [["b"], ["b"]]) == [(1, 2), (3, 4)]
-    assert find_spans(["a", "b"], [["b"], ["a"]]) is None
+    np.testing.assert_array_equal(parser.classify(other), Parser.load(folder).classify(other))
+    assert parser.split([]) == [(0, 0)]
+
+
+def test_kept_rows_are_copies_and_their_number_is_bounded(monkeypatch):
+    from robot_nlu.nlu import inference
+    monkeypatch.setattr(inference, "MAX_KEPT_ROWS", 3)
+    feat, vectors, encoder = _parts("LSTM")
+    module = Tagger(encoder(), ["O", "B-x", "I-x"]).eval()
+    state = network_state(module)
+    fast = InferenceEncoder(module.encoder.cfg, state, vectors, feat.unknown_word, backend="numpy")
+    fast.outputs(feat.features([["go", "to", "the", "kitchen", "find", "a"]]))
+    assert len(fast._rows) == 3 and all(row.base is None for row in fast._rows.values())

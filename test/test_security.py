@@ -320,3 +320,14 @@ def test_training_into_a_folder_of_other_files_is_refused_before_it_starts(tmp_p
         check_output_folder(tmp_path)
     check_output_folder(tmp_path / "new")              # a new folder is fine
     check_output_folder(models_dir() / "gpsr")         # so is an old bundle's
+
+
+def test_recurrent_weights_of_the_wrong_shape_are_a_bundle_error_on_every_backend(bundle):
+    nets = load_weights(bundle / WEIGHTS)
+    for name in ("encoder.rnn.weight_hh_l1", "encoder.rnn.weight_hh_l1_reverse"):
+        nets["joint"][name] = nets["joint"][name][:, :-1]
+    save_weights(bundle / WEIGHTS, nets)
+    _list_with_checksums(bundle, WEIGHTS)
+    for backend in ("numpy", "auto"):
+        with pytest.raises(BundleError, match="cannot build the models"):
+            Parser.load(bundle, backend=backend)

@@ -136,3 +136,10 @@ def test_a_shipped_bundles_train_config_reads_back_and_describes_its_networks(do
     assert config["architecture"] == cfg.architecture == "joint"
     assert {name: cfg.models[name] for name in config["models"]} == {
         name: EncoderConfig.from_dict(m) for name, m in config["models"].items()}
+
+
+def test_a_config_stored_before_the_joint_architecture_reads_with_the_default_encoder():
+    config = json.loads((models_dir() / "gpsr-separate" / "config.json").read_text())
+    assert "encoder" not in config["train_config"]["models"]
+    cfg = TrainConfig.from_dict(config["train_config"])
+    assert cfg.architecture == "separate" and cfg.models["encoder"] == TrainConfig().models["encoder"]

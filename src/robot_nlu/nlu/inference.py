@@ -23,6 +23,9 @@ from robot_nlu.nlu.features import Features
 # Gate blocks of one step, in torch's order: LSTM i f g o, GRU r z n, RNN one.
 GATES = {"lstm": 4, "gru": 3, "rnn": 1}
 PADDED = -1e4  # what a padded position contributes to the max-pooling (as the torch encoder)
+# Input rows an encoder keeps: the words a robot hears are a few thousand; a server fed every
+# word of GloVe's table stops keeping at this many (a few MB), and computes the rest.
+MAX_KEPT_ROWS = 10000
 
 
 def _sigmoid(x: np.ndarray) -> np.ndarray:
@@ -153,13 +156,18 @@ class InferenceEncoder:
         self.unknown = unknown_word  # the learned vocabulary's <unk> id: such rows are not kept
         self.onnx = None
         if backend == "onnx" or (backend == "auto" and onnx_recurrent.available()):
-            self.onnx = onnx_recurrent.OnnxRecurrent(cfg.cell, cfg.hidden, cfg.bidirectional, weights, threads)
+            try:
+                self.onnx = onnx_recurrent.OnnxRecurrent(cfg.cell, cfg.hidden, cfg.bidirectional, weights, threads)
+            except ImportError:  # find_spec saw it, but it does not import: the numpy loop
+                if backend == "onnx":
+                    raise ValueError("backend onnx: onnx and onnxruntime do not import here") from None
         self.backend = "onnx" if self.onnx is not None else "numpy"
 
     def inputs(self, f: Features) -> np.ndarray:
         """(B, T, input) of every view of every word. A word's row depends on the word alone:
         rows of words the model has vectors for are kept, so that a known word's character
-        convolution runs once (the cache is bounded by the vocabularies, as the featurizer's)."""
+        convolution runs once (the cache is bounded by the vocabularies, as the featurizer's,
+        and by ``MAX_KEPT_ROWS``)."""
         b, t = f.words.shape
         keys = [(int(w), int(p), c.tobytes()) for w, p, c in
                 zip(f.words.reshape(-1), f.pre.reshape(-1), f.chars.reshape(b * t, -1))]
@@ -169,8 +177,8 @@ class InferenceEncoder:
                                           f.chars.reshape(b * t, 1, -1)[missing], np.ones(len(missing), np.int64)))
             fresh = dict(zip(missing, rows[:, 0]))
             for i, row in fresh.items():
-                if keys[i][0] != self.unknown or keys[i][1]:
-                    self._rows[keys[i]] = row
+                if (keys[i][0] != self.unknown or keys[i][1]) and len(self._rows) < MAX_KEPT_ROWS:
+                    self._rows[keys[i]] = row.copy()  # a view would keep the whole batch alive
             return np.stack([fresh[i] if i in fresh else self._rows[k] for i, k in enumerate(keys)]).reshape(b, t, -1)
         return np.stack([self._rows[k] for k in keys]).reshape(b, t, -1)
 

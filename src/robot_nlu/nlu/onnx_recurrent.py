@@ -77,7 +77,13 @@ class OnnxRecurrent:
         options.intra_op_num_threads = options.inter_op_num_threads = max(1, int(threads))
         options.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
         options.log_severity_level = 3
-        self.session = ort.InferenceSession(model.SerializeToString(), options, providers=["CPUExecutionProvider"])
+        # ONNX Runtime's errors are its own classes, and weights of the wrong shape show only
+        # when the graph runs: both here, at load time, as the ValueError a bundle's loader reports.
+        try:
+            self.session = ort.InferenceSession(model.SerializeToString(), options, providers=["CPUExecutionProvider"])
+            self(np.zeros((1, 1, np.shape(layers[0][0]["weight_ih"])[1]), np.float32), np.ones(1, np.int64))
+        except Exception as exc:  # noqa: BLE001 - onnxruntime raises Fail, InvalidArgument, ...
+            raise ValueError(f"ONNX Runtime refuses the recurrent layers ({type(exc).__name__}: {exc})") from None
 
     def __call__(self, x: np.ndarray, lengths: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         out, final = self.session.run(None, {"x": np.ascontiguousarray(x.transpose(1, 0, 2)),

@@ -4,6 +4,8 @@ the stage services) and the one-shot parse service run the same code.
 """
 from __future__ import annotations
 
+import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 from pathlib import Path
 from typing import List, Optional, Protocol, Sequence, Tuple
@@ -231,37 +233,28 @@ class Parser:
         return load(folder, backend, threads)
 
 
-def find_spans(tokens: Sequence[str], phrases: Sequence[Sequence[str]]) -> Optional[list[tuple[int, int]]]:
-    """Where ``phrases`` stand in ``tokens``, in order and apart; None where they do not."""
-    spans, pos = [], 0
-    for phrase in phrases:
-        n = len(phrase)
-        for start in range(pos, len(tokens) - n + 1):
-            if list(tokens[start:start + n]) == list(phrase):
-                spans.append((start, start + n))
-                pos = start + n
-                break
-        else:
-            return None
-    return spans
-
-
 class JointParser(Parser):
     """The parser of a joint bundle (``models.JointModel``): one encoder pass over the whole
     instruction gives the phrase boundaries, each phrase's action and its slots.
 
     ``parse`` encodes the instruction once and runs the three heads on it. The stages keep
-    their signatures: ``classify`` and ``fill_slots`` are given phrases, and read their words'
-    states from the encoding of the instruction they were split from (the last one ``split``
-    encoded, as the executive calls them: split, classify, fill). Phrases that come from
-    elsewhere (a stage service called with phrases of its own, or after another instruction
-    was split in between) are read as the instruction their words make in order."""
+    their signatures: ``classify`` and ``fill_slots`` are given phrases; phrases exactly as one
+    of the last ``SPLITS_KEPT`` splits returned them (as the executive calls the stages: split,
+    classify, fill) are read from that instruction's states, at the spans it split them from.
+    Other phrases (a stage service called with phrases of its own) are read as the
+    instruction their words make in order."""
+
+    SPLITS_KEPT = 16
 
     def __init__(self, domain: Domain, featurizer: Featurizer, pretrained: Embeddings, joint: InferenceJoint,
                  rejector: OtherRejector):
         super().__init__(domain, featurizer, pretrained, None, None, {}, rejector, marks_referred=False)
         self.joint = joint
         self._context: Optional[tuple[tuple, np.ndarray]] = None  # the last instruction and its states
+        # phrases of a recent split -> (its instruction's states, the phrases' spans); rospy
+        # serves each connection in a thread of its own, hence the lock
+        self._splits: "OrderedDict[tuple, tuple[np.ndarray, list]]" = OrderedDict()
+        self._lock = threading.Lock()
 
     @property
     def backend(self) -> str:
@@ -276,19 +269,26 @@ class JointParser(Parser):
         return context[1]
 
     def _phrase_states(self, phrases: Sequence[Sequence[str]]) -> tuple[np.ndarray, list[tuple[int, int]]]:
-        context = self._context
-        spans = find_spans(context[0], phrases) if context is not None else None
-        if spans is not None:
-            return context[1], spans
+        with self._lock:
+            kept = self._splits.get(tuple(tuple(p) for p in phrases))
+        if kept is not None:
+            return kept
         tokens = [t for p in phrases for t in p]
         starts = np.cumsum([0] + [len(p) for p in phrases])
         return self._states(tokens), [(int(a), int(b)) for a, b in zip(starts[:-1], starts[1:])]
 
     def split(self, tokens: Sequence[str]) -> list[tuple[int, int]]:
-        self._states(tokens)  # the phrases' context, also when another splitter cuts them
-        return super().split(tokens)
+        states = self._states(tokens)  # the phrases' context, also when another splitter cuts them
+        spans = super().split(tokens)
+        with self._lock:
+            self._splits[tuple(tuple(tokens[a:b]) for a, b in spans)] = (states, list(spans))
+            while len(self._splits) > self.SPLITS_KEPT:
+                self._splits.popitem(last=False)
+        return spans
 
     def learned_split(self, tokens: Sequence[str]) -> list[tuple[int, int]]:
+        if not tokens:
+            return [(0, 0)]
         tags = self.joint.boundaries(self._states(tokens), len(tokens))
         return spans_from_tags([SPLIT_TAGS[t] for t in tags]) or [(0, len(tokens))]
 

@@ -91,7 +91,9 @@ class TrainConfig:
     def from_dict(cls, d: dict) -> "TrainConfig":
         """The inverse of ``asdict``: a config from its plain-dict form (config.json's train_config)."""
         return cls(**{**d, "data": DataConfig(**d["data"]), "embeddings": EmbeddingsConfig(**d["embeddings"]),
-                      "models": {name: EncoderConfig.from_dict(m) for name, m in d["models"].items()},
+                      # a config stored before the joint architecture has no "encoder": the default's
+                      "models": {**_default_models(),
+                                 **{name: EncoderConfig.from_dict(m) for name, m in d["models"].items()}},
                       "training": TrainingConfig(**d["training"])})
 
 
