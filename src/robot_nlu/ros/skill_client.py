@@ -4,6 +4,9 @@ Every wait (for a skill server to appear, for a result) is a ``waits.wait_sliced
 cancel stops it at once instead of after the dispatch timeout."""
 from __future__ import annotations
 
+import time
+from typing import Callable
+
 import actionlib
 import rospy
 
@@ -14,6 +17,21 @@ from robot_nlu.msg import ExecuteAction, ExecuteGoal
 from robot_nlu.ros.convert import command_to_msg
 from robot_nlu.ros.waits import service_up, wait_sliced
 from robot_nlu.srv import Execute
+
+POLL = 0.005  # seconds between looks at a goal's state: a skill's result waits at most this
+
+
+def _done(goal) -> Callable[[float], bool]:
+    """``ready`` for ``wait_sliced``: whether the goal is done within the slice (its handle's
+    state, which actionlib updates whoever listens)."""
+    def ready(seconds: float) -> bool:
+        deadline = time.monotonic() + seconds
+        while goal.get_comm_state() != actionlib.CommState.DONE:
+            if time.monotonic() >= deadline:
+                return False
+            time.sleep(POLL)
+        return True
+    return ready
 
 
 class Dispatcher:
@@ -60,22 +78,26 @@ class Dispatcher:
         return ("succeeded" if resp.success else "failed"), resp.message
 
     def _action(self, target: Target, msg, cancelled):
+        # actionlib's ActionClient and the goal's own handle, not SimpleActionClient: that one
+        # assigns the handle after send_goal returns, and a skill that answers before then has
+        # its result dropped ("a goal handle that we're not tracking"), so that
+        # wait_for_result never returns (seen with sim_skills once parsing took 1 ms).
         client = self._clients.get(target.name)
         if client is None:
-            client = self._clients[target.name] = actionlib.SimpleActionClient(target.name, ExecuteAction)
+            client = self._clients[target.name] = actionlib.ActionClient(target.name, ExecuteAction)
         waited = wait_sliced(lambda s: client.wait_for_server(rospy.Duration(s)), self.rules.timeout, cancelled)
         if waited == "preempted":
             return "preempted", f"{target.name}: cancelled"
         if waited == "timeout":
             return "failed", f"{target.name}: no action server within {self.rules.timeout} s"
-        client.send_goal(ExecuteGoal(command=msg))
-        waited = wait_sliced(lambda s: client.wait_for_result(rospy.Duration(s)), self.rules.timeout, cancelled)
+        goal = client.send_goal(ExecuteGoal(command=msg))
+        waited = wait_sliced(_done(goal), self.rules.timeout, cancelled)
         if waited != "ready":
-            client.cancel_goal()
+            goal.cancel()
             if waited == "preempted":
                 return "preempted", f"{target.name}: cancelled"
             return "failed", f"{target.name}: no result within {self.rules.timeout} s"
-        result = client.get_result()
+        result = goal.get_result()
         if result is None:
             return "failed", f"{target.name}: aborted"
         return ("succeeded" if result.success else "failed"), result.message
