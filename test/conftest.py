@@ -8,22 +8,22 @@ from robot_nlu.training.config import TrainConfig
 from robot_nlu.training.train import train
 
 
-@pytest.fixture(scope="session")
-def tiny(tmp_path_factory):
+def _trained(tmp_path_factory, config: str):
+    """A bundle trained from config/train/CONFIG.yaml on one thread, its metrics and its parser."""
     torch.set_num_threads(1)
-    out = tmp_path_factory.mktemp("tiny") / "gpsr"
-    cfg = TrainConfig.load(config_dir() / "train" / "tiny.yaml", domain="gpsr")
+    out = tmp_path_factory.mktemp(config.replace("-", "_")) / "gpsr"
+    cfg = TrainConfig.load(config_dir() / "train" / f"{config}.yaml", domain="gpsr")
     cfg.training.threads = 1
     metrics = train(cfg, out, progress=False, command="test")
     return out, metrics, Parser.load(out)
+
+
+@pytest.fixture(scope="session")
+def tiny(tmp_path_factory):
+    return _trained(tmp_path_factory, "tiny")
 
 
 @pytest.fixture(scope="session")
 def tiny_joint(tmp_path_factory):
     """The same, in the joint architecture (one encoder, three heads)."""
-    torch.set_num_threads(1)
-    out = tmp_path_factory.mktemp("tiny_joint") / "gpsr"
-    cfg = TrainConfig.load(config_dir() / "train" / "tiny-joint.yaml", domain="gpsr")
-    cfg.training.threads = 1
-    metrics = train(cfg, out, progress=False, command="test")
-    return out, metrics, Parser.load(out)
+    return _trained(tmp_path_factory, "tiny-joint")

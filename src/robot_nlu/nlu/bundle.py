@@ -339,10 +339,7 @@ def _build(folder: Path, backend: str, threads: int) -> "Parser":
                           f"{len(domain.actions)}")
     if config.get("architecture", "separate") == "joint":
         joint = InferenceJoint(encoder("encoder", network("joint")), network("joint"), SPLIT_TAGS, vocab["slot_tags"])
-        one = joint.encode(featurizer.features([["the"]]))[0]
-        if joint.action_scores(one, [(0, 1)]).shape[-1] != len(domain.labels) or \
-                len(joint.slot_tags_of(one, [(0, 1)])[0]) != 1 or len(joint.boundaries(one, 1)) != 1:
-            raise ValueError("the joint network's heads do not fit the domain's labels and tags")
+        _check_joint_shapes(featurizer, joint, len(domain.labels))
         return JointParser(domain, featurizer, pretrained, joint, rejector)
 
     splitter = InferenceTagger(encoder("splitter", network("splitter")), network("splitter"), SPLIT_TAGS)
@@ -368,3 +365,11 @@ def _check_shapes(featurizer, splitter, detector, taggers, n_labels: int) -> Non
     for tagger in taggers.values():
         if tagger.emissions(one).shape[-1] != len(tagger.tags):
             raise ValueError("a slot tagger's output does not fit the slot tags")
+
+
+def _check_joint_shapes(featurizer, joint, n_labels: int) -> None:
+    """``_check_shapes`` for the joint network's encoder and three heads."""
+    one = joint.encode(featurizer.features([["the"]]))[0]
+    if joint.action_scores(one, [(0, 1)]).shape[-1] != n_labels or \
+            len(joint.slot_tags_of(one, [(0, 1)])[0]) != 1 or len(joint.boundaries(one, 1)) != 1:
+        raise ValueError("the joint network's heads do not fit the domain's labels and tags")

@@ -24,6 +24,12 @@ def iob_transitions(tags: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
     return trans, start
 
 
+def iob_path(tags: Sequence[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(transitions, start, end) of plain IOB decoding over log-probabilities (no CRF)."""
+    trans, start = iob_transitions(tags)
+    return trans, start, np.zeros(len(tags), np.float32)
+
+
 def log_softmax(x: np.ndarray) -> np.ndarray:
     shifted = x - x.max(axis=-1, keepdims=True)
     return shifted - np.log(np.exp(shifted).sum(axis=-1, keepdims=True))
@@ -101,3 +107,11 @@ def best_paths(em: np.ndarray, lengths: Sequence[int], trans: np.ndarray, start:
         if len(begins) != len(set(begins)):  # rare: only then the larger search
             paths[s] = viterbi_one_run_per_slot(em[s, :int(lengths[s])], trans, start, end, tags)
     return paths
+
+
+def span_paths(log_probs: np.ndarray, spans: Sequence[tuple[int, int]], path: tuple, tags: Sequence[str]
+               ) -> list[list[int]]:
+    """The slot tag path of each token span [start, end) of one sequence's ``log_probs``
+    (tokens x tags), decoded on its own with no slot name twice; an empty span has none."""
+    return [best_paths(log_probs[None, a:e], [e - a], *path, tags, one_run_per_slot=True)[0] if e > a else []
+            for a, e in spans]

@@ -16,7 +16,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 from robot_nlu.nlu import onnx_recurrent
-from robot_nlu.nlu.decoding import best_paths, iob_transitions, log_softmax
+from robot_nlu.nlu.decoding import best_paths, iob_path, log_softmax, span_paths
 from robot_nlu.nlu.encoder_config import EncoderConfig
 from robot_nlu.nlu.features import Features
 
@@ -150,8 +150,6 @@ class InferenceEncoder:
         suffixes = ("", "_reverse")[:2 if cfg.bidirectional else 1]
         weights = [[{n: get[f"rnn.{n}_l{layer}{suffix}"] for n in ("weight_ih", "weight_hh", "bias_ih", "bias_hh")}
                     for suffix in suffixes] for layer in range(cfg.layers)]
-        self.layers = [Layer(cfg.cell, cfg.hidden, [_Direction(cfg.cell, cfg.hidden, **d) for d in directions])
-                       for directions in weights]
         self._rows: dict = {}
         self.unknown = unknown_word  # the learned vocabulary's <unk> id: such rows are not kept
         self.onnx = None
@@ -162,6 +160,10 @@ class InferenceEncoder:
                 if backend == "onnx":
                     raise ValueError("backend onnx: onnx and onnxruntime do not import here") from None
         self.backend = "onnx" if self.onnx is not None else "numpy"
+        # The step loop's weights only where it runs: ONNX Runtime holds its own copy.
+        self.layers = [] if self.onnx is not None else [
+            Layer(cfg.cell, cfg.hidden, [_Direction(cfg.cell, cfg.hidden, **d) for d in directions])
+            for directions in weights]
 
     def inputs(self, f: Features) -> np.ndarray:
         """(B, T, input) of every view of every word. A word's row depends on the word alone:
@@ -220,12 +222,17 @@ class InferenceEncoder:
         return np.concatenate([final, np.where(valid[..., None], x, np.float32(PADDED)).max(axis=1)], axis=-1)
 
 
+def _linear(state: dict, name: str) -> tuple[np.ndarray, np.ndarray]:
+    """(weight transposed, bias) of the linear layer ``name``: ``x @ w + b``."""
+    return np.asarray(state[f"{name}.weight"], np.float32).T, np.asarray(state[f"{name}.bias"], np.float32)
+
+
 class InferenceDetector:
     """Raw scores, one per label, for each phrase (``models.ActionDetector``)."""
 
     def __init__(self, encoder: InferenceEncoder, state: dict):
         self.encoder, self.state = encoder, state
-        self.w, self.b = np.asarray(state["out.weight"], np.float32).T, np.asarray(state["out.bias"], np.float32)
+        self.w, self.b = _linear(state, "out")
 
     def __call__(self, f: Features) -> np.ndarray:
         return self.encoder.pooled(f) @ self.w + self.b
@@ -236,14 +243,12 @@ class InferenceTagger:
 
     def __init__(self, encoder: InferenceEncoder, state: dict, tags: Sequence[str], crf: bool = False):
         self.encoder, self.state, self.tags, self.crf = encoder, state, list(tags), crf
-        self.w, self.b = np.asarray(state["out.weight"], np.float32).T, np.asarray(state["out.bias"], np.float32)
-        trans, start = iob_transitions(self.tags)
+        self.w, self.b = _linear(state, "out")
+        self.trans, self.start, self.end = iob_path(self.tags)
         if crf:
-            self.trans = np.asarray(state["crf.transitions"], np.float32) + trans
-            self.start = np.asarray(state["crf.start_transitions"], np.float32) + start
+            self.trans = np.asarray(state["crf.transitions"], np.float32) + self.trans
+            self.start = np.asarray(state["crf.start_transitions"], np.float32) + self.start
             self.end = np.asarray(state["crf.end_transitions"], np.float32)
-        else:
-            self.trans, self.start, self.end = trans, start, np.zeros(len(self.tags), np.float32)
 
     def emissions(self, f: Features) -> np.ndarray:
         return self.encoder.outputs(f) @ self.w + self.b
@@ -280,14 +285,8 @@ class InferenceJoint:
     def __init__(self, encoder: InferenceEncoder, state: dict, split_tags: Sequence[str], slot_tags: Sequence[str]):
         self.encoder, self.state = encoder, state
         self.split_tags, self.slot_tags = list(split_tags), list(slot_tags)
-
-        def linear(name):
-            return np.asarray(state[f"{name}.weight"], np.float32).T, np.asarray(state[f"{name}.bias"], np.float32)
-        self.boundary, self.slots, self.action = linear("boundary"), linear("slots"), linear("action")
-        trans, start = iob_transitions(self.split_tags)
-        self.split_path = (trans, start, np.zeros(len(self.split_tags), np.float32))
-        trans, start = iob_transitions(self.slot_tags)
-        self.slot_path = (trans, start, np.zeros(len(self.slot_tags), np.float32))
+        self.boundary, self.slots, self.action = (_linear(state, n) for n in ("boundary", "slots", "action"))
+        self.split_path, self.slot_path = iob_path(self.split_tags), iob_path(self.slot_tags)
 
     def encode(self, f: Features) -> np.ndarray:
         """Per-word states (B, T, out) of the instructions in ``f``."""
@@ -316,9 +315,7 @@ class InferenceJoint:
     def slot_tags_of(self, out: np.ndarray, spans: Sequence[tuple[int, int]]) -> list[list[int]]:
         """Slot tag ids of each span, decoded on its own: no slot name begins twice in one."""
         w, b = self.slots
-        em = log_softmax(out @ w + b)
-        return [best_paths(em[None, a:e], [e - a], *self.slot_path, self.slot_tags, one_run_per_slot=True)[0]
-                if e > a else [] for a, e in spans]
+        return span_paths(log_softmax(out @ w + b), spans, self.slot_path, self.slot_tags)
 
 
 def joint_from_module(joint, pretrained: Optional[np.ndarray], unknown_word: int, backend: str = "auto",

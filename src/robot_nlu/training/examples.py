@@ -92,15 +92,21 @@ def split_real(real: Sequence[Instruction], held_share: float, seed: int) -> tup
             [ins for i, ins in enumerate(real) if i in held])
 
 
+def tags_with_mentions(ins: Instruction) -> list[str]:
+    """The instruction's slot tags, and a mention of another command's slot tagged too, so that
+    the tagger learns it as a slot wherever it stands."""
+    tags = list(ins.tags)
+    for a, b, name in ins.mentions:
+        tags[a:b] = [f"B-{name}"] + [f"I-{name}"] * (b - a - 1)
+    return tags
+
+
 def phrase_examples(instructions: Sequence[Instruction], domain: Domain, tag_index: dict) -> list[PhraseExample]:
-    """Every command's phrase; a mention of another command's slot stays tagged, so that the
-    tagger learns it as a slot wherever it stands."""
+    """Every command's phrase, tagged as ``tags_with_mentions`` tags it."""
     labels = {a: i for i, a in enumerate(domain.labels)}
     out = []
     for ins in instructions:
-        tags = list(ins.tags)
-        for a, b, name in ins.mentions:
-            tags[a:b] = [f"B-{name}"] + [f"I-{name}"] * (b - a - 1)
+        tags = tags_with_mentions(ins)
         phrases = [ins.tokens[a:b] for a, b in ins.spans]
         for (a, b), cmd, seen in zip(ins.spans, ins.commands, detector_phrases(phrases)):
             out.append(PhraseExample(ins.tokens[a:b], labels[cmd.action], [tag_index[t] for t in tags[a:b]], seen))
@@ -122,10 +128,7 @@ def joint_examples(instructions: Sequence[Instruction], domain: Domain, tag_inde
     labels = {a: i for i, a in enumerate(domain.labels)}
     out = []
     for ins, split in zip(instructions, split_examples(instructions)):
-        tags = list(ins.tags)
-        for a, b, name in ins.mentions:
-            tags[a:b] = [f"B-{name}"] + [f"I-{name}"] * (b - a - 1)
-        out.append(JointExample(ins.tokens, split.tags, [tag_index[t] for t in tags], list(ins.spans),
+        out.append(JointExample(ins.tokens, split.tags, [tag_index[t] for t in tags_with_mentions(ins)], list(ins.spans),
                                 [labels[c.action] for c in ins.commands]))
     return out
 

@@ -93,18 +93,17 @@ def _train_separate(tr: Trainer, cfg: TrainConfig):
 def _train_joint(tr: Trainer, cfg: TrainConfig):
     """(parser, curves, action scores of the test phrases) of the joint model."""
     from robot_nlu.nlu.parser import JointParser
-    from robot_nlu.training.examples import joint_examples
     if cfg.approach != 1 or cfg.crf:
         raise ValueError("the joint architecture has one slot head (approach 1) without a CRF")
     model, curve = tr.train_joint()
     n_act = len(tr.domain.actions)
-    _, dev_scores, _ = tr.joint_outputs(model, tr.joint_dev)
-    is_other = np.array([x == n_act for e in tr.joint_dev for x in e.labels])
+    dev = tr.joint_set("dev")
+    _, dev_scores, _ = tr.joint_outputs(model, dev)
+    is_other = np.array([x == n_act for e in dev for x in e.labels])
     rejector = OtherRejector(n_act, cfg.rejection).fit(dev_scores, is_other, cfg.seed)
     parser = JointParser(tr.domain, tr.feat, tr.emb, joint_from_module(model, tr.emb.vectors, tr.feat.unknown_word),
                          rejector)
-    test = tr.splits.get("test", tr.splits["dev"])
-    _, test_scores, _ = tr.joint_outputs(model, joint_examples(test, tr.domain, tr.tag_index))
+    _, test_scores, _ = tr.joint_outputs(model, tr.joint_set("test" if "test" in tr.splits else "dev"))
     return parser, {"joint": curve}, test_scores
 
 

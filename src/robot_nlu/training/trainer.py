@@ -17,7 +17,7 @@ from tqdm import tqdm
 
 from robot_nlu.data.arena import load_arena
 from robot_nlu.data.domain import load_domain
-from robot_nlu.nlu.decoding import best_paths
+from robot_nlu.nlu.decoding import best_paths, iob_path, span_paths
 from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary, load_embeddings
 from robot_nlu.nlu.features import Featurizer
 from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, JointModel, Tagger, frozen_table
@@ -218,6 +218,7 @@ class Trainer:
     def joint_outputs(self, model: JointModel, examples: Sequence[JointExample], size: int = 256):
         """(boundary paths, action scores of the gold spans, slot paths of the gold spans)."""
         boundary, scores, slots = [], [], []
+        split_path, slot_path = iob_path(SPLIT_TAGS), iob_path(self.slot_tags)
         with torch.inference_mode():
             for i in range(0, len(examples), size):
                 chunk = examples[i:i + size]
@@ -226,11 +227,11 @@ class Trainer:
                 spans = [(j, a, e_) for j, e in enumerate(chunk) for a, e_ in e.spans]
                 em_split, em_slots, actions = model.heads(out, spans)
                 boundary += best_paths(torch.log_softmax(em_split, -1).numpy(), b.lengths.tolist(),
-                                       *self._split_path, SPLIT_TAGS)
+                                       *split_path, SPLIT_TAGS)
                 scores.append(actions.numpy())
                 em = torch.log_softmax(em_slots, -1).numpy()
-                slots += [best_paths(em[j:j + 1, a:e_], [e_ - a], *self._slot_path, self.slot_tags, True)[0]
-                          for j, a, e_ in spans]
+                for j, e in enumerate(chunk):
+                    slots += span_paths(em[j], e.spans, slot_path, self.slot_tags)
         return boundary, (np.concatenate(scores) if scores else np.zeros((0, len(self.domain.labels)))), slots
 
     def joint_score(self, model: JointModel, examples: Sequence[JointExample]) -> float:
@@ -242,15 +243,13 @@ class Trainer:
                               _share_right(scores.argmax(1), [x for e in examples for x in e.labels]),
                               _share_right(slots, gold_slots)]))
 
+    def joint_set(self, name: str) -> list[JointExample]:
+        """The joint model's examples of the split ``name`` ("train", "dev", "test", ...)."""
+        return joint_examples(self.splits[name], self.domain, self.tag_index)
+
     def train_joint(self, override=None):
-        from robot_nlu.nlu.decoding import iob_transitions
-        tr = joint_examples(self.splits["train"], self.domain, self.tag_index)
-        dv = joint_examples(self.splits["dev"], self.domain, self.tag_index)
-        for name, tags in (("_split_path", SPLIT_TAGS), ("_slot_path", self.slot_tags)):
-            trans, start = iob_transitions(tags)
-            setattr(self, name, (trans, start, np.zeros(len(tags), np.float32)))
+        tr, dv = self.joint_set("train"), self.joint_set("dev")
         model = JointModel(self.encoder("encoder", override), self.slot_tags, len(self.domain.labels), SPLIT_TAGS)
-        self.joint_dev = dv
         return model, self._fit("joint", model, tr, self._joint_loss, lambda m: self.joint_score(m, dv))
 
     def slot_f1(self, taggers: dict, examples: Sequence[PhraseExample]) -> float:
