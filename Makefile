@@ -94,8 +94,8 @@ test-noetic:
 	PYTHONPATH=$(CURDIR)/src $(VENV38)/bin/python -m pytest test --ignore=test/ros -p no:cacheprovider
 
 bench: setup
-	$(ROS_ENV) $(PY) -m robot_nlu bench latency --model models/gpsr
-	$(ROS_ENV) $(PY) -m robot_nlu bench ros --model models/gpsr
+	$(ROS_ENV) $(PY) -m robot_nlu bench latency --model models/gpsr --beside models/gpsr-lstm
+	$(ROS_ENV) $(PY) -m robot_nlu bench ros --model models/gpsr --beside models/gpsr-lstm
 
 test-unit: setup
 	$(PY) -m pytest test --ignore=test/ros

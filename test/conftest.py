@@ -27,3 +27,11 @@ def tiny(tmp_path_factory):
 def tiny_joint(tmp_path_factory):
     """The same, in the joint architecture (one encoder, three heads)."""
     return _trained(tmp_path_factory, "tiny-joint")
+
+
+@pytest.fixture(scope="session")
+def tiny_minilm(tmp_path_factory):
+    """The MiniLM family: the pretrained transformer under the joint heads, a few hundred instructions."""
+    pytest.importorskip("transformers")
+    pytest.importorskip("onnxruntime")
+    return _trained(tmp_path_factory, "tiny-minilm")

@@ -144,3 +144,19 @@ def test_kept_rows_are_copies_and_their_number_is_bounded(monkeypatch):
     fast = InferenceEncoder(module.encoder.cfg, state, vectors, feat.unknown_word, backend="numpy")
     fast.outputs(feat.features([["go", "to", "the", "kitchen", "find", "a"]]))
     assert len(fast._rows) == 3 and all(row.base is None for row in fast._rows.values())
+
+
+@pytest.mark.parametrize("name", ["gpsr", "fbm3"])
+def test_the_shipped_minilm_bundles_parse_without_torch_or_transformers(name):
+    """The default bundles are of the MiniLM family."""
+    pytest.importorskip("onnxruntime")
+    pytest.importorskip("tokenizers")
+    import subprocess
+    import sys
+    code = ("import sys; from robot_nlu.nlu.parser import Parser; p = Parser.load(sys.argv[1]); "
+            "print(p.backend, len(p.parse('go to the kitchen and find the milk')), "
+            "sorted(m for m in ('torch', 'transformers') if m in sys.modules))")
+    from robot_nlu.paths import models_dir
+    out = subprocess.run([sys.executable, "-c", code, str(models_dir() / name)], capture_output=True, text=True,
+                         timeout=120, check=True).stdout.split()
+    assert out == ["onnx", "2", "[]"]

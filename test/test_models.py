@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from robot_nlu import cli
-from robot_nlu.nlu.bundle import FILES, FORMAT, BundleError
+from robot_nlu.nlu.bundle import FILES, FORMAT, TRANSFORMER_FILES, BundleError
 from robot_nlu.nlu.decoding import iob_transitions, viterbi, viterbi_one_run_per_slot
 from robot_nlu.nlu.parser import Parser, slots_from_tags
 
@@ -33,7 +33,9 @@ def test_bundle_round_trips(tiny, tmp_path):
     manifest = json.loads((folder / "manifest.json").read_text())
     assert manifest["format"] == FORMAT and "torch" in manifest["versions"]
     # What training writes is what the loader accepts: no pickle, nothing unlisted.
-    assert sorted(p.name for p in folder.iterdir()) == sorted(FILES + ("manifest.json",))
+    # (a recurrent bundle: the transformer family's two files are not there)
+    assert sorted(p.name for p in folder.iterdir()) == sorted(
+        tuple(f for f in FILES if f not in TRANSFORMER_FILES) + ("manifest.json",))
 
 
 def test_approach_one_drops_slots_the_action_may_not_carry(tiny):

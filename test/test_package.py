@@ -64,3 +64,11 @@ def test_every_private_parameter_of_the_nodes_is_in_the_readme():
         used |= set(re.findall(r'get_param\("(~[a-z_]+)"', path.read_text()))
     assert {"~call_wait", "~queue_size", "~accept_container_init"} <= used
     assert sorted(p for p in used if f"`{p}`" not in readme) == []
+
+
+def test_a_shipped_bundle_is_found_by_its_name_as_well_as_by_its_path():
+    from robot_nlu.paths import model_folder, models_dir
+    assert model_folder("", "fbm3") == str(models_dir() / "fbm3")
+    assert model_folder("gpsr-separate") == str(models_dir() / "gpsr-separate")
+    assert model_folder("some/where/else") == "some/where/else"
+    assert model_folder("no-such-bundle") == "no-such-bundle"  # Parser.load says what is wrong

@@ -22,9 +22,19 @@ def test_quick_report_has_every_table_and_the_peers(tmp_path):
     assert set(tables["architecture"]) == {"LSTM", "DLSTM", "BLSTM", "DBLSTM 2x8", "DBLSTM 2x16"}
     assert all(0.0 <= r["action"][0] <= 1.0 for r in tables["vectors"].values())
     peers = results["peers"]["gpsr"]
-    ours = "robot_nlu (default config, same data)"
-    separate = "robot_nlu, the paper's separate networks (same data)"
-    assert {ours, separate, "crf+logreg", "spacy textcat+ner", "robot_nlu (shipped model, its own larger split)"} == set(peers)
+    ours = "robot_nlu, LSTM family, joint (same data)"
+    separate = "robot_nlu, LSTM family, the paper's separate networks (same data)"
+    paper = "the paper's final configuration (LSTM 1x16 action, DBLSTM 2x16 slots, GloVe)"
+    minilm = "robot_nlu, MiniLM family, joint (same data)"
+    assert {ours, separate, paper, minilm, "crf+logreg", "spacy textcat+ner",
+            "robot_nlu, shipped models/gpsr (its own larger split)"} <= set(peers)
+    # The generalisation table: every system on real commands and the held-out thirds.
+    assert "### Generalisation" in text
+    for row in peers.values():
+        assert {"gpsr_dev", "huric_rockin1", "test_templates", "test_vocab"} <= set(row)
+    # The paper's figure of each row beside ours, and a sentence on where we agree.
+    assert "| one-hot | " in text and " | 0.826 | " in text and "| DBLSTM 2x16 | " in text
+    assert "the paper" in text.split("### Word vectors")[1].split("###")[0]
     assert peers["crf+logreg"]["phrase_level"]["action_accuracy"] > 0.5
     assert peers[ours]["train_seconds"] > 0 and 0.0 <= peers[ours]["phrase_level"]["slot_f1"] <= 1.0
     assert "Produced by `python -m robot_nlu report`" in text

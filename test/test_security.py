@@ -6,6 +6,7 @@ import pickle
 import shutil
 import subprocess
 import sys
+from importlib.util import find_spec
 
 import numpy as np
 import pytest
@@ -13,8 +14,8 @@ import torch
 from sklearn.svm import SVC
 
 from robot_nlu import cli
-from robot_nlu.nlu.bundle import (FILES, FORMAT, MANIFEST, WEIGHTS, BundleError, check_bundle, load_weights,
-                                  save_weights, sha256)
+from robot_nlu.nlu.bundle import (FILES, FORMAT, MANIFEST, TRANSFORMER_FILES, WEIGHTS, BundleError, check_bundle,
+                                  load_weights, save_weights, sha256)
 from robot_nlu.nlu.parser import Parser
 from robot_nlu.nlu.rejection import METHODS, OtherRejector, RbfSvm
 from robot_nlu.paths import models_dir
@@ -37,9 +38,10 @@ def marker(tmp_path):
 
 @pytest.fixture
 def bundle(tmp_path):
-    """A copy of the shipped GPSR bundle to tamper with."""
+    """A copy of the shipped GPSR bundle of the recurrent family to tamper with (test_minilm
+    tampers with the transformer's files)."""
     folder = tmp_path / "bundle"
-    shutil.copytree(models_dir() / "gpsr", folder)
+    shutil.copytree(models_dir() / "gpsr-lstm", folder)
     return folder
 
 
@@ -249,16 +251,25 @@ def test_the_issue_reproduction_runs_no_code(case, bundle, marker):
 
 
 def test_shipped_bundles_hold_no_pickle_and_pass_the_check():
-    for name in ("gpsr", "fbm3", "gpsr-separate", "fbm3-separate"):
+    shipped = sorted(p.name for p in models_dir().iterdir() if p.is_dir())
+    assert {"gpsr", "fbm3", "gpsr-lstm", "fbm3-lstm", "gpsr-separate", "fbm3-separate"} <= set(shipped)
+    for name in shipped:
         folder = models_dir() / name
         manifest = check_bundle(folder)
         assert manifest["format"] == FORMAT == 3
-        assert set(manifest["files"]) == set(FILES)
-        assert {p.name for p in folder.iterdir()} == set(FILES) | {MANIFEST}
-        assert ("converted" in manifest) == name.endswith("-separate")  # the defaults trained as format 3
+        transformer = json.loads((folder / "config.json").read_text()).get("encoder") == "minilm"
+        files = set(FILES) - (set() if transformer else set(TRANSFORMER_FILES))
+        assert set(manifest["files"]) == files
+        assert {p.name for p in folder.iterdir()} == files | {MANIFEST}
+        assert ("converted" in manifest) == name.endswith("-separate")  # the others trained as format 3
         for arrays_file in ("rejector.npz", WEIGHTS):
             with np.load(folder / arrays_file, allow_pickle=False) as arrays:
                 assert all(arrays[k].dtype.kind == "f" for k in arrays.files)
+        if transformer and find_spec("onnx"):
+            import onnx
+            graph = onnx.load(str(folder / "transformer.onnx")).graph
+            # standard operators only: nothing that would need a library of custom code
+            assert {n.domain for n in graph.node} == {""}
 
 
 def test_the_shipped_separate_networks_were_converted_not_retrained():

@@ -9,6 +9,7 @@ import torch
 from robot_nlu.data.domain import load_domain
 from robot_nlu.data.records import Command, Instruction, Slot
 from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary
+from robot_nlu.nlu.encoder_config import TransformerConfig
 from robot_nlu.nlu.features import Featurizer
 from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, Tagger
 from robot_nlu.nlu.parser import REFERRED_LATER, detector_phrases
@@ -54,7 +55,8 @@ def test_the_plain_dict_a_bundle_stores_reads_back_into_the_same_config():
 
 def test_every_config_field_has_a_check_and_every_check_a_field():
     assert set(SETTINGS) == {f.name for f in fields(TrainConfig)}
-    for section, record in (("data", DataConfig), ("embeddings", EmbeddingsConfig), ("training", TrainingConfig)):
+    for section, record in (("data", DataConfig), ("embeddings", EmbeddingsConfig), ("training", TrainingConfig),
+                            ("transformer", TransformerConfig)):
         assert set(SETTINGS[section]) == {f.name for f in fields(record)}
     for rules in SETTINGS["models"].values():
         assert set(rules) == {f.name for f in fields(EncoderConfig)}
@@ -128,14 +130,32 @@ def test_a_bundle_stores_what_training_measured(tiny):
     assert TrainConfig.from_dict(config["train_config"]).training.threads == 1
 
 
+def test_speed_measured_on_a_bundle_joins_its_card_and_the_bundle_stays_intact(tiny, tmp_path):
+    import shutil
+
+    from robot_nlu.nlu.bundle import check_bundle, write_card_section
+    folder = tmp_path / "b"
+    shutil.copytree(tiny[0], folder)
+    write_card_section(folder, "Speed and size", "p50 1 ms")
+    write_card_section(folder, "Speed and size", "p50 2 ms")  # measured again: replaced, not added
+    card = (folder / "METRICS.md").read_text()
+    assert card.count("## Speed and size") == 1 and "p50 2 ms" in card and "## Config" in card
+    check_bundle(folder)
+
+
 @pytest.mark.parametrize("domain", ["gpsr", "fbm3"])
 def test_a_shipped_bundles_train_config_reads_back_and_describes_its_networks(domain):
-    config = json.loads((models_dir() / domain / "config.json").read_text())
-    cfg = TrainConfig.from_dict(config["train_config"])
-    assert cfg.domain == domain
-    assert config["architecture"] == cfg.architecture == "joint"
-    assert {name: cfg.models[name] for name in config["models"]} == {
-        name: EncoderConfig.from_dict(m) for name, m in config["models"].items()}
+    lstm = json.loads((models_dir() / f"{domain}-lstm" / "config.json").read_text())
+    cfg = TrainConfig.from_dict(lstm["train_config"])
+    assert cfg.domain == domain and lstm.get("encoder", "lstm") == cfg.encoder == "lstm"  # (saved before the key)
+    assert lstm["architecture"] == cfg.architecture == "joint"
+    assert {name: cfg.models[name] for name in lstm["models"]} == {
+        name: EncoderConfig.from_dict(m) for name, m in lstm["models"].items()}
+    # the default, the MiniLM family: the transformer's settings in the encoder's place
+    minilm = json.loads((models_dir() / domain / "config.json").read_text())
+    cfg = TrainConfig.from_dict(minilm["train_config"])
+    assert cfg.domain == domain and minilm["encoder"] == cfg.encoder == "minilm"
+    assert TransformerConfig.from_dict(minilm["models"]["encoder"]) == cfg.transformer
 
 
 def test_a_config_stored_before_the_joint_architecture_reads_with_the_default_encoder():

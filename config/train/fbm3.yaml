@@ -1,4 +1,5 @@
-# Default FBM3 model (joint architecture): `python -m robot_nlu train --config config/train/fbm3.yaml --out models/fbm3`
+# FBM3, the LSTM family (joint architecture), shipped as models/fbm3-lstm (the default before the MiniLM family):
+# `python -m robot_nlu train --config config/train/fbm3.yaml --out models/fbm3-lstm`
 domain: fbm3
 arena: default
 seed: 1

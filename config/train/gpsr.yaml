@@ -1,4 +1,5 @@
-# Default GPSR model (joint architecture): `python -m robot_nlu train --config config/train/gpsr.yaml --out models/gpsr`
+# GPSR, the LSTM family (joint architecture), shipped as models/gpsr-lstm (the default before the MiniLM family):
+# `python -m robot_nlu train --config config/train/gpsr.yaml --out models/gpsr-lstm`
 domain: gpsr
 arena: default
 seed: 1

@@ -200,6 +200,14 @@ def cmd_bench(args) -> int:
     elif args.what == "latency":
         result = bench.bench_latency(args.model or _default_model(args.domain), args.repeats, args.threads,
                                      peers=args.peers, backend=args.backend)
+        if args.card:
+            from robot_nlu.nlu.bundle import write_card_section
+            write_card_section(result["model"], "Speed and size", bench.latency_card(result))
+        if args.beside:
+            result = {"models": {result["model"]: result, **bench.beside("latency", args.beside, args.repeats, (
+                "--threads", str(args.threads), "--backend", args.backend, *(["--card"] if args.card else [])))}}
+    elif args.what == "int8":
+        result = bench.bench_int8(args.repeats)
     elif args.what == "split":
         result = bench.bench_split(args.model or _default_model(args.domain), args.gold or [])
     elif args.what == "speech":
@@ -214,6 +222,8 @@ def cmd_bench(args) -> int:
     else:
         from robot_nlu.ros.service_bench import bench_ros
         result = bench_ros(args.model or _default_model(args.domain), args.repeats)
+        if args.beside:
+            result = {"models": {result["model"]: result, **bench.beside("ros", args.beside, args.repeats)}}
     bench.print_json(result, args.json)
     return 0
 
@@ -258,8 +268,12 @@ def cmd_fbm3(args) -> int:
 
 
 def cmd_report(args) -> int:
-    from robot_nlu.evaluation.report import run_report
+    from robot_nlu.evaluation.report import rerun_peers, run_report
     out = args.out or ("reports/quick" if not args.full else "reports")
+    if args.peers_only:
+        results = rerun_peers(out, tuple(args.domains), command="python -m robot_nlu " + " ".join(sys.argv[1:]))
+        print(f"report ({results['mode']}, peers again in {results['peers_rerun']['seconds']} s) -> {out}/README.md")
+        return 0
     results = run_report(out, quick=not args.full, domains=tuple(args.domains), progress=not args.quiet,
                          peers=not args.no_peers, command="python -m robot_nlu " + " ".join(sys.argv[1:]))
     print(f"report ({results['mode']}, {results['seconds']} s) -> {out}/README.md")
@@ -345,7 +359,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     b = sub.add_parser("bench", help="benchmarks that print numbers (also as JSON with --json)")
     b.add_argument("what", choices=("generator", "latency", "split", "speech", "ros", "soak", "hostile",
-                                        "hostile-ros", "competition", "dialogue"))
+                                        "hostile-ros", "competition", "dialogue", "int8"))
     b.add_argument("--limit", type=int, default=0, help="speech: at most this many sentences per gold file")
     b.add_argument("--engine", choices=("whisper", "pocketsphinx"), default="whisper", help="speech: recogniser")
     b.add_argument("--domain", default="gpsr")
@@ -357,6 +371,10 @@ def build_parser() -> argparse.ArgumentParser:
                                    "CompetitionTemplate folder works)")
     b.add_argument("--repeats", type=int, default=300)
     b.add_argument("--threads", type=int, default=1, help="torch threads for in-process parsing")
+    b.add_argument("--beside", nargs="*", metavar="MODEL",
+                   help="latency, ros: measure these bundles too, in the same run (e.g. gpsr-lstm)")
+    b.add_argument("--card", action="store_true",
+                   help="latency: also write the numbers into the bundle's METRICS.md (section \"Speed and size\")")
     b.add_argument("--peers", action="store_true", help="latency: also time the spaCy and CRF peers (ratios)")
     b.add_argument("--backend", choices=("auto", "onnx", "numpy"), default="auto",
                    help="latency: how the networks run (auto: ONNX Runtime where installed, else numpy)")
@@ -392,6 +410,9 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--full", action="store_true", help="the paper's sizes (about an hour); default is quick mode")
     q.add_argument("--domains", nargs="+", default=["gpsr", "fbm3"])
     q.add_argument("--no-peers", action="store_true")
+    q.add_argument("--peers-only", action="store_true",
+                   help="train the peers and the generalisation table again on the split of the report in --out, "
+                        "keeping its paper tables")
     q.add_argument("--quiet", action="store_true")
     q.set_defaults(func=cmd_report)
 
@@ -404,6 +425,9 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     args.argv = list(sys.argv[1:] if argv is None else argv)
+    if getattr(args, "model", None):  # --model gpsr-minilm: the shipped bundle of that name
+        from robot_nlu.paths import model_folder
+        args.model = model_folder(args.model)
     try:
         return args.func(args)
     except BrokenPipeError:  # `parse | head -1`: the reader has what it wanted

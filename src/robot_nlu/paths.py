@@ -34,3 +34,14 @@ def models_dir() -> Path:
 
 def data_dir() -> Path:
     return package_root() / "data"
+
+
+def model_folder(model: str, domain: str = "gpsr") -> str:
+    """The bundle folder a user means: empty, the domain's default (models/DOMAIN); a name of
+    a shipped bundle that is no folder here ("gpsr-minilm"), models/NAME; else the path."""
+    if not model:
+        return str(models_dir() / domain)
+    shipped = models_dir() / model
+    if not Path(model).is_dir() and os.sep not in model and shipped.is_dir():
+        return str(shipped)
+    return model

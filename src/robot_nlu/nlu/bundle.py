@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 import pickle
 import platform
 import re
@@ -43,8 +44,11 @@ WEIGHTS, FORMAT_2_WEIGHTS = "weights.npz", "weights.pt"
 # What the loader reads, then what it never reads but training writes for people.
 LOADED = ("config.json", "vocab.json", "pretrained.npy", "pretrained.json", WEIGHTS,
           "rejector.json", "rejector.npz")
-FILES = LOADED + ("curves.json", "metrics.json", "METRICS.md")
-FORMAT_2_FILES = tuple(FORMAT_2_WEIGHTS if f == WEIGHTS else f for f in FILES)
+# A transformer bundle's encoder: its int8 ONNX graph (a graph of standard operators, no code)
+# and its WordPiece tokenizer (JSON). Read where config.json names the minilm encoder.
+TRANSFORMER_FILES = ("transformer.onnx", "tokenizer.json")
+FILES = LOADED + TRANSFORMER_FILES + ("curves.json", "metrics.json", "METRICS.md")
+FORMAT_2_FILES = tuple(FORMAT_2_WEIGHTS if f == WEIGHTS else f for f in FILES if f not in TRANSFORMER_FILES)
 FORMAT_1_REJECTOR = "rejector.joblib"  # a pickle: never loaded, only recognised and refused
 _SHA256 = re.compile(r"^[0-9a-f]{64}$")
 
@@ -186,14 +190,21 @@ def save(parser: "Parser", folder: str | Path, provenance: Provenance) -> dict:
     # (format 2) would be unlisted files, and the new bundle refused.
     (out / FORMAT_1_REJECTOR).unlink(missing_ok=True)
     (out / FORMAT_2_WEIGHTS).unlink(missing_ok=True)
+    for name in TRANSFORMER_FILES:  # an earlier transformer bundle's, written again below if this is one
+        (out / name).unlink(missing_ok=True)
     files = parser.pretrained.save(out)
     d = parser.domain
     joint = getattr(parser, "joint", None)
     if joint is not None:
         networks = {"joint": joint.state}
         config = {"architecture": "joint", "models": {"encoder": joint.encoder.cfg.to_dict()}, "crf": False,
-                  "approach": 1}
+                  "approach": 1, "encoder": "lstm"}
         slot_tags = joint.slot_tags
+        if hasattr(joint.encoder, "pieces"):  # the transformer family
+            config["encoder"] = "minilm"
+            (out / "transformer.onnx").write_bytes(joint.encoder.model_bytes())
+            (out / "tokenizer.json").write_text(joint.encoder.pieces.json, encoding="utf-8")
+            files += list(TRANSFORMER_FILES)
     else:
         any_tagger = next(iter(parser.taggers.values()))
         networks = {"splitter": parser.splitter.state, "detector": parser.detector.state,
@@ -231,6 +242,28 @@ def load(folder: str | Path, backend: str = "auto", threads: int = 1) -> "Parser
     # What a bundle's JSON or arrays of the wrong shape raise while the models are built.
     except (KeyError, IndexError, TypeError, AttributeError, ValueError, RuntimeError, OSError) as exc:
         raise BundleError(f"{folder}: cannot build the models from this bundle ({exc})") from exc
+
+
+def write_card_section(folder: str | Path, title: str, text: str) -> None:
+    """Puts ``## title`` with ``text`` into the bundle's METRICS.md (in place of an earlier
+    section of that title) and the card's new checksum into the manifest: measurements made on
+    the bundle as shipped (`bench latency --card`) join the scores training wrote."""
+    folder = Path(folder)
+    manifest = check_bundle(folder)
+    card = (folder / "METRICS.md").read_text(encoding="utf-8")
+    # An earlier section of that title, up to the next section of its level or the end.
+    card = re.sub(rf"^## {re.escape(title)}\n.*?(?=^## |\Z)", "", card, flags=re.MULTILINE | re.DOTALL)
+    card = card.rstrip("\n") + f"\n\n## {title}\n\n" + text.strip("\n") + "\n"
+    _replace(folder / "METRICS.md", card)
+    manifest["files"]["METRICS.md"] = hashlib.sha256(card.encode("utf-8")).hexdigest()
+    _replace(folder / MANIFEST, json.dumps(manifest, indent=2) + "\n")
+
+
+def _replace(path: Path, text: str) -> None:
+    """``path`` holds ``text``, or its old content if writing failed half way."""
+    part = path.with_name(path.name + ".part")
+    part.write_text(text, encoding="utf-8")
+    os.replace(part, path)
 
 
 def train_config(folder: str | Path) -> dict:
@@ -338,7 +371,9 @@ def _build(folder: Path, backend: str, threads: int) -> "Parser":
         raise BundleError(f"{folder}/rejector.json: made for {rejector.n_actions} actions, the domain has "
                           f"{len(domain.actions)}")
     if config.get("architecture", "separate") == "joint":
-        joint = InferenceJoint(encoder("encoder", network("joint")), network("joint"), SPLIT_TAGS, vocab["slot_tags"])
+        state = network("joint")
+        joint = InferenceJoint(transformer(folder, config, threads) if config.get("encoder") == "minilm"
+                               else encoder("encoder", state), state, SPLIT_TAGS, vocab["slot_tags"])
         _check_joint_shapes(featurizer, joint, len(domain.labels))
         return JointParser(domain, featurizer, pretrained, joint, rejector)
 
@@ -352,6 +387,19 @@ def _build(folder: Path, backend: str, threads: int) -> "Parser":
     _check_shapes(featurizer, splitter, detector, taggers, len(domain.labels))
     return Parser(domain, featurizer, pretrained, splitter, detector, taggers, rejector,
                   marks_referred=bool(config.get("detector_marks_referred", False)))
+
+
+def transformer(folder: Path, config: dict, threads: int):
+    """The transformer encoder of a minilm bundle (``onnx_transformer.TransformerRuntime``)."""
+    from robot_nlu.nlu.encoder_config import TransformerConfig
+    from robot_nlu.nlu.onnx_transformer import TransformerRuntime
+    listed = _read_manifest(folder)["files"]
+    for name in TRANSFORMER_FILES:
+        if name not in listed:
+            raise BundleError(f"{folder / MANIFEST}: a minilm bundle, but {name} is not listed")
+    return TransformerRuntime(TransformerConfig.from_dict(config["models"]["encoder"]),
+                              (folder / "transformer.onnx").read_bytes(),
+                              (folder / "tokenizer.json").read_text(encoding="utf-8"), threads)
 
 
 def _check_shapes(featurizer, splitter, detector, taggers, n_labels: int) -> None:

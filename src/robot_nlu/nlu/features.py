@@ -19,6 +19,8 @@ class Features:
     pre: np.ndarray        # (B, T) pretrained-table ids (0 = none)
     chars: np.ndarray      # (B, T, C)
     lengths: np.ndarray    # (B,)
+    # The words themselves, for an encoder that cuts them into its own pieces (``subwords``).
+    tokens: Optional[Sequence[Sequence[str]]] = None
 
 
 @dataclass
@@ -69,7 +71,7 @@ class Featurizer:
         if word_dropout and rng is not None:
             drop = (rng.random(words.shape) < word_dropout) & (words > 1)
             words[drop] = unk
-        return Features(words, pre, chars, np.array(lengths, np.int64))
+        return Features(words, pre, chars, np.array(lengths, np.int64), sequences)
 
     def batch(self, sequences: Sequence[Sequence[str]], word_dropout: float = 0.0,
               rng: Optional[np.random.Generator] = None):

@@ -215,6 +215,16 @@ class InferenceEncoder:
         """Per-token outputs (B, T, out)."""
         return self.recurrent(self.inputs(f), f.lengths)[0]
 
+    def span_vector(self, out: np.ndarray, a: int, e: int) -> np.ndarray:
+        """What the action head reads of the words [a, e) of one instruction's states ``out``
+        (``models.Encoder.span_pool``): the forward state at the last word, the backward state
+        at the first, and the max over the words."""
+        last = out[e - 1]
+        if self.cfg.bidirectional:
+            h = out.shape[-1] // 2
+            last = np.concatenate([last[:h], out[a, h:]])
+        return np.concatenate([last, out[a:e].max(axis=0)])
+
     def pooled(self, f: Features) -> np.ndarray:
         """(B, 2 out): the final states and the max over each sequence's tokens."""
         x, final = self.recurrent(self.inputs(f), f.lengths)
@@ -301,15 +311,8 @@ class InferenceJoint:
     def action_scores(self, out: np.ndarray, spans: Sequence[tuple[int, int]]) -> np.ndarray:
         """Raw action scores (spans, labels) of token spans of one instruction."""
         w, b = self.action
-        h = out.shape[-1] // 2 if self.encoder.cfg.bidirectional else None
-        rows = []
-        for a, e in spans:
-            if e <= a:  # an empty phrase: no words, no evidence
-                rows.append(np.zeros(w.shape[0], np.float32))
-                continue
-            last = out[e - 1]
-            final = np.concatenate([last[:h], out[a, h:]]) if h is not None else last
-            rows.append(np.concatenate([final, out[a:e].max(axis=0)]))
+        # An empty phrase: no words, no evidence.
+        rows = [self.encoder.span_vector(out, a, e) if e > a else np.zeros(w.shape[0], np.float32) for a, e in spans]
         return np.stack(rows) @ w + b if rows else np.zeros((0, len(b)), np.float32)
 
     def slot_tags_of(self, out: np.ndarray, spans: Sequence[tuple[int, int]]) -> list[list[int]]:
@@ -322,5 +325,10 @@ def joint_from_module(joint, pretrained: Optional[np.ndarray], unknown_word: int
                       threads: int = 1) -> InferenceJoint:
     """The joint network to parse with, from a trained ``models.JointModel``."""
     state = network_state(joint)
-    encoder = InferenceEncoder(joint.encoder.cfg, state, pretrained, unknown_word, backend=backend, threads=threads)
+    if hasattr(joint.encoder, "export_int8"):  # the transformer: its int8 graph; the heads' arrays
+        from robot_nlu.nlu.onnx_transformer import TransformerRuntime
+        encoder = TransformerRuntime(joint.encoder.cfg, joint.encoder.export_int8(), joint.encoder.pieces.json, threads)
+        state = {k: v for k, v in state.items() if not k.startswith("encoder.")}
+    else:
+        encoder = InferenceEncoder(joint.encoder.cfg, state, pretrained, unknown_word, backend=backend, threads=threads)
     return InferenceJoint(encoder, state, joint.split_tags, joint.slot_tags)

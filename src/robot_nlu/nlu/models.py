@@ -31,12 +31,14 @@ class Batch:
     chars: torch.Tensor       # (B, T, C)
     lengths: torch.Tensor     # (B,)
     mask: torch.Tensor        # (B, T) bool
+    tokens: Optional[Sequence[Sequence[str]]] = None   # the words (``Features.tokens``)
 
     @classmethod
     def from_features(cls, f: Features) -> "Batch":
         lengths = torch.from_numpy(f.lengths)
         mask = torch.arange(f.words.shape[1])[None, :] < lengths[:, None]
-        return cls(torch.from_numpy(f.words), torch.from_numpy(f.pre), torch.from_numpy(f.chars), lengths, mask)
+        return cls(torch.from_numpy(f.words), torch.from_numpy(f.pre), torch.from_numpy(f.chars), lengths, mask,
+                   f.tokens)
 
 
 def frozen_table(vectors: Optional[np.ndarray]) -> Optional[nn.Embedding]:
@@ -44,6 +46,12 @@ def frozen_table(vectors: Optional[np.ndarray]) -> Optional[nn.Embedding]:
     if vectors is None or vectors.shape[1] <= 1:
         return None
     return nn.Embedding.from_pretrained(torch.tensor(vectors, dtype=torch.float32), freeze=True, padding_idx=0)
+
+
+def inside(seq: torch.Tensor, starts: torch.Tensor, ends: torch.Tensor) -> torch.Tensor:
+    """(S, T) bool: which positions of each row of ``seq`` lie in its span [start, end)."""
+    t = torch.arange(seq.shape[1])[None, :]
+    return (t >= starts[:, None]) & (t < ends[:, None])
 
 
 class Encoder(nn.Module):
@@ -97,6 +105,24 @@ class Encoder(nn.Module):
         masked = out.masked_fill(~b.mask.unsqueeze(-1), -1e4)
         pooled = torch.cat([final, masked.max(dim=1).values], dim=-1)
         return self.drop(out), self.drop(pooled)
+
+    def span_pool(self, out: torch.Tensor, rows: torch.Tensor, starts: torch.Tensor, ends: torch.Tensor) -> torch.Tensor:
+        """(spans, 2 out) for token spans [start, end) of the instructions ``rows``: the forward
+        state at the span's last word, the backward state at its first (bidirectional), and the
+        max over its words."""
+        seq = out[rows]                                                    # (S, T, D)
+        pooled = seq.masked_fill(~inside(seq, starts, ends).unsqueeze(-1), -1e4).max(dim=1).values
+        last = seq[torch.arange(len(rows)), ends - 1]
+        if self.cfg.bidirectional:
+            h = seq.shape[-1] // 2
+            first = seq[torch.arange(len(rows)), starts]
+            final = torch.cat([last[:, :h], first[:, h:]], dim=-1)
+        else:
+            final = last
+        return torch.cat([final, pooled], dim=-1)
+
+    def param_groups(self, lr: float) -> list[dict]:
+        return [{"params": [p for p in self.parameters() if p.requires_grad], "lr": lr}]
 
 
 class ActionDetector(nn.Module):
@@ -155,25 +181,6 @@ class Tagger(nn.Module):
                           self.tags, one_run_per_slot)
 
 
-def span_pool(out: torch.Tensor, rows: torch.Tensor, starts: torch.Tensor, ends: torch.Tensor,
-              bidirectional: bool) -> torch.Tensor:
-    """(spans, 2 out) for token spans [start, end) of the instructions ``rows``: the forward
-    state at the span's last word, the backward state at its first (bidirectional), and the
-    max over its words."""
-    seq = out[rows]                                                    # (S, T, D)
-    t = torch.arange(seq.shape[1])[None, :]
-    inside = (t >= starts[:, None]) & (t < ends[:, None])
-    pooled = seq.masked_fill(~inside.unsqueeze(-1), -1e4).max(dim=1).values
-    last = seq[torch.arange(len(rows)), ends - 1]
-    if bidirectional:
-        h = seq.shape[-1] // 2
-        first = seq[torch.arange(len(rows)), starts]
-        final = torch.cat([last[:, :h], first[:, h:]], dim=-1)
-    else:
-        final = last
-    return torch.cat([final, pooled], dim=-1)
-
-
 class JointModel(nn.Module):
     """One encoder pass over the whole instruction and three heads on it: phrase boundaries
     (B/I/O per word), the action of each phrase (from its words' states, which have seen the
@@ -194,8 +201,13 @@ class JointModel(nn.Module):
     def heads(self, out: torch.Tensor, spans) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """(boundary emissions, slot emissions, action scores of ``spans``: (row, start, end) triples)."""
         rows, starts, ends = (torch.tensor(c, dtype=torch.long) for c in zip(*spans))
-        pooled = span_pool(out, rows, starts, ends, self.encoder.cfg.bidirectional)
+        pooled = self.encoder.span_pool(out, rows, starts, ends)
         return self.boundary(out), self.slots(out), self.action(pooled)
+
+    def param_groups(self, lr: float) -> list[dict]:
+        """The encoder's parameters at its own rate (a pretrained one learns slowly), the heads' at ``lr``."""
+        heads = [p for name, p in self.named_parameters() if not name.startswith("encoder.")]
+        return self.encoder.param_groups(lr) + [{"params": heads, "lr": lr}]
 
     def loss(self, b: Batch, split_gold: torch.Tensor, slot_gold: torch.Tensor, spans, labels: torch.Tensor):
         boundary, slots, actions = self.heads(self(b), spans)

@@ -368,11 +368,11 @@ def _stages(mode: str, domain: str, cancel: Cancel):
         from robot_nlu.nlu.bundle import BundleError
         from robot_nlu.nlu.parser import Parser
         from robot_nlu.nlu.runtime import tune_for_parsing
-        from robot_nlu.paths import models_dir
+        from robot_nlu.paths import model_folder
         from robot_nlu.ros.stages import LocalStages
         threads = rospy.get_param("~threads", 1)
         tune_for_parsing(threads)
-        model = rospy.get_param("~model", "") or str(models_dir() / domain)
+        model = model_folder(rospy.get_param("~model", ""), domain)
         try:
             parser = Parser.load(model, threads=threads)
             parser.ground_in(_grounding_arena(model))

@@ -11,7 +11,7 @@ from robot_nlu.nlu.bundle import BundleError
 from robot_nlu.nlu.grounding import arena_for
 from robot_nlu.nlu.parser import Parser
 from robot_nlu.nlu.runtime import limit_malloc_arenas, tune_for_parsing
-from robot_nlu.paths import models_dir
+from robot_nlu.paths import model_folder
 from robot_nlu.ros.convert import bounded, parse_handler, safe_parse
 from robot_nlu.ros.master_watch import watch_master
 from robot_nlu.ros.stages import LocalStages, serve_stages
@@ -22,7 +22,7 @@ def main():
     limit_malloc_arenas()
     rospy.init_node("robot_nlu")
     domain = rospy.get_param("~domain", "gpsr")
-    model = rospy.get_param("~model", "") or str(models_dir() / domain)
+    model = model_folder(rospy.get_param("~model", ""), domain)
     extra = rospy.get_param("~extra_models", {})  # {"fbm3": "/path/to/models/fbm3"}
     threads = rospy.get_param("~threads", 1)
     tune_for_parsing(threads)

@@ -11,6 +11,8 @@ if TYPE_CHECKING:  # train.py imports this module
 
 ARCHITECTURE_WORDS = {"joint": "one encoder over the instruction, three heads",
                       "separate": "the paper's splitter, detector and tagger networks"}
+ENCODER_WORDS = {"lstm": "the paper's recurrent family over word vectors",
+                 "minilm": "all-MiniLM-L6-v2 fine-tuned, shipped as an int8 ONNX graph"}
 
 
 def _fmt(v):
@@ -36,6 +38,7 @@ def render_card(domain: str, cfg: TrainConfig, metrics: TrainMetrics, command: s
              f"Trained by: `{command or '(library call)'}`", "",
              f"Training time: {metrics.train_seconds} s on this machine; seed {cfg.seed}; "
              f"embeddings {embeddings}; architecture {cfg.architecture} ({ARCHITECTURE_WORDS[cfg.architecture]}); "
+             f"encoder {cfg.encoder} ({ENCODER_WORDS[cfg.encoder]}); "
              f"approach {cfg.approach}; CRF {cfg.crf}; "
              f"rejection {cfg.rejection} -> {metrics.rejection_method}.", "",
              "Data sizes: " + ", ".join(f"{k} {v}" for k, v in metrics.sizes.items()), "",

@@ -7,7 +7,7 @@ from pathlib import Path
 from typing import Optional
 
 from robot_nlu.data.yamlfile import Checker, load_mapping
-from robot_nlu.nlu.encoder_config import CELL_NAMES, EncoderConfig
+from robot_nlu.nlu.encoder_config import CELL_NAMES, ENCODER_FAMILIES, EncoderConfig, TransformerConfig
 from robot_nlu.nlu.rejection import METHODS
 
 
@@ -75,13 +75,19 @@ class TrainConfig:
     crf: bool = False
     rejection: str = "auto"      # svm (the paper's), svm_scores, class (explicit other label), or auto
     architecture: str = "separate"
+    # lstm: the paper's family, ``models``; minilm: the pretrained transformer under the joint
+    # heads, ``transformer`` (joint architecture only)
+    encoder: str = "lstm"
     models: dict[str, EncoderConfig] = field(default_factory=_default_models)
+    transformer: TransformerConfig = field(default_factory=TransformerConfig)
     training: TrainingConfig = field(default_factory=TrainingConfig)
 
     @classmethod
     def load(cls, path: str | Path, **overrides) -> "TrainConfig":
         data, check = load_mapping(path, "a training config")
         cfg = cls.from_dict(_merged(check, data, SETTINGS, asdict(cls())))
+        if cfg.encoder != "lstm" and cfg.architecture != "joint":
+            check.fail(data, "encoder", f"encoder {cfg.encoder} runs under the joint heads: set architecture: joint")
         for k, v in overrides.items():
             if v is not None:
                 setattr(cfg, k, v)
@@ -94,6 +100,7 @@ class TrainConfig:
                       # a config stored before the joint architecture has no "encoder": the default's
                       "models": {**_default_models(),
                                  **{name: EncoderConfig.from_dict(m) for name, m in d["models"].items()}},
+                      "transformer": TransformerConfig.from_dict(d.get("transformer")),
                       "training": TrainingConfig(**d["training"])})
 
 
@@ -114,6 +121,8 @@ _ENCODER = {"cell": _one_of(*CELL_NAMES), "layers": _whole(1), "hidden": _whole(
 SETTINGS = {
     "domain": _TEXT, "arena": _TEXT, "seed": _whole(0), "approach": _one_of(1, 2), "crf": _FLAG,
     "rejection": _one_of(*METHODS, "auto"), "architecture": _one_of(*ARCHITECTURES),
+    "encoder": _one_of(*ENCODER_FAMILIES),
+    "transformer": {"lr": (float, lambda v: v > 0, "a number above 0"), "dropout": _SHARE, "per_channel": _FLAG},
     "data": {"train": _whole(1), "dev": _whole(1), "test": _whole(1),
              "noise": (float, lambda v: 0 <= v <= 1, "a number from 0 to 1"),
              "typos": (float, lambda v: 0 <= v <= 1, "a number from 0 to 1"),

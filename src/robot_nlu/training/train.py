@@ -13,6 +13,7 @@ from robot_nlu.evaluation.harness import evaluate_parser
 from robot_nlu.evaluation.metrics import Metrics
 from robot_nlu.nlu.bundle import Provenance, check_output_folder, save
 from robot_nlu.nlu.inference import from_modules, joint_from_module
+from robot_nlu.nlu.onnx_transformer import TransformerRuntime
 from robot_nlu.nlu.parser import Parser
 from robot_nlu.nlu.rejection import METHODS, OtherRejector
 from robot_nlu.training.card import render_card
@@ -97,14 +98,28 @@ def _train_joint(tr: Trainer, cfg: TrainConfig):
         raise ValueError("the joint architecture has one slot head (approach 1) without a CRF")
     model, curve = tr.train_joint()
     n_act = len(tr.domain.actions)
-    dev = tr.joint_set("dev")
-    _, dev_scores, _ = tr.joint_outputs(model, dev)
+    dev, test = tr.joint_set("dev"), tr.joint_set("test" if "test" in tr.splits else "dev")
+    joint = joint_from_module(model, tr.emb.vectors, tr.feat.unknown_word)
+    if isinstance(joint.encoder, TransformerRuntime):
+        # Calibrated on what ships: the int8 graph's scores, not the float32 model's.
+        def scores(examples):
+            return _span_scores(joint, tr.feat, examples)
+    else:  # the recurrent networks ship as they were trained (float16 storage aside)
+        def scores(examples):
+            return tr.joint_outputs(model, examples)[1]
     is_other = np.array([x == n_act for e in dev for x in e.labels])
-    rejector = OtherRejector(n_act, cfg.rejection).fit(dev_scores, is_other, cfg.seed)
-    parser = JointParser(tr.domain, tr.feat, tr.emb, joint_from_module(model, tr.emb.vectors, tr.feat.unknown_word),
-                         rejector)
-    _, test_scores, _ = tr.joint_outputs(model, tr.joint_set("test" if "test" in tr.splits else "dev"))
-    return parser, {"joint": curve}, test_scores
+    rejector = OtherRejector(n_act, cfg.rejection).fit(scores(dev), is_other, cfg.seed)
+    return JointParser(tr.domain, tr.feat, tr.emb, joint, rejector), {"joint": curve}, scores(test)
+
+
+def _span_scores(joint, featurizer, examples, size: int = 64) -> np.ndarray:
+    """The parser's raw action scores of each example's gold phrase spans, in order."""
+    rows = []
+    for i in range(0, len(examples), size):
+        chunk = examples[i:i + size]
+        states = joint.encode(featurizer.features([list(e.tokens) for e in chunk]))
+        rows += [joint.action_scores(out, e.spans) for out, e in zip(states, chunk)]
+    return np.concatenate(rows) if rows else np.zeros((0, len(joint.action[1])), np.float32)
 
 
 def rejection_scores(rejector: OtherRejector, scores: np.ndarray, truth: np.ndarray) -> dict[str, RejectionScore]:

@@ -44,7 +44,9 @@ def _batches(examples, size, rng, by_length):
 def fit(name: str, model: torch.nn.Module, examples: list, loss_fn: Callable, score_fn: Callable,
         tcfg: TrainingConfig, seed: int, progress: bool, by_length=lambda e: len(e.tokens)) -> list[dict]:
     """Adam with early stopping on the dev score; keeps the best epoch's weights."""
-    opt = torch.optim.Adam([p for p in model.parameters() if p.requires_grad], lr=tcfg.lr)
+    groups = model.param_groups(tcfg.lr) if hasattr(model, "param_groups") else \
+        [{"params": [p for p in model.parameters() if p.requires_grad], "lr": tcfg.lr}]
+    opt = torch.optim.Adam(groups, lr=tcfg.lr)
     rng = random.Random(seed)
     best, best_state, bad, curve = -1.0, None, 0, []
     for epoch in range(1, tcfg.epochs + 1):
@@ -142,7 +144,12 @@ class Trainer:
         self.phrases = {name: phrase_examples(data, self.domain, self.tag_index)
                         for name, data in self.splits.items() if name in ("train", "dev", "test", "test_vocab")}
 
-    def encoder(self, name: str, override: Optional[dict] = None) -> Encoder:
+    def encoder(self, name: str, override: Optional[dict] = None):
+        """The encoder of the network ``name``: the config's recurrent one, or for the joint
+        model's ``encoder`` the pretrained transformer where the config asks for it."""
+        if name == "encoder" and self.cfg.encoder == "minilm":
+            from robot_nlu.nlu.minilm import TransformerEncoder
+            return TransformerEncoder(self.cfg.transformer)
         settings = {**asdict(self.cfg.models[name]), **(override or {})}
         return Encoder(EncoderConfig.from_dict(settings), len(self.words), len(self.feat.chars), self.table)
 
