@@ -27,7 +27,7 @@ def test_quick_report_has_every_table_and_the_peers(tmp_path):
     paper = "the paper's final configuration (LSTM 1x16 action, DBLSTM 2x16 slots, GloVe)"
     minilm = "robot_nlu, MiniLM family, joint (same data)"
     assert {ours, separate, paper, minilm, "crf+logreg", "spacy textcat+ner",
-            "robot_nlu, shipped models/gpsr (its own larger split)"} <= set(peers)
+            "robot_nlu, shipped models/gpsr (trained on its own larger split, scored here)"} <= set(peers)
     # The generalisation table: every system on real commands and the held-out thirds.
     assert "### Generalisation" in text
     for row in peers.values():

@@ -197,7 +197,10 @@ MINILM = "robot_nlu, MiniLM family, joint (same data)"
 # The labels of an earlier report's rows, for reports written before the MiniLM family.
 RENAMED = {"robot_nlu (default config, same data)": OURS,
            "robot_nlu, the paper's separate networks (same data)": SEPARATE,
-           "robot_nlu MiniLM (same data)": MINILM}
+           "robot_nlu MiniLM (same data)": MINILM,
+           **{f"robot_nlu, shipped models/{n} (its own larger split)":
+              f"robot_nlu, shipped models/{n} (trained on its own larger split, scored here)"
+              for n in ("gpsr", "fbm3", "gpsr-lstm", "fbm3-lstm", "gpsr-minilm", "fbm3-minilm")}}
 
 
 def _has_transformers() -> bool:
@@ -258,7 +261,7 @@ def run_peers(ex: Experiments, size: Size, work: Path, command: str) -> dict:
         candidates.append((peer.name, peer, time.perf_counter() - t0))
     for name in (ex.domain, f"{ex.domain}-lstm", f"{ex.domain}-minilm"):  # both families as shipped
         if (models_dir() / name).is_dir():
-            candidates.append((f"robot_nlu, shipped models/{name} (its own larger split)",
+            candidates.append((f"robot_nlu, shipped models/{name} (trained on its own larger split, scored here)",
                                Parser.load(models_dir() / name), None))
     # The whole generated test, then the generalisation table's sets: real commands never
     # trained on, and the generated test's held-out thirds (templates, vocabulary).
