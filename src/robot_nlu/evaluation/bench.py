@@ -126,16 +126,17 @@ def bench_int8(repeats: int = 300) -> dict:
     ONNX Runtime's of the exported graph (what a minilm bundle ships). The pretrained
     weights stand in for fine-tuned ones: the arithmetic, hence the time, is the same."""
     import numpy as np
-    import onnxruntime as ort
     import torch
 
+    from robot_nlu.data.text import tokenize
     from robot_nlu.nlu.encoder_config import TransformerConfig
     from robot_nlu.nlu.minilm import TransformerEncoder
+    from robot_nlu.nlu.onnx_transformer import TransformerRuntime
     torch.set_num_threads(1)
-    enc = TransformerEncoder(TransformerConfig()).eval()
-    options = ort.SessionOptions()
-    options.intra_op_num_threads, options.inter_op_num_threads = 1, 1
-    sessions = {name: ort.InferenceSession(graph, options, providers=["CPUExecutionProvider"])
+    cfg = TransformerConfig()
+    enc = TransformerEncoder(cfg).eval()
+    # The sessions as a parser makes them (one thread), timed on the graph alone.
+    sessions = {name: TransformerRuntime(cfg, graph, enc.pieces.json).session
                 for name, graph in (("onnxruntime float32", enc.export_onnx()), ("onnxruntime int8", enc.export_int8()))}
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # torch announces the API's move to torchao
@@ -152,7 +153,7 @@ def bench_int8(repeats: int = 300) -> dict:
     for name, run in runs.items():
         out[name] = {}
         for n, texts in INSTRUCTIONS.items():
-            batches = [enc.pieces.batch([t.replace(",", " ,").split()]) for t in texts]
+            batches = [enc.pieces.batch([tokenize(t)]) for t in texts]
             for p in batches:
                 run(p.ids, p.mask)
             ms = []

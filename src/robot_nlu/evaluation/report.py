@@ -27,13 +27,17 @@ def paper_figures() -> dict:
     return yaml.safe_load((data_dir() / "paper" / "results.yaml").read_text(encoding="utf-8"))
 
 
-def paper_row(figures: dict, table: str, row: str, hidden: int) -> dict:
-    """The paper's figures ({domain: {task: figure}}) of our row ``row`` of ``table``; our
-    deep bidirectional rows are named by their size (2x{hidden/2}, 2x{hidden}), the paper's by
-    its sizes (2x250, 2x500)."""
+def paper_name(table: str, row: str, hidden: int) -> str:
+    """The paper's name of our row: our deep bidirectional rows are named by their size
+    (2x{hidden/2}, 2x{hidden}), the paper's by its sizes (2x250, 2x500)."""
     if table == "architecture":
-        row = {f"DBLSTM 2x{hidden // 2}": "DBLSTM 2x250", f"DBLSTM 2x{hidden}": "DBLSTM 2x500"}.get(row, row)
-    return figures.get(table, {}).get(row, {})
+        return {f"DBLSTM 2x{hidden // 2}": "DBLSTM 2x250", f"DBLSTM 2x{hidden}": "DBLSTM 2x500"}.get(row, row)
+    return row
+
+
+def paper_row(figures: dict, table: str, row: str, hidden: int) -> dict:
+    """The paper's figures ({domain: {task: figure}}) of our row ``row`` of ``table``."""
+    return figures.get(table, {}).get(paper_name(table, row, hidden), {})
 
 
 @dataclass(frozen=True)
@@ -194,13 +198,6 @@ OURS = "robot_nlu, LSTM family, joint (same data)"
 SEPARATE = "robot_nlu, LSTM family, the paper's separate networks (same data)"
 PAPER_BEST = "the paper's final configuration (LSTM 1x{h} action, DBLSTM 2x{h} slots, GloVe)"
 MINILM = "robot_nlu, MiniLM family, joint (same data)"
-# The labels of an earlier report's rows, for reports written before the MiniLM family.
-RENAMED = {"robot_nlu (default config, same data)": OURS,
-           "robot_nlu, the paper's separate networks (same data)": SEPARATE,
-           "robot_nlu MiniLM (same data)": MINILM,
-           **{f"robot_nlu, shipped models/{n} (its own larger split)":
-              f"robot_nlu, shipped models/{n} (trained on its own larger split, scored here)"
-              for n in ("gpsr", "fbm3", "gpsr-lstm", "fbm3-lstm", "gpsr-minilm", "fbm3-minilm")}}
 
 
 def _has_transformers() -> bool:
@@ -215,11 +212,10 @@ def paper_best_config(ex: Experiments, size: Size):
     from robot_nlu.nlu.encoder_config import EncoderConfig
     from robot_nlu.training.config import EmbeddingsConfig
     glove_only = {"word_dim": 0, "char_dim": 0}
-    archs = _archs(size.hidden)
+    archs = {paper_name("architecture", name, size.hidden): arch for name, arch in _archs(size.hidden).items()}
     final = paper_figures()["final"]
-    models = {**ex.cfg.models,
-              "detector": EncoderConfig(**archs[final["detector"]], **glove_only),
-              "tagger": EncoderConfig(**archs[final["tagger"].replace("2x500", f"2x{size.hidden}")], **glove_only)}
+    models = {**ex.cfg.models, "detector": EncoderConfig(**archs[final["detector"]], **glove_only),
+              "tagger": EncoderConfig(**archs[final["tagger"]], **glove_only)}
     return replace(ex.cfg, architecture="separate", approach=1, crf=False, models=models,
                    embeddings=EmbeddingsConfig(kind="glove"))
 
@@ -433,7 +429,7 @@ def write_markdown(out: Path, results: dict) -> None:
             png = f"{domain}_{key}.png"
             _plot(out / png, f"{domain.upper()}: {title}", rows, tasks)
             lines += ["", f"![{title}]({png})", ""]
-        peers = {RENAMED.get(name, name): row for name, row in results["peers"].get(domain, {}).items()}
+        peers = results["peers"].get(domain)
         if peers:
             lines += generalisation_table(peers)
             kept = ("train_seconds", "phrase_level", "latency_ms", "latency_texts")

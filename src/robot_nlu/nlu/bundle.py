@@ -198,10 +198,9 @@ def save(parser: "Parser", folder: str | Path, provenance: Provenance) -> dict:
     if joint is not None:
         networks = {"joint": joint.state}
         config = {"architecture": "joint", "models": {"encoder": joint.encoder.cfg.to_dict()}, "crf": False,
-                  "approach": 1, "encoder": "lstm"}
+                  "approach": 1, "encoder": joint.encoder.family}
         slot_tags = joint.slot_tags
-        if hasattr(joint.encoder, "pieces"):  # the transformer family
-            config["encoder"] = "minilm"
+        if joint.encoder.family == "minilm":
             (out / "transformer.onnx").write_bytes(joint.encoder.model_bytes())
             (out / "tokenizer.json").write_text(joint.encoder.pieces.json, encoding="utf-8")
             files += list(TRANSFORMER_FILES)
@@ -234,9 +233,9 @@ def load(folder: str | Path, backend: str = "auto", threads: int = 1) -> "Parser
     wrong shape inside is a BundleError naming the folder. ``backend``: how the networks run
     (``inference.BACKENDS``), on ``threads`` threads (one: the robot's other nodes keep theirs)."""
     folder = Path(folder)
-    check_bundle(folder)
+    manifest = check_bundle(folder)
     try:
-        return _build(folder, backend, threads)
+        return _build(folder, manifest["files"], backend, threads)
     except BundleError:
         raise
     # What a bundle's JSON or arrays of the wrong shape raise while the models are built.
@@ -344,7 +343,7 @@ def _torch_reason(exc: Exception) -> str:
     return found.group(0) if found else (str(exc).strip().splitlines() or [type(exc).__name__])[0]
 
 
-def _build(folder: Path, backend: str, threads: int) -> "Parser":
+def _build(folder: Path, listed: dict, backend: str, threads: int) -> "Parser":
     from robot_nlu.nlu.parser import SPLIT_TAGS, JointParser, Parser
     config = json.loads((folder / "config.json").read_text(encoding="utf-8"))
     vocab = json.loads((folder / "vocab.json").read_text(encoding="utf-8"))
@@ -372,7 +371,7 @@ def _build(folder: Path, backend: str, threads: int) -> "Parser":
                           f"{len(domain.actions)}")
     if config.get("architecture", "separate") == "joint":
         state = network("joint")
-        joint = InferenceJoint(transformer(folder, config, threads) if config.get("encoder") == "minilm"
+        joint = InferenceJoint(transformer(folder, listed, config, threads) if config.get("encoder") == "minilm"
                                else encoder("encoder", state), state, SPLIT_TAGS, vocab["slot_tags"])
         _check_joint_shapes(featurizer, joint, len(domain.labels))
         return JointParser(domain, featurizer, pretrained, joint, rejector)
@@ -389,11 +388,11 @@ def _build(folder: Path, backend: str, threads: int) -> "Parser":
                   marks_referred=bool(config.get("detector_marks_referred", False)))
 
 
-def transformer(folder: Path, config: dict, threads: int):
-    """The transformer encoder of a minilm bundle (``onnx_transformer.TransformerRuntime``)."""
+def transformer(folder: Path, listed: dict, config: dict, threads: int):
+    """The transformer encoder of a minilm bundle (``onnx_transformer.TransformerRuntime``);
+    ``listed``: the files its checked manifest lists."""
     from robot_nlu.nlu.encoder_config import TransformerConfig
     from robot_nlu.nlu.onnx_transformer import TransformerRuntime
-    listed = _read_manifest(folder)["files"]
     for name in TRANSFORMER_FILES:
         if name not in listed:
             raise BundleError(f"{folder / MANIFEST}: a minilm bundle, but {name} is not listed")

@@ -48,6 +48,11 @@ def frozen_table(vectors: Optional[np.ndarray]) -> Optional[nn.Embedding]:
     return nn.Embedding.from_pretrained(torch.tensor(vectors, dtype=torch.float32), freeze=True, padding_idx=0)
 
 
+def param_group(module: nn.Module, lr: float) -> dict:
+    """An optimiser's parameter group: the module's trainable parameters at rate ``lr``."""
+    return {"params": [p for p in module.parameters() if p.requires_grad], "lr": lr}
+
+
 def inside(seq: torch.Tensor, starts: torch.Tensor, ends: torch.Tensor) -> torch.Tensor:
     """(S, T) bool: which positions of each row of ``seq`` lie in its span [start, end)."""
     t = torch.arange(seq.shape[1])[None, :]
@@ -55,6 +60,8 @@ def inside(seq: torch.Tensor, starts: torch.Tensor, ends: torch.Tensor) -> torch
 
 
 class Encoder(nn.Module):
+    family = "lstm"  # the encoder family (encoder_config.ENCODER_FAMILIES)
+
     def __init__(self, cfg: EncoderConfig, n_words: int, n_chars: int, pretrained: Optional[nn.Embedding]):
         super().__init__()
         self.cfg = cfg
@@ -122,7 +129,7 @@ class Encoder(nn.Module):
         return torch.cat([final, pooled], dim=-1)
 
     def param_groups(self, lr: float) -> list[dict]:
-        return [{"params": [p for p in self.parameters() if p.requires_grad], "lr": lr}]
+        return [param_group(self, lr)]
 
 
 class ActionDetector(nn.Module):

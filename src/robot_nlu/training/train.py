@@ -13,7 +13,6 @@ from robot_nlu.evaluation.harness import evaluate_parser
 from robot_nlu.evaluation.metrics import Metrics
 from robot_nlu.nlu.bundle import Provenance, check_output_folder, save
 from robot_nlu.nlu.inference import from_modules, joint_from_module
-from robot_nlu.nlu.onnx_transformer import TransformerRuntime
 from robot_nlu.nlu.parser import Parser
 from robot_nlu.nlu.rejection import METHODS, OtherRejector
 from robot_nlu.training.card import render_card
@@ -100,7 +99,7 @@ def _train_joint(tr: Trainer, cfg: TrainConfig):
     n_act = len(tr.domain.actions)
     dev, test = tr.joint_set("dev"), tr.joint_set("test" if "test" in tr.splits else "dev")
     joint = joint_from_module(model, tr.emb.vectors, tr.feat.unknown_word)
-    if isinstance(joint.encoder, TransformerRuntime):
+    if joint.encoder.family == "minilm":
         # Calibrated on what ships: the int8 graph's scores, not the float32 model's.
         def scores(examples):
             return _span_scores(joint, tr.feat, examples)

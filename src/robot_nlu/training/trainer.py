@@ -20,7 +20,7 @@ from robot_nlu.data.domain import load_domain
 from robot_nlu.nlu.decoding import best_paths, iob_path, span_paths
 from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary, load_embeddings
 from robot_nlu.nlu.features import Featurizer
-from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, JointModel, Tagger, frozen_table
+from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, JointModel, Tagger, frozen_table, param_group
 from robot_nlu.nlu.parser import REFERRED_LATER, SHARED, SPLIT_TAGS
 from robot_nlu.training.config import TrainConfig, TrainingConfig
 from robot_nlu.training.examples import (JointExample, PhraseExample, joint_examples, make_splits, phrase_examples,
@@ -44,8 +44,7 @@ def _batches(examples, size, rng, by_length):
 def fit(name: str, model: torch.nn.Module, examples: list, loss_fn: Callable, score_fn: Callable,
         tcfg: TrainingConfig, seed: int, progress: bool, by_length=lambda e: len(e.tokens)) -> list[dict]:
     """Adam with early stopping on the dev score; keeps the best epoch's weights."""
-    groups = model.param_groups(tcfg.lr) if hasattr(model, "param_groups") else \
-        [{"params": [p for p in model.parameters() if p.requires_grad], "lr": tcfg.lr}]
+    groups = model.param_groups(tcfg.lr) if hasattr(model, "param_groups") else [param_group(model, tcfg.lr)]
     opt = torch.optim.Adam(groups, lr=tcfg.lr)
     rng = random.Random(seed)
     best, best_state, bad, curve = -1.0, None, 0, []
