@@ -2,7 +2,8 @@
 import pytest
 
 from robot_nlu.data.records import Command, Instruction, Slot
-from robot_nlu.evaluation.metrics import Scoring, aggregate, evaluate, normalize_value, score_instruction
+from robot_nlu.evaluation.metrics import (Scoring, aggregate, command_match_by_label, evaluate, normalize_value,
+                                          score_instruction)
 
 GOLD = Instruction("find the milk and bring it to me", [
     Command("find", [Slot("object", "milk")]),
@@ -98,3 +99,13 @@ def test_json_form_writes_confusion_pairs_as_strings_and_can_cut_failures():
     assert len(out["failures"]) == 1 and out["failures"][0]["gold"] == [c.to_gold() for c in GOLD.commands]
     assert out["per_slot"]["object"] == {"precision": 1.0, "recall": 0.5, "support": 2}
     assert list(out)[:3] == ["instructions", "instruction_exact_match", "action_accuracy"]
+
+
+def test_commands_right_per_label_such_as_the_template_each_was_said_from():
+    gold = [GOLD, Instruction("go to the kitchen", [cmd("motion", destination="kitchen")])]
+    predicted = [[cmd("find", object="milk"), cmd("take", object="it", person="us")],
+                 [cmd("motion", destination="kitchen")]]
+    tally = command_match_by_label(gold, predicted, [["find/0", "take/3"], ["motion/1"]])
+    assert tally == {"find/0": (1, 1), "take/3": (0, 1), "motion/1": (1, 1)}
+    # A gold command the parser did not produce is wrong, not left out.
+    assert command_match_by_label(gold[1:], [[]], [["motion/1"]]) == {"motion/1": (0, 1)}

@@ -206,6 +206,19 @@ def test_splits_hold_out_vocabulary_and_templates():
     assert not (train_persons & set(arena_held.names))
 
 
+def test_a_traced_instruction_names_the_template_of_each_command():
+    domain = load_domain("gpsr")
+    grammar, arena = load_grammar(domain), load_arena("default")
+    sampler = Sampler(grammar, arena, seed=4)
+    ids = {t.id: t for t in grammar.templates()}
+    for _ in range(50):
+        ins, templates = sampler.traced_instruction()
+        assert len(templates) == len(ins.commands)
+        for t, c in zip(templates, ins.commands):
+            # a wish said as context for a later command is `other`
+            assert c.action == ids[t].action or (ids[t].wish and c.action == domain.other_action)
+
+
 def test_grammar_errors_name_file_and_line(tmp_path):
     bad = tmp_path / "g.yaml"
     bad.write_text("domain: gpsr\nlexicon:\n  go: [go]\ncommands:\n  motion:\n"

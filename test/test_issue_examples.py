@@ -54,9 +54,9 @@ FBM3 = [
 
 
 # What a shipped bundle still gets wrong, by name: each must still be wrong (strict), so that a
-# fix is seen and the entry removed. The MiniLM GPSR model drops the object of this question
-# (it keeps it for "... in the kitchen" and after "tell me"); the LSTM family gets it.
-KNOWN_MISSES = {"gpsr": {"how many chairs are in the office"}}
+# fix is seen and the entry removed. None now: the MiniLM GPSR model that dropped the object of
+# "how many chairs are in the office" was retrained on the broader grammar and keeps it.
+KNOWN_MISSES: dict = {}
 
 
 @pytest.fixture(scope="module", params=["gpsr", "fbm3", "gpsr-lstm", "fbm3-lstm"])

@@ -10,9 +10,12 @@ import numpy as np
 import pytest
 
 from robot_nlu import cli
+from robot_nlu.data.domain import load_domain
+from robot_nlu.evaluation.devsets import default_sets
 from robot_nlu.nlu.bundle import FILES, FORMAT, TRANSFORMER_FILES, BundleError
 from robot_nlu.nlu.decoding import iob_transitions, viterbi, viterbi_one_run_per_slot
 from robot_nlu.nlu.parser import Parser, slots_from_tags
+from robot_nlu.paths import data_dir
 
 
 def test_tiny_model_learns_well_above_chance(tiny):
@@ -125,7 +128,8 @@ def test_parse_cli_keeps_one_line_per_input_line(tiny, tmp_path, monkeypatch, ca
 def test_evaluate_measures_generalisation_and_lists_every_failure(tiny, tmp_path, capsys):
     folder, _, _ = tiny
     failures = tmp_path / "failures.jsonl"
-    assert cli.main(["evaluate", "--model", str(folder), "--failures", str(failures)]) == 0
+    scores = tmp_path / "scores.json"
+    assert cli.main(["evaluate", "--model", str(folder), "--failures", str(failures), "--json", str(scores)]) == 0
     out = capsys.readouterr().out
     table = out.split("\n\n")[0]
     # Real commands and generated ones from templates the bundle never trained on, in one run.
@@ -135,6 +139,24 @@ def test_evaluate_measures_generalisation_and_lists_every_failure(tiny, tmp_path
     assert rows, "a tiny model fails somewhere"
     assert {r["set"] for r in rows} <= {"gpsr_dev", "huric_rockin1", "test_templates"}
     assert all(r["text"] and "gold_commands" in r and "predicted_commands" in r for r in rows)
+    # A generated failure names the template each of its commands was said from, and the
+    # report scores every held-out template: which phrasings the model does not carry over to.
+    generated = [r for r in rows if r["set"] == "test_templates"]
+    assert generated and all(len(r["templates"]) == len(r["gold_commands"]) for r in generated)
+    per_template = out.split("command EM per held-out template")[1].split("== ")[0].splitlines()[1:]
+    assert {r["templates"][0] for r in generated} <= {line.split()[0] for line in per_template}
+    # Every command of the split is counted under its template, and every wrong one is in a
+    # failing instruction.
+    by_template = json.loads(scores.read_text())["test_templates"]["by_template"]
+    sets, _ = default_sets(folder, load_domain("gpsr"))
+    assert sum(t["commands"] for t in by_template.values()) == sum(len(i.commands) for i in sets["test_templates"])
+    assert 0 < sum(t["commands"] - t["right"] for t in by_template.values()) <= sum(
+        len(r["gold_commands"]) for r in generated)
+    # Gold files carry no templates.
+    assert cli.main(["evaluate", "--model", str(folder), "--gold", str(data_dir() / "gpsr_dev.jsonl"),
+                     "--failures", str(failures)]) == 0
+    assert "per held-out template" not in capsys.readouterr().out
+    assert all("templates" not in json.loads(line) for line in failures.read_text(encoding="utf-8").splitlines())
 
 
 def test_broken_bundles_are_refused_clearly(tiny, tmp_path):

@@ -98,7 +98,7 @@ lexicon:
             as close as you can to]
   # Bringing moves the theme somewhere: directional prepositions only ("take the cup in the
   # kitchen" is a taking of the cup that is in the kitchen).
-  prep_dir: [to, to, to, into, towards, toward, onto, over to, back to, up to, down to,
+  prep_dir: [to, to, to, into, towards, toward, onto, over to, up to, down to,
              all the way to]
   # After bring / carry a single place phrase is where the theme ends up (HuRIC).
   prep_rest: [near, next to, close to, beside, on, onto, in, into, in front of, behind, on top of,
@@ -188,6 +188,10 @@ commands:
     - $ask $go $prep_to $loc_np $corr {goal ($prep_to|) $loc_np} $end
     - $ask $go to the $restart {goal (to|into|towards|near) $loc_np} $end
     - $ask $go $hes to $restart {goal to $loc_np} $end
+    # going back and going to people, in more words
+    - $ask (come|get|go|head|hurry|run|walk|drive|move|navigate|make your way) back {goal $prep_to $loc_np} $end
+    - $ask (turn around and|please) (go|head|come) back {goal (to|towards|into) $loc_np} $end
+    - $ask ($go|come|come over|get) {goal (to|towards|near|next to|up to|over to) ($nm|$nm|my mother|my dad|the guest|the visitor|grandma|the kids)} $end
   SEARCHING:
     # find X
     - $ask $go_and $find_v $hes {theme $np} $end
@@ -220,6 +224,10 @@ commands:
     - $ask $for_v for $np $corr {theme (for|) $np} $end
     - $ask $find_v {theme $np} $prep_at $loc_np $corr {ground ($prep_at|) $loc_np} $end
     - $ask $for_v for the $restart {theme for $np} $end
+    # people to find, and the place said first in other words
+    - $ask $go_and $find_v {theme ($nm|my mother|my father|my son|my daughter|the guest|the visitor|the kids|grandma|my friend)} $end
+    - $ask $go_and $for_v {theme for ($nm|my mother|my father|my daughter|the guest|the visitor|grandpa)} $end
+    - "(while you're|when you're|if you are|as you are|since you are) {ground (in|at|near) the ($room|$placement|$any_place)} $ask ($find_v {theme $np}|$for_v {theme for $np}) $end"
   TAKING:
     # bare: take the towel, grab the cup, get the remote control
     - $ask $go_and $take_v $hes {theme $np} $end
@@ -283,6 +291,8 @@ commands:
     - $ask $ben_v {beneficiary $ben} {theme $things} $end
     # goals
     - $ask $bring_v {theme $np} {goal $prep_dir $loc_np} $end
+    - $ask $bring_v {theme ($np|@object)} back {goal (to|into|onto|in|on) $loc_np} $end
+    - $ask (bring|carry|move) {theme $np} (over|) {goal (to the left of|to the right of|in front of|behind|next to|under|near|beside) $loc_np} $end
     - $ask $bring_v {theme $desc} {goal $prep_dir $loc_np} $end
     - $ask (bring|carry|move) {theme $np} {goal $prep_rest $loc_np} $end
     - $ask $bring_v {theme $np} {goal (here|there|over here|over there)} $end
@@ -354,6 +364,8 @@ other:
   # context statements: their mentions are what later commands refer to
   - i (lost|forgot|dropped|misplaced|"can't find"|left|broke|spilled) {theme (my|the|a) $obj}
   - i (left|put|forgot|dropped) {theme (my|the|a) $obj} {ground (in|on|under|next to|near) the ($place|$any_place)}
+  - (i|we) (lost|misplaced|"can't find"|cannot find|"couldn't find"|have lost|forgot where i put) {theme (my|the|a|our) $obj}
+  - (i think i|i probably|i must have|i accidentally|my son|my wife|somebody|the kids) (left|put|dropped|forgot|spilled|hid) {theme (my|the|a|his|her|our) $obj} {ground (in|on|under|next to|near|behind) the ($place|$placement|$any_place)}
   - (there is|"there's"|there are) {theme (a|an|some|the|two) $obj} {ground (in|on|under|next to|near|behind) the ($place|$any_place)}
   - "{theme (my|the|your|$poss) $obj} (is|are) {ground (in|on|under|next to|near|behind|inside) the ($place|$any_place)}"
   - "{theme (my|the|your|$poss) $obj} (is|are) (broken|empty|dirty|missing|too heavy|hot|cold|wet|sticky|expensive|new)"
@@ -368,6 +380,9 @@ other:
   - (it is|"it's") (cold|hot|dark|late|raining) (in here|outside|today|)
   - (my|the) (guests|friends|parents|kids) (are coming|will arrive|are here|are hungry) (soon|tonight|)
   - (thank you|thanks|good job|well done|hello|hi robot|good morning|good night|goodbye|never mind|forget it|cancel that|see you later|that's all|ok that's it)
+  - (hi|hello|hey|good morning|good evening|howdy) (robot|there|buddy|again|)
+  - (thanks|thank you|cheers|many thanks) (robot|a lot|so much|very much|for that|)
+  - (how are you|how old are you|where are you from|who built you|what are you|do you have a name|are you busy) (today|robot|)
 
 connectives: [and, and, and then, then, ",", ", then", ", and", after that, afterwards, next, "", "", "", also,
               and after that, ", and then", once done, when you are done, finally]

@@ -196,6 +196,10 @@ commands:
     - $ask $go_to the $where, $correction (to|) the {destination $where}
     - $ask $go_to the $hes_mid the {destination $room_any}
     - $ask (go|head|come|get|move) (back|over|) {destination @place} (again|once more|too|as well|)
+    # going back: "home", "here" and "there" in several word orders
+    - $ask (come|get|go|head|run|hurry|drive|walk|roll|return) (back|straight|right|) {destination home} (now|please|quickly|for now|)
+    - $ask (return|go back|come back|head back|get back|move back) to the {destination $where} (now|please|)
+    - $ask (return|go back|come back|head back) {destination (home|here|there)} (when you are done|now|please|)
   meet:
     - $ask $meet_v {person $person_any}
     - $ask $meet_v {person $person_name} $at_loc the {destination $where}
@@ -270,6 +274,7 @@ commands:
     - $ask $place_v the $hes_mid {object $object_any} $on_loc the {destination $furniture}
     - $ask $place_v the $obj_name, $correction the {object $object_any}, $on_loc the {destination $furniture}
     - (on|in) the {destination $furniture}, $ask $place_v $det {object $object_any}
+    - $ask $place_v $det {object $object_any} $on_loc the {destination $furniture} (in|of) the $room
     - $ask $place_v {object @object} {destination @place}
   take:
     - $ask $bring_v {person $pron_me} $det {object $object_any}
@@ -316,6 +321,8 @@ commands:
     - $ask $deliver_v $det {object $object_any} to {person $person_np}
     - $ask $bring_v {person $person_any} $det {object $object_any} $from_loc the {source $furniture}
     - $ask $deliver_v $det {object $object_any} from the {source $furniture} to {person $person_any}
+    - $ask $carry_v $det {object $object_any} $from_loc the {source $furniture} (in|of) the $room to the {destination $where}
+    - $ask $bring_v {person $pron_me} $owner {object $object_any} $from_loc the {source $furniture} (in|of) the $room
     # fronted places
     - $from_loc the {source $furniture}, $ask $bring_v {person $pron_me} $det {object $object_any}
     - $from_loc the {source $furniture}, $ask $deliver_v $det {object $object_any} to {person $person_any}
@@ -376,6 +383,13 @@ commands:
     - $ask (check and|) $tell_v {person $pron_me} {what_to_tell (what|which $category_singular)} is $on_at the {destination $furniture}
     - $ask $tell_v {person $pron_me} {what_to_tell how many} {object $plural_thing} $hes (are|there are) $on_at the {destination $where}
     - $ask let {person $pron_me} know {what_to_tell where} the {object $object_any} is
+    - $ask let {person $pron_me} know {what_to_tell how many} {object $plural_thing} (are|there are|you see) $on_at the {destination $where}
+    - $ask let {person $person_any} know {what_to_tell $tellable}
+    - $ask let {person $pron_me} know {what_to_tell who} is $at_loc the {destination $where}
+    - $ask let {person $pron_me} know (what|which) is the {what_to_tell $superl} {object ($thing|$category_singular)} $on_at the {destination $furniture}
+    - $ask let {person $person_name} know {what_to_tell where} the {object $object_any} is
+    - $ask (inform|notify|advise|update) {person $pron_me} (about|on|of|) {what_to_tell where} the {object $object_any} is
+    - $ask $tell_v {person $pron_me} {what_to_tell how many} {object ($people_pl|$pose_adj $people_pl|$gesture_adj $people_pl|$people_pl wearing $clothes)} (you see|you can see|there are|are) $at_loc the {destination $room_any}
     - $ask $tell_v {person $person_name} $at_loc the {destination $where} {what_to_tell $tellable}
     - $ask $tell_v {person @person} {what_to_tell who} is $at_loc the {destination $where}
     - $ask $tell_v {person @person} {what_to_tell where} the {object $object_any} is
@@ -393,6 +407,8 @@ commands:
     - $ask $answer_v {person @person} $question_word
     - $ask $answer_v $question_word of {person @person}
     - $ask (let|allow) {person $person_any} (to|) ask you a question and answer it
+    - $ask (let|allow|permit|have|get) {person $person_any} (to|) (ask|quiz) you (something|a question|their question|a quick question|some questions) (and answer it|and then answer it|and reply|and answer them|)
+    - $ask (let|allow) {person $person_name} $at_loc the {destination $where} (to|) ask you (something|a question) (and answer it|)
     # more verbs, described people, fronted places
     - $ask $answer_v $question_word (of|from) {person $person_np}
     - $ask $answer_v $question_word (of|from) {person $person_np} $at_loc the {destination $where}
@@ -435,6 +451,7 @@ commands:
     - $ask $find_v the {object $object_sel} $at_loc the {destination $where}
     - $ask $find_v $owner {object $object_any}
     - $ask $find_v $owner {object $object_any} $at_loc the {destination $where}
+    - $ask $find_v $det {object $object_any} $at_loc the {destination $furniture} (in|of) the $room
     - $ask (see|check) (if|whether) {person $person_name} is $at_loc the {destination $where}
     - $ask (check|see) (if|whether) there is {person (anyone|anybody|someone|somebody)} $at_loc the {destination $room_any}
     # fronted places
@@ -518,6 +535,9 @@ other:
   - $ask (charge|recharge|restart|shut down|turn off) (yourself|your battery|the computer|my phone)
   - i (lost|forgot|dropped|misplaced|can't find|broke|left) my {object $object}
   - i (left|put|forgot) my {object $object} (in|on) the $where
+  - (i|we) (placed|stored|hid|kept|set|stashed|put|left) (my|our|the) {object $object_any} (in|on|under|behind|next to) the {destination $where} (yesterday|earlier|this morning|)
+  - (i|we) (lost|misplaced|can't find|cannot find|couldn't find|forgot where i put) (my|our|the) {object $object_any}
+  - (i think|i guess|i'm sure|maybe) (i|we) (left|forgot|dropped) (my|our|the) {object $object_any} (in|on|at) the {destination $where}
   - (i am|i'm) (thirsty|hungry|tired|bored|cold|hot|sleepy|sick|happy|sad|late)
   - (it is|it's) (cold|hot|dark|late|raining|sunny|too loud|noisy) (in here|outside|today|)
   - (my|the) (guests|friends|parents|kids|children|family) (are coming|will arrive|are here|are hungry) (soon|tonight|today|)
@@ -529,6 +549,10 @@ other:
   - $ask (fix|repair|paint|build) (the|a) (chair|table|door|fence|shelf|bike|car)
   - $ask (take|make) a (picture|photo|video|selfie|note) (of me|of us|)
   - (thank you|thanks|good job|well done|hello|hi robot|good morning|good night|goodbye|never mind|forget it|stop)
+  - (hi|hello|hey|good morning|good evening|good afternoon|howdy) (robot|there|buddy|everyone|again|)
+  - (thanks|thank you|cheers|many thanks) (robot|a lot|so much|very much|buddy|for that|)
+  - (good|nice|great|excellent|perfect|awesome) (job|work|one|) (robot|buddy|)
+  - (never mind|forget it|forget about it|cancel that|nothing|that's all|we're done|bye|goodbye|see you) (please|thanks|for now|then|)
   - $ask (iron|fold|sew) (the|my) (shirt|clothes|pants|towels)
   - the {object $object} is (broken|empty|dirty|missing|on the floor|gone|expensive)
   - (we|i) (ran out of|have no more|used up all the) {object $object}

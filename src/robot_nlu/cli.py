@@ -114,16 +114,21 @@ def _score_table(sets: dict) -> str:
 def cmd_evaluate(args) -> int:
     from robot_nlu.data.records import read_jsonl
     from robot_nlu.evaluation.devsets import default_sets
-    from robot_nlu.evaluation.harness import evaluate_parser
+    from robot_nlu.evaluation.harness import evaluate_parser, evaluate_parser_by_label
     from robot_nlu.nlu.parser import Parser
     from robot_nlu.nlu.runtime import tune_for_parsing
     tune_for_parsing(1)
     parser = Parser.load(args.model)
     if args.gold:
-        sets = {Path(f).stem: read_jsonl(f) for f in args.gold}
+        sets, traces = {Path(f).stem: read_jsonl(f) for f in args.gold}, {}
     else:
-        sets = default_sets(args.model, parser.domain)
-    results = {name: evaluate_parser(parser, gold, strict=args.strict) for name, gold in sets.items()}
+        sets, traces = default_sets(args.model, parser.domain)
+    results, by_template = {}, {}
+    for name, gold in sets.items():
+        if name in traces:
+            results[name], by_template[name] = evaluate_parser_by_label(parser, gold, traces[name], args.strict)
+        else:
+            results[name] = evaluate_parser(parser, gold, strict=args.strict)
     print(_score_table(results))
     for name, m in results.items():
         print(f"\n== {name}: per slot")
@@ -134,18 +139,29 @@ def cmd_evaluate(args) -> int:
         for (gold_a, pred_a), count in m.confusion.items():
             if gold_a != pred_a:
                 print(f"  {gold_a} -> {pred_a}: {count}")
+        if name in by_template:
+            print(f"== {name}: command EM per held-out template, worst first (its kin in training carry it over, or not)")
+            for tid, (right, n) in sorted(by_template[name].items(), key=lambda kv: (kv[1][0] / kv[1][1], kv[0])):
+                print(f"  {tid:<14} {right / n:.3f}  ({right} of {n})")
         print(f"== {name}: {len(m.failures)} failing instructions" + (" (first 25)" if len(m.failures) > 25 else ""))
         for f in m.failures[:25]:
             print(f"  {f.id}: {f.text}\n    gold: {_cfr(f.gold)}\n    pred: {_cfr(f.predicted)}")
     if args.json:
-        Path(args.json).write_text(json.dumps({name: m.to_json() for name, m in results.items()}, indent=2))
+        out = {name: m.to_json() for name, m in results.items()}
+        for name, tally in by_template.items():
+            out[name]["by_template"] = {tid: {"right": r, "commands": n} for tid, (r, n) in sorted(tally.items())}
+        Path(args.json).write_text(json.dumps(out, indent=2))
     if args.failures:
         with open(args.failures, "w", encoding="utf-8") as fh:
             for name, m in results.items():
+                templates = {ins.id: ids for ins, ids in zip(sets[name], traces.get(name, ()))}
                 for f in m.failures:
-                    fh.write(json.dumps({"set": name, "id": f.id, "text": f.text, "gold": _cfr(f.gold),
-                                         "predicted": _cfr(f.predicted), "gold_commands": f.gold,
-                                         "predicted_commands": f.predicted}, ensure_ascii=False) + "\n")
+                    row = {"set": name, "id": f.id, "text": f.text, "gold": _cfr(f.gold),
+                           "predicted": _cfr(f.predicted), "gold_commands": f.gold,
+                           "predicted_commands": f.predicted}
+                    if f.id in templates:
+                        row["templates"] = templates[f.id]
+                    fh.write(json.dumps(row, ensure_ascii=False) + "\n")
         print(f"\n{sum(len(m.failures) for m in results.values())} failing instructions -> {args.failures}")
     return 0
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Sequence
 
 from robot_nlu.data.records import Instruction
-from robot_nlu.evaluation.metrics import Metrics, evaluate, scoring_for
+from robot_nlu.evaluation.metrics import Metrics, command_match_by_label, evaluate, scoring_for
 
 
 def parse_each(parser, texts: Sequence[str]) -> tuple[list, list]:
@@ -28,3 +28,11 @@ def evaluate_parser(parser, gold: Sequence[Instruction], strict: bool = False) -
     ``domain`` (the peers). An instruction it refuses counts as predicting nothing."""
     preds, spans = parse_each(parser, [ins.text for ins in gold])
     return evaluate(gold, preds, scoring_for(parser.domain, strict), spans)
+
+
+def evaluate_parser_by_label(parser, gold: Sequence[Instruction], labels: Sequence[Sequence[str]],
+                             strict: bool = False) -> tuple[Metrics, dict[str, tuple[int, int]]]:
+    """``evaluate_parser`` and (commands right, commands) per label, a label per gold command."""
+    preds, spans = parse_each(parser, [ins.text for ins in gold])
+    scoring = scoring_for(parser.domain, strict)
+    return evaluate(gold, preds, scoring, spans), command_match_by_label(gold, preds, labels, scoring)

@@ -262,6 +262,23 @@ def evaluate(gold: Sequence[Instruction], predicted: Sequence[Sequence[Command]]
                       for k, (ins, pred) in enumerate(zip(gold, predicted))])
 
 
+def command_match_by_label(gold: Sequence[Instruction], predicted: Sequence[Sequence[Command]],
+                           labels: Sequence[Sequence[str]], scoring: Scoring = Scoring()) -> dict[str, tuple[int, int]]:
+    """(commands right, commands) per label, with one label per gold command: the template a
+    generated command was said from, so that a held-out-template score names the templates a
+    model does not carry over to. A command is right as in ``command_exact_match``."""
+    out: dict[str, list[int]] = {}
+    for ins, pred, names in zip(gold, predicted, labels):
+        matched = dict(align(ins.commands, pred))
+        for k, (gc, name) in enumerate(zip(ins.commands, names)):
+            pj = matched.get(k)
+            right = pj is not None and scoring.key(pred[pj]) == scoring.key(gc)
+            tally = out.setdefault(name, [0, 0])
+            tally[0] += right
+            tally[1] += 1
+    return {name: (r, n) for name, (r, n) in out.items()}
+
+
 def scoring_for(domain, strict: bool = False) -> Scoring:
     return Scoring(other_action=domain.other_action, strict=strict,
                    drop_prepositions=domain.span_style == "span" and not strict)

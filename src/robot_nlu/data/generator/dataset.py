@@ -68,11 +68,19 @@ def build_splits(grammar: Grammar, arena: Arena, config: DatasetConfig = Dataset
 def heldout_templates_split(grammar: Grammar, arena: Arena, config: DatasetConfig) -> list[Instruction]:
     """The test split of templates never trained on, as ``build_splits`` makes it (and
     ``evaluate`` makes it again for a bundle, from the config the bundle records)."""
+    return [ins for ins, _ in heldout_templates_traced(grammar, arena, config)]
+
+
+def heldout_templates_traced(grammar: Grammar, arena: Arena, config: DatasetConfig
+                             ) -> list[tuple[Instruction, list[str]]]:
+    """``heldout_templates_split`` with the template id of every command."""
     train_arena, _ = arena.split(config.heldout_vocab, config.seed)
     held = heldout_template_ids(grammar, config.heldout_templates, config.seed)
     count = config.test - 2 * (config.test // 3)
-    return generate(grammar, train_arena, count, config.seed * 7 + 5, config.sampler,
-                    f"{grammar.domain.name}/test/templates", lambda t: t.id in held)
+    sampler = Sampler(grammar, train_arena, seed=config.seed * 7 + 5, config=config.sampler,
+                      template_filter=lambda t: t.id in held)
+    prefix = f"{grammar.domain.name}/test/templates"
+    return [sampler.traced_instruction(f"{prefix}/{i:06d}") for i in range(count)]
 
 
 def write_splits(splits: dict[str, list[Instruction]], out_dir: str | Path) -> None:

@@ -193,6 +193,12 @@ class Sampler:
         commands[k] = Command(self.grammar.domain.other_action, [], phrase=commands[k].phrase)
 
     def instruction(self, ident: str = "") -> Instruction:
+        return self.traced_instruction(ident)[0]
+
+    def traced_instruction(self, ident: str = "") -> tuple[Instruction, list[str]]:
+        """An instruction and the id of the template each of its commands was said from, so
+        that a held-out-template score can say which templates the model does not carry over
+        to. The same draws as ``instruction``."""
         cfg, rng = self.config, self.rng
         count = rng.choices(range(cfg.min_commands, cfg.max_commands + 1),
                             weights=cfg.command_weights[:cfg.max_commands - cfg.min_commands + 1])[0]
@@ -209,7 +215,7 @@ class Sampler:
                     joint = ", " + joint
                 self._say(build, joint)
             self._add(build, self._choose(i == 0, build.antecedents))
-        return self._finish(build, ident)
+        return self._finish(build, ident), build.templates
 
     def compose(self, parts: Sequence, ident: str = "") -> tuple[Instruction, list]:
         """One instruction said exactly as ``parts`` go: a template is a command, a string the
@@ -242,6 +248,7 @@ class Sampler:
         build.tokens += words
         build.tags += wtags
         build.spans.append((start, len(build.tokens)))
+        build.templates.append(template.id)
         build.text_parts.append(" ".join(words))
         slots = []
         for name, a, b in values:
@@ -284,6 +291,7 @@ class _Build:
     antecedents: dict = field(default_factory=dict)
     wishes: list = field(default_factory=list)
     vocab: list = field(default_factory=list)
+    templates: list = field(default_factory=list)   # the template id of each command
 
 
 def _agreed(raw: list) -> list:
