@@ -3,7 +3,7 @@ import pytest
 
 from robot_nlu.data.records import Command, Instruction, Slot
 from robot_nlu.evaluation.metrics import (Scoring, aggregate, command_match_by_label, evaluate, normalize_value,
-                                          score_instruction)
+                                          score_all, score_instruction)
 
 GOLD = Instruction("find the milk and bring it to me", [
     Command("find", [Slot("object", "milk")]),
@@ -105,7 +105,7 @@ def test_commands_right_per_label_such_as_the_template_each_was_said_from():
     gold = [GOLD, Instruction("go to the kitchen", [cmd("motion", destination="kitchen")])]
     predicted = [[cmd("find", object="milk"), cmd("take", object="it", person="us")],
                  [cmd("motion", destination="kitchen")]]
-    tally = command_match_by_label(gold, predicted, [["find/0", "take/3"], ["motion/1"]])
+    tally = command_match_by_label(score_all(gold, predicted), [["find/0", "take/3"], ["motion/1"]])
     assert tally == {"find/0": (1, 1), "take/3": (0, 1), "motion/1": (1, 1)}
     # A gold command the parser did not produce is wrong, not left out.
-    assert command_match_by_label(gold[1:], [[]], [["motion/1"]]) == {"motion/1": (0, 1)}
+    assert command_match_by_label(score_all(gold[1:], [[]]), [["motion/1"]]) == {"motion/1": (0, 1)}

@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Sequence
 
 from robot_nlu.data.records import Instruction
-from robot_nlu.evaluation.metrics import Metrics, command_match_by_label, evaluate, scoring_for
+from robot_nlu.evaluation.metrics import Metrics, aggregate, command_match_by_label, evaluate, score_all, scoring_for
 
 
 def parse_each(parser, texts: Sequence[str]) -> tuple[list, list]:
@@ -34,5 +34,5 @@ def evaluate_parser_by_label(parser, gold: Sequence[Instruction], labels: Sequen
                              strict: bool = False) -> tuple[Metrics, dict[str, tuple[int, int]]]:
     """``evaluate_parser`` and (commands right, commands) per label, a label per gold command."""
     preds, spans = parse_each(parser, [ins.text for ins in gold])
-    scoring = scoring_for(parser.domain, strict)
-    return evaluate(gold, preds, scoring, spans), command_match_by_label(gold, preds, labels, scoring)
+    scores = score_all(gold, preds, scoring_for(parser.domain, strict), spans)
+    return aggregate(scores), command_match_by_label(scores, labels)

@@ -110,7 +110,7 @@ class InstructionScore:
     rejected: bool            # nothing actionable was predicted
     commands: int             # gold commands
     actions_right: int
-    commands_right: int
+    command_right: tuple      # per gold command: matched by a predicted command exactly
     referents: int            # gold slots with a referent
     referents_right: int
     split_right: bool
@@ -172,14 +172,15 @@ def score_instruction(ins: Instruction, pred: Sequence[Command], scoring: Scorin
     pairs = align(ins.commands, pred)
     matched = dict(pairs)
     confusion: Counter = Counter()
-    actions_right = commands_right = referents = referents_right = 0
+    actions_right = referents = referents_right = 0
+    command_right = []
     for gi, gc in enumerate(ins.commands):
         pj = matched.get(gi)
         pc = pred[pj] if pj is not None else None
         confusion[(gc.action, pc.action if pc else "(none)")] += 1
-        if pc is not None and pc.action.lower() == gc.action.lower():
-            actions_right += 1
-            commands_right += scoring.key(pc) == scoring.key(gc)
+        same_action = pc is not None and pc.action.lower() == gc.action.lower()
+        actions_right += same_action
+        command_right.append(same_action and scoring.key(pc) == scoring.key(gc))
         for s in gc.slots:
             if s.referent:
                 referents += 1
@@ -208,7 +209,7 @@ def score_instruction(ins: Instruction, pred: Sequence[Command], scoring: Scorin
                                          [c.to_gold() for c in pred])
     return InstructionScore(
         exact=exact, out_of_domain=not g_act, rejected=not p_act, commands=len(ins.commands),
-        actions_right=actions_right, commands_right=commands_right, referents=referents,
+        actions_right=actions_right, command_right=tuple(command_right), referents=referents,
         referents_right=referents_right, split_right=split_right, confusion=confusion, rejection=rejection,
         slot_tp=_names(g_trip & p_trip), slot_fp=_names(p_trip - g_trip), slot_fn=_names(g_trip - p_trip),
         failure=failure)
@@ -240,7 +241,7 @@ def aggregate(scores: Sequence[InstructionScore]) -> Metrics:
         instructions=n,
         instruction_exact_match=_share(sum(s.exact for s in scores), n, 0.0),
         action_accuracy=_share(sum(s.actions_right for s in scores), commands, 0.0),
-        command_exact_match=_share(sum(s.commands_right for s in scores), commands, 0.0),
+        command_exact_match=_share(sum(sum(s.command_right) for s in scores), commands, 0.0),
         slot_precision=precision, slot_recall=recall, slot_f1=_f1(precision, recall),
         ood_rejection=_share(sum(s.rejected for s in ood), len(ood), None), ood_instructions=len(ood),
         referent_accuracy=_share(sum(s.referents_right for s in scores), referents, None), referents=referents,
@@ -252,31 +253,35 @@ def aggregate(scores: Sequence[InstructionScore]) -> Metrics:
         false_acceptance=_share(rejection["outside_accepted"], rejection["outside"], None))
 
 
+def score_all(gold: Sequence[Instruction], predicted: Sequence[Sequence[Command]],
+              scoring: Scoring = Scoring(), predicted_spans: Sequence = ()) -> list[InstructionScore]:
+    """``score_instruction`` of each gold instruction and its predicted commands (and predicted
+    phrase spans, where given)."""
+    if len(gold) != len(predicted):
+        raise ValueError(f"{len(gold)} gold instructions but {len(predicted)} predictions")
+    return [score_instruction(ins, pred, scoring, predicted_spans[k] if k < len(predicted_spans) else None)
+            for k, (ins, pred) in enumerate(zip(gold, predicted))]
+
+
 def evaluate(gold: Sequence[Instruction], predicted: Sequence[Sequence[Command]],
              scoring: Scoring = Scoring(), predicted_spans: Sequence = ()) -> Metrics:
     """Scores predicted commands against gold instructions; ``predicted_spans`` (the phrase
     spans a parser cut, per instruction) makes the split accuracy exact where gold has spans."""
-    if len(gold) != len(predicted):
-        raise ValueError(f"{len(gold)} gold instructions but {len(predicted)} predictions")
-    return aggregate([score_instruction(ins, pred, scoring, predicted_spans[k] if k < len(predicted_spans) else None)
-                      for k, (ins, pred) in enumerate(zip(gold, predicted))])
+    return aggregate(score_all(gold, predicted, scoring, predicted_spans))
 
 
-def command_match_by_label(gold: Sequence[Instruction], predicted: Sequence[Sequence[Command]],
-                           labels: Sequence[Sequence[str]], scoring: Scoring = Scoring()) -> dict[str, tuple[int, int]]:
+def command_match_by_label(scores: Sequence[InstructionScore], labels: Sequence[Sequence[str]]
+                           ) -> dict[str, tuple[int, int]]:
     """(commands right, commands) per label, with one label per gold command: the template a
     generated command was said from, so that a held-out-template score names the templates a
-    model does not carry over to. A command is right as in ``command_exact_match``."""
-    out: dict[str, list[int]] = {}
-    for ins, pred, names in zip(gold, predicted, labels):
-        matched = dict(align(ins.commands, pred))
-        for k, (gc, name) in enumerate(zip(ins.commands, names)):
-            pj = matched.get(k)
-            right = pj is not None and scoring.key(pred[pj]) == scoring.key(gc)
-            tally = out.setdefault(name, [0, 0])
-            tally[0] += right
-            tally[1] += 1
-    return {name: (r, n) for name, (r, n) in out.items()}
+    model does not carry over to. Right as ``command_exact_match`` counts it."""
+    right: Counter = Counter()
+    total: Counter = Counter()
+    for score, names in zip(scores, labels):
+        for ok, name in zip(score.command_right, names):
+            right[name] += ok
+            total[name] += 1
+    return {name: (right[name], n) for name, n in total.items()}
 
 
 def scoring_for(domain, strict: bool = False) -> Scoring:

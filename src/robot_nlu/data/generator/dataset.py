@@ -43,8 +43,15 @@ def heldout_template_ids(grammar: Grammar, fraction: float, seed: int) -> frozen
 def generate(grammar: Grammar, arena: Arena, count: int, seed: int,
              config: SamplerConfig = SamplerConfig(), prefix: str = "gen",
              template_filter=None) -> list[Instruction]:
+    return [ins for ins, _ in generate_traced(grammar, arena, count, seed, config, prefix, template_filter)]
+
+
+def generate_traced(grammar: Grammar, arena: Arena, count: int, seed: int,
+                    config: SamplerConfig = SamplerConfig(), prefix: str = "gen",
+                    template_filter=None) -> list[tuple[Instruction, list[str]]]:
+    """``generate``, each instruction with the template id of each of its commands."""
     sampler = Sampler(grammar, arena, seed=seed, config=config, template_filter=template_filter)
-    return [sampler.instruction(f"{prefix}/{i:06d}") for i in range(count)]
+    return [sampler.traced_instruction(f"{prefix}/{i:06d}") for i in range(count)]
 
 
 def build_splits(grammar: Grammar, arena: Arena, config: DatasetConfig = DatasetConfig()
@@ -77,10 +84,8 @@ def heldout_templates_traced(grammar: Grammar, arena: Arena, config: DatasetConf
     train_arena, _ = arena.split(config.heldout_vocab, config.seed)
     held = heldout_template_ids(grammar, config.heldout_templates, config.seed)
     count = config.test - 2 * (config.test // 3)
-    sampler = Sampler(grammar, train_arena, seed=config.seed * 7 + 5, config=config.sampler,
-                      template_filter=lambda t: t.id in held)
-    prefix = f"{grammar.domain.name}/test/templates"
-    return [sampler.traced_instruction(f"{prefix}/{i:06d}") for i in range(count)]
+    return generate_traced(grammar, train_arena, count, config.seed * 7 + 5, config.sampler,
+                           f"{grammar.domain.name}/test/templates", lambda t: t.id in held)
 
 
 def write_splits(splits: dict[str, list[Instruction]], out_dir: str | Path) -> None:
