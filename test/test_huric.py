@@ -115,12 +115,62 @@ def test_being_located_statement_is_other_and_names_the_referent(gpsr):
 
 def test_a_frame_inside_an_element_is_part_of_it(gpsr):
     domain, mapping = gpsr
-    rec = _record("take the coke that is in the kitchen",
+    rec = _record("take the coke that is near the sink",
                   [("Taking", [1], {"Theme": [2, 3, 4, 5, 6, 7, 8]}),
                    ("Being_located", [5], {"Theme": [4], "Location": [6, 7, 8]})])
     ins = convert(rec, domain, mapping)
-    assert _summary(ins) == [("grasp", {"object": "coke that is in the kitchen"})]
+    assert _summary(ins) == [("grasp", {"object": "coke that is near the sink"})]
     assert ins.spans == [(0, 8)]
+
+
+def _with_head(rec, frame, element, head):
+    for el in rec["frames"][frame]["elements"]:
+        if el["type"] == element:
+            el["head"] = head
+    return rec
+
+
+def test_where_an_object_lies_is_its_source_in_gpsr(gpsr):
+    domain, mapping = gpsr
+    rec = _with_head(_record("take the coke that is in the kitchen",
+                             [("Taking", [1], {"Theme": [2, 3, 4, 5, 6, 7, 8]})]), 0, "Theme", 3)
+    ins = convert(rec, domain, mapping)
+    assert _summary(ins) == [("grasp", {"object": "coke", "source": "kitchen"})]
+    assert ins.tags == ["O", "O", "B-object", "O", "O", "O", "O", "B-source"]
+    rec = _with_head(_record("bring me the bottle of water on the table",
+                             [("Bringing", [1], {"Beneficiary": [2], "Theme": [3, 4, 5, 6, 7, 8, 9]})]),
+                     0, "Theme", 4)
+    assert _summary(convert(rec, domain, mapping)) == [
+        ("take", {"person": "me", "object": "bottle of water", "source": "table"})]
+
+
+def test_an_object_keeps_its_place_when_the_frame_names_the_source_or_it_is_a_relation(gpsr):
+    domain, mapping = gpsr
+    rec = _with_head(_record("take the cup on the tray from the table",
+                             [("Taking", [1], {"Theme": [2, 3, 4, 5, 6], "Source": [7, 8, 9]})]), 0, "Theme", 3)
+    assert _summary(convert(rec, domain, mapping)) == [("grasp", {"object": "cup on the tray", "source": "table"})]
+    rec = _with_head(_record("grab the beer pack near the kitchen door",
+                             [("Taking", [1], {"Theme": [2, 3, 4, 5, 6, 7, 8]})]), 0, "Theme", 4)
+    assert _summary(convert(rec, domain, mapping)) == [("grasp", {"object": "beer pack near the kitchen door"})]
+    rec = _with_head(_record("take the cup in front of the tv",
+                             [("Taking", [1], {"Theme": [2, 3, 4, 5, 6, 7, 8]})]), 0, "Theme", 3)
+    assert _summary(convert(rec, domain, mapping)) == [("grasp", {"object": "cup in front of the tv"})]
+
+
+def test_the_place_of_an_object_ends_where_a_room_begins(gpsr):
+    domain, mapping = gpsr
+    rec = _with_head(_record("grab the cover on the bed in the bedroom",
+                             [("Taking", [1], {"Theme": [2, 3, 4, 5, 6, 7, 8, 9]})]), 0, "Theme", 3)
+    ins = convert(rec, domain, mapping)
+    assert _summary(ins) == [("grasp", {"object": "cover", "source": "bed"})]
+    assert ins.tags == ["O", "O", "B-object", "O", "O", "B-source", "O", "O", "O"]
+
+
+def test_fbm3_keeps_where_an_object_lies_in_its_theme():
+    rec = _with_head(_record("take the coke that is in the kitchen",
+                             [("Taking", [1], {"Theme": [2, 3, 4, 5, 6, 7, 8]})]), 0, "Theme", 3)
+    ins = convert(rec, load_domain("fbm3"), load_mapping("fbm3"))
+    assert _summary(ins) == [("TAKING", {"theme": "the coke that is in the kitchen"})]
 
 
 def test_a_relative_clause_joins_the_phrase_it_modifies(gpsr):

@@ -252,3 +252,27 @@ def test_approach_two_taggers_get_the_shared_taggers_update_budget():
     epochs_run = [len(c) for c in curves.values()]
     assert set(taggers) <= set(trainer.domain.labels) and len(taggers) > 5
     assert max(epochs_run) > 1 and max(epochs_run) <= 10
+
+
+def test_bench_draws_trains_once_per_seed_and_reports_the_spread(tmp_path, capsys):
+    # Each seed holds out other templates, so the held-out-template score is read as a spread.
+    config = tmp_path / "draws.yaml"
+    config.write_text("seed: 1\narchitecture: joint\n"
+                      "data: {train: 300, dev: 60, test: 60, noise: 0.0}\n"
+                      "embeddings: {kind: onehot, cap: 0}\n"
+                      "models:\n  encoder: {hidden: 16, word_dim: 16, char_filters: 8, layers: 1}\n"
+                      "training: {epochs: 1, batch_size: 32, min_count: 1, threads: 1}\n")
+    keep, out = tmp_path / "bundles", tmp_path / "draws.json"
+    assert cli.main(["bench", "draws", "--config", str(config), "--seeds", "1", "2",
+                     "--keep", str(keep), "--json", str(out)]) == 0
+    result = json.loads(out.read_text())
+    runs = result["runs"]
+    assert set(runs) == {"1", "2"} and runs["1"]["held_out"] != runs["2"]["held_out"]
+    spread = result["instruction_exact_match"]["test_templates"]
+    scores = [runs[s]["sets"]["test_templates"]["instruction_exact_match"] for s in ("1", "2")]
+    assert spread["min"] == min(scores) and spread["max"] == max(scores)
+    assert abs(spread["mean"] - sum(scores) / 2) < 1e-3
+    assert "huric_rockin1" in result["instruction_exact_match"]   # the real dev sets, every run
+    assert (keep / "seed2" / "manifest.json").exists()
+    manifest = json.loads((keep / "seed2" / "manifest.json").read_text())
+    assert manifest["seed"] == 2 and manifest["command"].endswith(f"--seed 2 --out {keep / 'seed2'}")

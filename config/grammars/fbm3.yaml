@@ -266,9 +266,10 @@ commands:
     - $ask $place_v {theme @object} {goal @place} $end
     - $ask $place_v {theme $np} {goal @place} $end
     - $ask $place_v {theme $np} {goal (there|here|back|down|away|over there|in there)} $end
-    - $ask $place_v {theme ($np|@object)} {goal (where it belongs|in its place|back in its place|where it was|where you found it)} $end
+    - $ask $place_v {theme ($np|@object)} (back|) {goal (where it belongs|in its place|where it was|where you found it)} $end
     - $ask (throw|toss|chuck|dump) {theme ($np|@object)} {goal (in|into) the (trash|trash bin|bin|garbage|rubbish bin|$placement|$any_place)} $end
     - $ask (hang|hang up) {theme $np} {goal (on|in) the (coat rack|coat hanger|hook|wardrobe|closet|$placement|$any_place)} $end
+    - $ask (drape|hang) {theme ($np|@object)} {goal (over|on|onto) the ($placement|$any_place|coat rack|door|chair)} $end
     # wishes and indirect requests
     - (would you mind|could you try|do you mind) $place_ing {theme $np} {goal $prep_on $loc_np} $end
     # self-corrections and restarts
@@ -291,7 +292,7 @@ commands:
     - $ask $ben_v {beneficiary $ben} {theme $things} $end
     # goals
     - $ask $bring_v {theme $np} {goal $prep_dir $loc_np} $end
-    - $ask $bring_v {theme ($np|@object)} back {goal (to|into|onto|in|on) $loc_np} $end
+    - $ask (bring|take|carry|move|get|fetch|transport) {theme ($np|@object)} back {goal (to|into|onto|in|on) $loc_np} $end
     - $ask (bring|carry|move) {theme $np} (over|) {goal (to the left of|to the right of|in front of|behind|next to|under|near|beside) $loc_np} $end
     - $ask $bring_v {theme $desc} {goal $prep_dir $loc_np} $end
     - $ask (bring|carry|move) {theme $np} {goal $prep_rest $loc_np} $end
@@ -379,9 +380,11 @@ other:
   - (i am|"i'm") (thirsty|hungry|tired|bored|cold|hot|sleepy|sick|back|home|going to bed|leaving)
   - (it is|"it's") (cold|hot|dark|late|raining) (in here|outside|today|)
   - (my|the) (guests|friends|parents|kids) (are coming|will arrive|are here|are hungry) (soon|tonight|)
-  - (thank you|thanks|good job|well done|hello|hi robot|good morning|good night|goodbye|never mind|forget it|cancel that|see you later|that's all|ok that's it)
-  - (hi|hello|hey|good morning|good evening|howdy) (robot|there|buddy|again|)
-  - (thanks|thank you|cheers|many thanks) (robot|a lot|so much|very much|for that|)
+  # greetings and thanks that are not also prefixes or $end words, so one text has one reading
+  - (good job|well done|good morning|good night|goodbye|never mind|forget it|cancel that|see you later|that's all|ok that's it)
+  - (hi|hello|hey) (there|buddy|again|everyone)
+  - (good morning|good evening|howdy) (there|buddy|again|)
+  - (thanks|thank you|cheers|many thanks) (a lot|so much|very much|for that|for your help)
   - (how are you|how old are you|where are you from|who built you|what are you|do you have a name|are you busy) (today|robot|)
 
 connectives: [and, and, and then, then, ",", ", then", ", and", after that, afterwards, next, "", "", "", also,

@@ -76,6 +76,8 @@ lexicon:
   wish: [i'd like, i would like, i want, i need, i would love, i'd love, i could use,
          can i have, could i have, could i get, can i get, may i have, i could really use,
          i'm dying for, i really need, i'd really like, i wish i had, i'd kill for]
+  # Between an object and where it lies; no part of either slot ("the cup lying on the table").
+  lying: [that is, which is, lying, standing, sitting, resting, "that's", kept, left, placed]
   # ---- prepositions ------------------------------------------------------------------
   to_loc: [to, to, into, towards, toward, inside, in]
   at_loc: [at, in, on, near, next to, by, beside, inside]
@@ -84,6 +86,9 @@ lexicon:
   rel: [next to, beside, near, behind, in front of, left of, right of, to the left of,
         to the right of, on top of, under, close to, underneath, on the left of, on the right of,
         between the $obj_name and]
+  # Beside a place without lying on it: the object's description, not its source (annotation.md).
+  rel_beside: [next to, beside, near, behind, in front of, left of, right of, to the left of,
+               to the right of, close to, on the left of, on the right of]
   # ---- people ------------------------------------------------------------------------
   person_name: [$name, $name, $any_name]
   person_word: [person, person, man, woman, guy, girl, boy, lady, gentleman, child, kid, visitor,
@@ -142,7 +147,7 @@ lexicon:
     - $obj_name $rel the $obj_name
     - $adj $thing $rel the $obj_name
     - $category_singular $rel the $obj_name
-    - $thing $rel the $location
+    - $thing $rel_beside the $location
   # A selection kept in the object ("heaviest object", "smallest drink").
   object_sel: [$superl $thing, $superl $category_singular, $superl $obj_name]
   plural_thing: [$category, $category, $category, chairs, cups, bottles, books, plates, apples,
@@ -213,10 +218,12 @@ commands:
     - $ask $meet_v {person $person_np} $at_loc the {destination $where}
     - $ask $meet_v {person $person_np}
     - $ask (introduce yourself|present yourself|say who you are) to {person $person_any}
-    - $ask (introduce yourself|present yourself) to {person $person_any} $at_loc the {destination $where}
+    - $ask (introduce yourself|present yourself|say who you are) to {person $person_any} $at_loc the {destination $where}
     - (in|at) the {destination $room_any}, $ask $meet_v {person $person_any}
     - $ask $meet_v {person $person_name}, (who is|they are|who's waiting) (in|at) the {destination $where}
     - $ask ask {person $person_np} (for|) (their|his|her) name
+    - $ask ask {person $person_any} what (their|his|her) name is
+    - $ask (go|) ask {person $person_np} $at_loc the {destination $where} (for|) (their|his|her) name
     - $ask $meet_v (our|my|the) (new|) (guest|visitor|neighbour|friend) {person $person_name} $at_loc the {destination $where}
     - $ask $meet_v $person_name, $correction {person $person_name}
     - $ask $meet_v {person @person} $at_loc the {destination $where}
@@ -226,6 +233,8 @@ commands:
     - $ask $grasp_v $det {object $object_any}
     - $ask $grasp_v $det {object $object_any} $from_loc the {source $placement}
     - $ask $grasp_v $det {object $object_any} (that is|which is|lying|standing|) $on_at the {source $placement}
+    - $ask $grasp_v $owner {object $object_any} $lying $on_at the {source $furniture}
+    - $ask $grasp_v the {object $object_sel} $lying $on_at the {source $furniture}
     - $ask $grasp_v {object @object}
     - $ask $grasp_v {object @object} $from_loc the {source $placement}
     - $ask $grasp_v the {object $superl $category_singular} $from_loc the {source $placement}
@@ -265,15 +274,20 @@ commands:
     - $ask $place_v the {object $object_rel} $on_loc the {destination $furniture}
     - $ask $place_v the {object $object_sel} $on_loc the {destination $furniture}
     - $ask (set|put|lay) $det {object $object_any} down (on|in|at) the {destination $furniture}
+    - $ask (set|put|lay|place) $owner {object $object_any} down (on|in|at|onto) the {destination $furniture} (please|now|)
+    - $ask (set|put|lay) the {object $object_sel} down (on|in|at) the {destination $furniture}
+    - $ask (put|set|lay) {object @object} down (on|in|at) the {destination $furniture}
     - $ask (return|put back) the {object $object_any} (to|on|in) the {destination $furniture}
     - $ask (put away|tidy away|clear away|stash away) the {object $object_any} (in|on|into) the {destination $furniture}
     - $ask (hang|drape) $det {object $object_any} (on|over) the {destination $furniture}
+    - $ask (hang up|drape|hang) $owner {object $object_any} (on|over|onto) the {destination $furniture} (please|now|)
     - $ask $place_v {object @object} (back|) (on|in|into|onto) the {destination $furniture}
     - $ask $place_v {object @object} (right|) (next to|beside|near) the {destination $furniture}
     - $ask $place_v {object @object} on the $furniture, $correction (on|in) the {destination $furniture}
     - $ask $place_v the $hes_mid {object $object_any} $on_loc the {destination $furniture}
     - $ask $place_v the $obj_name, $correction the {object $object_any}, $on_loc the {destination $furniture}
     - (on|in) the {destination $furniture}, $ask $place_v $det {object $object_any}
+    - (on|onto|in|into) the {destination $furniture} $ask (put|place|set|leave|drop) $owner {object $object_any} (please|now|)
     - $ask $place_v $det {object $object_any} $on_loc the {destination $furniture} (in|of) the $room
     - $ask $place_v {object @object} {destination @place}
   take:
@@ -304,6 +318,8 @@ commands:
     - ~ $wish (the|my|) {object $object_any} (that is|which is|) (on|in|inside|on top of) the {source $furniture}
     - ~ $wish (a|some|the|) {object $object_any} (in|at) the {destination $room}
     - ~ $wish my {object $object_any}
+    - ~ $hes $wish (a|some|another|one more) {object ($adj $obj_name|$category_singular|$obj_name)} (if you can|if possible|when you have a moment|)
+    - ~ (please|so|well|) $wish (the|my|our) {object $object_sel}
     - (i want|i need|i'd like|i would like) you to $bring_v {person $pron_me} $det {object $object_any}
     - (i want|i need|i'd like|i would like) (the|a|an|some|) {object $object_any} (brought|delivered|taken) to the {destination $where}
     # selections, related objects, possessives
@@ -316,6 +332,10 @@ commands:
     - $ask $fetch_v $det {object $object_any} for {person $pron_me}
     - $ask $fetch_v the {object $object_rel} for {person $person_any}
     - $ask $fetch_v $det {object $object_any} $from_loc the {source $furniture} for {person $pron_me}
+    - $ask $fetch_v $owner {object $object_any} (off|out of|from) the {source $furniture} for {person $person_any}
+    - $ask $fetch_v $det {object $object_any} $lying $on_at the {source $furniture} for {person $pron_me} (please|now|)
+    - $ask $bring_v {person $pron_me} $det {object $object_any} $lying $on_at the {source $furniture}
+    - $ask $deliver_v $det {object $object_any} $lying $on_at the {source $furniture} to {person $person_any}
     - $ask $carry_v $det {object $object_any} (over|back|) {destination here}
     - $ask $deliver_v $det {object $object_any} to {person $person_np} $at_loc the {destination $where}
     - $ask $deliver_v $det {object $object_any} to {person $person_np}
@@ -369,6 +389,10 @@ commands:
     - $qask {what_to_tell (which|what)} {object $category_singular} is $on_at the {destination $furniture}
     - $qask {what_to_tell (which|what)} {object $category} are (there|) $on_at the {destination $furniture}
     - $qask {what_to_tell what} (is|do you see|can you see|have we got|do we have) $on_at the {destination $furniture}
+    - $qask {what_to_tell what} (is there|is lying|can you find|have you seen|is sitting) $on_at the {destination $furniture} (right now|now|)
+    - $qask $on_at the {destination $furniture}, {what_to_tell what} (is there|do you see|can you see)
+    - $ask $tell_v {person $pron_me} {what_to_tell what} (you see|there is|is lying) $on_at the {destination $furniture}
+    - $qask {what_to_tell how many} {object $people_pl} (can you see|do you see|can you count|do we have) (in|at|near|by) the {destination $room_any} (right now|now|)
     - $qask {what_to_tell how many} {object $plural_thing} (are there|are|do you see|can you see|do we have) $on_at the {destination $where}
     - $qask $on_at the {destination $where}, {what_to_tell how many} {object $plural_thing} (are there|do you see|can you count)
     - $qask {what_to_tell how many} {object ($people_pl|$pose_adj $people_pl|$gesture_adj $people_pl|$people_pl wearing $clothes)} (are there|are|do you see) $at_loc the {destination $room_any}
@@ -406,9 +430,13 @@ commands:
     - $ask $answer_v $question_word to the {person person} {destination @place}
     - $ask $answer_v {person @person} $question_word
     - $ask $answer_v $question_word of {person @person}
-    - $ask (let|allow) {person $person_any} (to|) ask you a question and answer it
-    - $ask (let|allow|permit|have|get) {person $person_any} (to|) (ask|quiz) you (something|a question|their question|a quick question|some questions) (and answer it|and then answer it|and reply|and answer them|)
-    - $ask (let|allow) {person $person_name} $at_loc the {destination $where} (to|) ask you (something|a question) (and answer it|)
+    - $ask let {person $person_any} ask you a question and answer it
+    - $ask (let|have) {person $person_any} ask you (something|a question|their question|a quick question) (and answer it|and then answer it|and reply|)
+    - $ask (allow|permit|get) {person $person_any} to ask you (something|a question|their question|a quick question) (and answer it|and then answer it|and reply|)
+    - $ask (let|have) {person $person_any} ask you (some questions|a few questions) (and answer them|and reply|)
+    - $ask (let|have) {person $person_any} quiz you (and answer|and reply|)
+    - $ask let {person $person_name} $at_loc the {destination $where} ask you (something|a question) (and answer it|)
+    - $ask allow {person $person_name} $at_loc the {destination $where} to ask you (something|a question) (and answer it|)
     # more verbs, described people, fronted places
     - $ask $answer_v $question_word (of|from) {person $person_np}
     - $ask $answer_v $question_word (of|from) {person $person_np} $at_loc the {destination $where}
@@ -418,6 +446,7 @@ commands:
     - $ask (see|find out) what {person $person_any} (wants to know|is asking|needs to know) and (answer|reply)
     - $ask (answer|reply to|respond to) {person $person_any} $at_loc the {destination $where}
     - $ask (answer|reply to|respond to) whatever {person $person_any} (asks|asks you|wants to know)
+    - $ask (answer|reply to|respond to) (any question|the questions|whatever question) {person $person_any} (asks|has|asks you|may ask)
     - $ask (answer|respond to) {person @person} $at_loc the {destination $where}
     - $ask (take|handle|deal with) $question_word (of|from) {person $person_any}
     - $ask $answer_v $question_word (of|from) $person_name, $correction (of|from) {person $person_name}
@@ -453,9 +482,13 @@ commands:
     - $ask $find_v $owner {object $object_any} $at_loc the {destination $where}
     - $ask $find_v $det {object $object_any} $at_loc the {destination $furniture} (in|of) the $room
     - $ask (see|check) (if|whether) {person $person_name} is $at_loc the {destination $where}
+    - $ask (find out|verify|go see|go and check|look and see) (if|whether) {person $person_any} is (still|) (in|at|near|by) the {destination $where}
+    - $ask $find_v $det {object $object_any} $lying $on_at the {destination $furniture}
     - $ask (check|see) (if|whether) there is {person (anyone|anybody|someone|somebody)} $at_loc the {destination $room_any}
     # fronted places
     - (in|at|on) the {destination $where}, $ask $find_v $det {object $object_any}
+    - (in|at|on) the {destination $furniture}, $ask $find_v $owner {object $object_any}
+    - (once you are|when you are) (in|at) the {destination $room_any}, $ask $find_v $det {object $object_any}
     - (in|at) the {destination $room_any}, $ask $find_v {person $person_any}
     # fillers and self-corrections
     - $ask $find_v the $hes_mid {object $object_any}
@@ -473,6 +506,8 @@ commands:
     - $ask $guide_v {person @person} (back|) to {destination (here|there)}
     - $ask $guide_v {person @person} (out|outside)
     - $ask $guide_v {person $person_any} to (the|) {destination (exit|entrance|door|front door)}
+    - $ask (guide|escort|lead|take|walk) {person $person_any} (out|outside) to the {destination (exit|front door|back door|main entrance|entrance|garden door)}
+    - $ask (show|walk|see) {person $person_name} (out|) to the {destination (exit|door|front door|entrance|main door)} (please|now|)
     - $ask (help|assist) {person $person_any} to (get|go) to the {destination $where}
     - $ask $guide_v {person @person} from the {source $where} to the {destination $where}
     # described people; the person's place now is the source
@@ -534,7 +569,7 @@ other:
   - $ask (vacuum|sweep|mop|tidy up|clean) the {destination $room}
   - $ask (charge|recharge|restart|shut down|turn off) (yourself|your battery|the computer|my phone)
   - i (lost|forgot|dropped|misplaced|can't find|broke|left) my {object $object}
-  - i (left|put|forgot) my {object $object} (in|on) the $where
+  - i (left|put|forgot) my {object $object} (in|on) the {destination $where}
   - (i|we) (placed|stored|hid|kept|set|stashed|put|left) (my|our|the) {object $object_any} (in|on|under|behind|next to) the {destination $where} (yesterday|earlier|this morning|)
   - (i|we) (lost|misplaced|can't find|cannot find|couldn't find|forgot where i put) (my|our|the) {object $object_any}
   - (i think|i guess|i'm sure|maybe) (i|we) (left|forgot|dropped) (my|our|the) {object $object_any} (in|on|at) the {destination $where}
@@ -548,11 +583,12 @@ other:
   - $ask (check|read) (my email|the news|the weather forecast|my messages|the calendar)
   - $ask (fix|repair|paint|build) (the|a) (chair|table|door|fence|shelf|bike|car)
   - $ask (take|make) a (picture|photo|video|selfie|note) (of me|of us|)
-  - (thank you|thanks|good job|well done|hello|hi robot|good morning|good night|goodbye|never mind|forget it|stop)
-  - (hi|hello|hey|good morning|good evening|good afternoon|howdy) (robot|there|buddy|everyone|again|)
-  - (thanks|thank you|cheers|many thanks) (robot|a lot|so much|very much|buddy|for that|)
-  - (good|nice|great|excellent|perfect|awesome) (job|work|one|) (robot|buddy|)
-  - (never mind|forget it|forget about it|cancel that|nothing|that's all|we're done|bye|goodbye|see you) (please|thanks|for now|then|)
+  - (thank you|thanks|good job|well done|good morning|good night|goodbye|never mind|forget it|stop)
+  - (hi|hello|hey) (buddy|everyone|again|friend|you)
+  - (good morning|good evening|good afternoon|howdy) (there|buddy|everyone|again|)
+  - (thanks|thank you|cheers|many thanks) (a lot|so much|very much|buddy|for that|)
+  - (good|nice|great|excellent|perfect|awesome) (job|work|one) (buddy|)
+  - (never mind|forget it|forget about it|cancel that|nothing|that's all|we're done|bye|goodbye|see you) (please|for now|then|)
   - $ask (iron|fold|sew) (the|my) (shirt|clothes|pants|towels)
   - the {object $object} is (broken|empty|dirty|missing|on the floor|gone|expensive)
   - (we|i) (ran out of|have no more|used up all the) {object $object}

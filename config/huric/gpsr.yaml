@@ -41,6 +41,24 @@ frames:
     # Path ("around the house") is dropped like Motion's: no via-point slot.
     elements: {Cotheme: person, Goal: destination, Source: source}
 
+# Where an object lies, said after it inside HuRIC's Theme ("take the knife on the cutting board",
+# "the coke that is in the kitchen"), is the command's own slot in GPSR, as the generator and
+# annotation.md say it (source: where the action starts): object=knife, source=cutting board.
+# Relations to another thing ("the beer pack near the door", "the cup in front of the tv") stay
+# one span; so does a place after a relation ("the glass near the book on the table" -> object
+# "glass near the book", source "table", as the generator's related objects say it). A second
+# place ends the first: "the cover on the bed in the bedroom" -> source "bed".
+object_place:
+  slot: object
+  prepositions: [on, in, inside, on top of, at, under, underneath]
+  # said between the object and where it lies (the grammar's $lying)
+  between: [that is, which is, that are, which are, "that's", lying, standing, sitting, resting,
+            kept, left, placed]
+  relations: [in front of, on the left of, on the right of, at the left of, at the right of,
+              on the side of, at the side of, at the end of, in the middle of, at the back of,
+              on the back of, in the back of, at the front of, in the corner of]
+  into: {grasp: source, take: source, find: destination}
+
 # Elements of `other` frames that may name what a later pronoun points back at ("there are some
 # napkins on the table, can you bring them here"): kept as Instruction.mentions only when a
 # later command's pronoun resolves to them.

@@ -222,6 +222,10 @@ def cmd_bench(args) -> int:
         if args.beside:
             result = {"models": {result["model"]: result, **bench.beside("latency", args.beside, args.repeats, (
                 "--threads", str(args.threads), "--backend", args.backend, *(["--card"] if args.card else [])))}}
+    elif args.what == "draws":
+        if not args.config:
+            raise SystemExit("bench draws needs --config (a training config, e.g. config/train/gpsr.yaml)")
+        result = bench.bench_draws(args.config, args.seeds, keep=args.keep, progress=False)
     elif args.what == "int8":
         result = bench.bench_int8(args.repeats)
     elif args.what == "split":
@@ -375,7 +379,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     b = sub.add_parser("bench", help="benchmarks that print numbers (also as JSON with --json)")
     b.add_argument("what", choices=("generator", "latency", "split", "speech", "ros", "soak", "hostile",
-                                        "hostile-ros", "competition", "dialogue", "int8"))
+                                        "hostile-ros", "competition", "dialogue", "int8", "draws"))
     b.add_argument("--limit", type=int, default=0, help="speech: at most this many sentences per gold file")
     b.add_argument("--engine", choices=("whisper", "pocketsphinx"), default="whisper", help="speech: recogniser")
     b.add_argument("--domain", default="gpsr")
@@ -396,6 +400,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="latency: how the networks run (auto: ONNX Runtime where installed, else numpy)")
     b.add_argument("--gold", nargs="*", help="split: gold JSONL files to score on; dialogue: the exchanges "
                                              "(default data/dialogue/gpsr.jsonl)")
+    b.add_argument("--config", help="draws: the training config to train once per seed")
+    b.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3],
+                   help="draws: one training per seed, each its own draw of held-out templates (1 2 3)")
+    b.add_argument("--keep", help="draws: keep the bundles under this folder (seed<N>/)")
     b.add_argument("--json", help="also write the result here")
     b.set_defaults(func=cmd_bench)
 

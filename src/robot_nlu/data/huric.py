@@ -26,7 +26,10 @@ The rules, in the order they apply:
 6. Mapped elements become slots (one value per slot and command, the first); in keyword style
    (GPSR) leading articles, possessives, demonstratives and prepositions are dropped from the
    value (tagged O), never its last word. An ``object`` element whose head word names a person
-   becomes ``person`` where the action allows it (mapping ``person``).
+   becomes ``person`` where the action allows it (mapping ``person``). Where the mapping has
+   ``object_place``, an object element that goes on after its head word with where the object
+   lies ("the knife on the cutting board") is two slots, the object and its place ("source" of
+   grasp), unless the frame names that place itself: GPSR's convention, as the generator says it.
 7. Unmapped frames are ``other`` phrases without slots; their elements listed under ``mentions``
    are kept as ``Instruction.mentions`` where a later pronoun resolves to them. Text outside
    every frame that holds a verb besides the mapping's ``glue`` words ("i lost my ring in the
@@ -73,6 +76,18 @@ class PersonRule:
 
 
 @dataclass(frozen=True)
+class PlaceRule:
+    """An element of ``slot`` that says, after its head word, where the thing lies is two slots:
+    the thing, and the place as ``into[action]``; ``between`` words ("that is") belong to neither.
+    A ``relations`` phrase ("in front of", "on the left of") describes the thing: no split there."""
+    slot: str
+    prepositions: tuple[tuple[str, ...], ...]   # longest first
+    between: tuple[tuple[str, ...], ...]
+    relations: tuple[tuple[str, ...], ...]
+    into: dict[str, str]                        # action -> slot of the place
+
+
+@dataclass(frozen=True)
 class FrameMapping:
     domain: str
     frames: dict[str, FrameRule]
@@ -86,6 +101,7 @@ class FrameMapping:
     # mentions of kind thing/place -> `context` slot.
     glue: frozenset[str] = frozenset()
     context: dict[str, str] = field(default_factory=dict)
+    object_place: Optional[PlaceRule] = None
 
 
 # ---- the mapping file -------------------------------------------------------------------
@@ -146,13 +162,32 @@ def load_mapping(domain_name: str, path: str | Path | None = None) -> FrameMappi
             check.fail(context, kind, f"context_mentions: '{kind}: {slot}' must map one of"
                                       f" {', '.join(CONTEXT_KINDS)} to a slot of {domain.name}")
     strip = [tuple(tokenize(s)) for s in check.strings(data, "strip_leading", required=False)]
-    return FrameMapping(
+    return FrameMapping(object_place=_place_rule(check, data, domain),
         domain=domain_name, frames=frames, mentions=mentions, person=person,
         strip_leading=tuple(sorted(set(strip), key=len, reverse=True)),
         phrase_before=frozenset(check.strings(data, "phrase_before", required=False)),
         phrase_after=frozenset(check.strings(data, "phrase_after", required=False)),
         glue=frozenset(check.strings(data, "glue", required=False)),
         context={str(k): v for k, v in context.items()})
+
+
+def _place_rule(check, data: dict, domain: Domain) -> Optional[PlaceRule]:
+    entry = check.mapping(data, "object_place", required=False)
+    if not entry:
+        return None
+    if entry.get("slot") not in domain.slots:
+        check.fail(entry, "slot" if "slot" in entry else None, f"object_place.slot must be a slot of {domain.name}")
+    into = check.mapping(entry, "into")
+    for action, slot in into.items():
+        if action not in domain.actions or not domain.allows(action, entry["slot"]) or not domain.allows(action, slot):
+            check.fail(into, action, f"object_place.into: '{action}: {slot}' must name an action of"
+                                     f" {domain.name} that carries both {entry['slot']!r} and {slot!r}")
+
+    def phrases(key, required):
+        return tuple(sorted({tuple(tokenize(s)) for s in check.strings(entry, key, required=required)},
+                            key=len, reverse=True))
+    return PlaceRule(entry["slot"], phrases("prepositions", True), phrases("between", False),
+                     phrases("relations", False), {str(a): s for a, s in into.items()})
 
 
 # ---- token alignment --------------------------------------------------------------------
@@ -348,6 +383,27 @@ def _slot_name(slot: str, head: int, tokens, action: Optional[str], domain: Doma
     return slot
 
 
+def _place_split(slot: str, a: int, b: int, head: int, tokens: list[str], action: Optional[str],
+                 named: set, rule: Optional[PlaceRule]) -> list[tuple[str, int, int]]:
+    """The element [a, b) of ``slot`` as (slot, start, end) pieces: itself, or the thing and
+    where it lies (rule 6). ``named``: the slots the frame's own elements give. The place ends
+    where a second one begins ("the bed in the bedroom" -> "bed"), as the generator's
+    "{source $furniture} in the $room" says it."""
+    place = rule.into.get(action) if rule and slot == rule.slot else None
+    if place is None or place in named:
+        return [(slot, a, b)]
+
+    def starting(words, i):
+        return next((len(w) for w in words if tuple(tokens[i:i + len(w)]) == w), 0)
+    for p in range(max(head + 1, a + 1), b - 1):
+        q = p + starting(rule.between, p)
+        n = 0 if starting(rule.relations, q) else starting(rule.prepositions, q)
+        if n and q + n < b:
+            end = next((i for i in range(q + n + 1, b) if starting(rule.prepositions, i)), b)
+            return [(slot, a, p), (place, q + n, end)]
+    return [(slot, a, b)]
+
+
 def convert(record: dict, domain: Domain, mapping: FrameMapping) -> Instruction:
     """One HuRIC record (a line of ``data/huric/*.jsonl``) as an annotated Instruction."""
     if mapping.domain != domain.name:
@@ -369,18 +425,22 @@ def convert(record: dict, domain: Domain, mapping: FrameMapping) -> Instruction:
         action = rule.action if rule else domain.other_action
         table = rule.elements if rule else mapping.mentions.get(f.name, {}) if f.name else mapping.context
         used, slots, found = set(), [], []
-        for etype, a, b, head in sorted(f.elements, key=lambda e: e[1]):
+        named = {table.get(e[0]) for e in f.elements}
+        for etype, a0, b0, head in sorted(f.elements, key=lambda e: e[1]):
             slot = table.get(etype)
-            if slot is None or a < f.start or b > f.end:
+            if slot is None or a0 < f.start or b0 > f.end:
                 continue
             slot = _slot_name(slot, head, tokens, rule and action, domain, mapping)
-            a = _value_range(a, b, tokens, domain, mapping)
-            if slot in used or (rule and any(t != "O" for t in tags[a:b])):
-                continue
-            used.add(slot)
-            found.append((slot, a, b))
-            if rule:
-                tags[a:b] = [f"B-{slot}"] + [f"I-{slot}"] * (b - a - 1)
+            pieces = _place_split(slot, a0, b0, head, tokens, action, named, mapping.object_place) if rule \
+                else [(slot, a0, b0)]
+            for slot, a, b in pieces:
+                a = _value_range(a, b, tokens, domain, mapping)
+                if slot in used or (rule and any(t != "O" for t in tags[a:b])):
+                    continue
+                used.add(slot)
+                found.append((slot, a, b))
+                if rule:
+                    tags[a:b] = [f"B-{slot}"] + [f"I-{slot}"] * (b - a - 1)
         values = [Slot(s, " ".join(tokens[a:b])) for s, a, b in found]
         slots = values if rule else []
         commands.append(Command(action, slots, phrase=" ".join(tokens[f.start:f.end])))
