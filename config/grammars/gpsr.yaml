@@ -287,7 +287,6 @@ commands:
     - $ask $place_v the $hes_mid {object $object_any} $on_loc the {destination $furniture}
     - $ask $place_v the $obj_name, $correction the {object $object_any}, $on_loc the {destination $furniture}
     - (on|in) the {destination $furniture}, $ask $place_v $det {object $object_any}
-    - (on|onto|in|into) the {destination $furniture} $ask (put|place|set|leave|drop) $owner {object $object_any} (please|now|)
     - $ask $place_v $det {object $object_any} $on_loc the {destination $furniture} (in|of) the $room
     - $ask $place_v {object @object} {destination @place}
   take:
@@ -487,8 +486,6 @@ commands:
     - $ask (check|see) (if|whether) there is {person (anyone|anybody|someone|somebody)} $at_loc the {destination $room_any}
     # fronted places
     - (in|at|on) the {destination $where}, $ask $find_v $det {object $object_any}
-    - (in|at|on) the {destination $furniture}, $ask $find_v $owner {object $object_any}
-    - (once you are|when you are) (in|at) the {destination $room_any}, $ask $find_v $det {object $object_any}
     - (in|at) the {destination $room_any}, $ask $find_v {person $person_any}
     # fillers and self-corrections
     - $ask $find_v the $hes_mid {object $object_any}

@@ -1,7 +1,5 @@
 # GPSR, the LSTM family (joint architecture), shipped as models/gpsr-lstm (the default before the MiniLM family):
-# `python -m robot_nlu train --config config/train/gpsr.yaml --seed 2 --out models/gpsr-lstm`. Seed 2, not 1:
-# the seed-1 training of 2026-12-15 read "go to the kitchen, find the milk and bring it to me" as one find
-# (gpsr_dev 0.972); seeds 2 and 3 read it right (README, "How much one held-out draw says").
+# `python -m robot_nlu train --config config/train/gpsr.yaml --out models/gpsr-lstm`
 domain: gpsr
 arena: default
 seed: 1
