@@ -225,7 +225,7 @@ def cmd_bench(args) -> int:
     elif args.what == "draws":
         if not args.config:
             raise SystemExit("bench draws needs --config (a training config, e.g. config/train/gpsr.yaml)")
-        result = bench.bench_draws(args.config, args.seeds, keep=args.keep, progress=False)
+        result = bench.bench_draws(args.config, args.seeds, keep=args.keep)
     elif args.what == "int8":
         result = bench.bench_int8(args.repeats)
     elif args.what == "split":

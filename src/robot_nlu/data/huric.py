@@ -359,18 +359,19 @@ def _context_phrases(phrases: list[_Frame], tokens: list[str], pos: list[str],
     return out
 
 
+def _phrase_at(tokens: list[str], i: int, phrases, end: Optional[int] = None) -> int:
+    """The length of the first of ``phrases`` (word tuples, longest first) said at token ``i``
+    and, with ``end``, ending before it; 0 if none is."""
+    return next((len(w) for w in phrases
+                 if (end is None or i + len(w) < end) and tuple(tokens[i:i + len(w)]) == w), 0)
+
+
 def _value_range(a: int, b: int, tokens: list[str], domain: Domain, mapping: FrameMapping) -> int:
     """Where a keyword-style value starts once its leading function words are dropped."""
     if domain.span_style != "keyword":
         return a
-    changed = True
-    while changed:
-        changed = False
-        for words in mapping.strip_leading:
-            n = len(words)
-            if a + n < b and tuple(tokens[a:a + n]) == words:
-                a, changed = a + n, True
-                break
+    while n := _phrase_at(tokens, a, mapping.strip_leading, end=b):
+        a += n
     return a
 
 
@@ -392,14 +393,11 @@ def _place_split(slot: str, a: int, b: int, head: int, tokens: list[str], action
     place = rule.into.get(action) if rule and slot == rule.slot else None
     if place is None or place in named:
         return [(slot, a, b)]
-
-    def starting(words, i):
-        return next((len(w) for w in words if tuple(tokens[i:i + len(w)]) == w), 0)
     for p in range(max(head + 1, a + 1), b - 1):
-        q = p + starting(rule.between, p)
-        n = 0 if starting(rule.relations, q) else starting(rule.prepositions, q)
+        q = p + _phrase_at(tokens, p, rule.between)
+        n = 0 if _phrase_at(tokens, q, rule.relations) else _phrase_at(tokens, q, rule.prepositions)
         if n and q + n < b:
-            end = next((i for i in range(q + n + 1, b) if starting(rule.prepositions, i)), b)
+            end = next((i for i in range(q + n + 1, b) if _phrase_at(tokens, i, rule.prepositions)), b)
             return [(slot, a, p), (place, q + n, end)]
     return [(slot, a, b)]
 
@@ -431,9 +429,8 @@ def convert(record: dict, domain: Domain, mapping: FrameMapping) -> Instruction:
             if slot is None or a0 < f.start or b0 > f.end:
                 continue
             slot = _slot_name(slot, head, tokens, rule and action, domain, mapping)
-            pieces = _place_split(slot, a0, b0, head, tokens, action, named, mapping.object_place) if rule \
-                else [(slot, a0, b0)]
-            for slot, a, b in pieces:
+            # Mention frames (action other) carry no place slot: their elements stay whole.
+            for slot, a, b in _place_split(slot, a0, b0, head, tokens, action, named, mapping.object_place):
                 a = _value_range(a, b, tokens, domain, mapping)
                 if slot in used or (rule and any(t != "O" for t in tags[a:b])):
                     continue

@@ -60,8 +60,7 @@ def bench_generator(count: int = 100000, domain: str = "gpsr", seed: int = 0) ->
             "actions": s["actions"], "slots": s["slots"]}
 
 
-def bench_draws(config: str, seeds: list[int], keep: Optional[str] = None, progress: bool = False,
-                threads: Optional[int] = None) -> dict:
+def bench_draws(config: str, seeds: list[int], keep: Optional[str] = None, progress: bool = False) -> dict:
     """One training config trained once per seed: each seed draws its own held-out templates (and
     its own generated data), so the spread of the held-out-template score over seeds says how much
     one draw's figure is worth. ``keep``: a folder for the bundles (seed<N>/), else they are dropped."""
@@ -78,8 +77,6 @@ def bench_draws(config: str, seeds: list[int], keep: Optional[str] = None, progr
     runs = {}
     for seed in seeds:
         cfg = TrainConfig.load(config, seed=seed)
-        if threads:
-            cfg.training.threads = threads
         domain = load_domain(cfg.domain)
         data = dataset_config(cfg)
         held = heldout_template_ids(load_grammar(domain), data.heldout_templates, data.seed)
