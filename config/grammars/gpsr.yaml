@@ -620,6 +620,11 @@ other:
   - (i|we) (never use|don't need|don't like) the {object $object_any}
   - (um|uh|hmm|well|okay|so) (let me think|wait a second|hold on|one moment|just a sec)
 
+# How often an instruction of several commands begins with a motion, beside the uniform draw
+# (about 8 %): the official generator's chains and most referees' commands begin "go to the
+# kitchen, ...", and a bare verb after that opening begins the next command.
+leads: {motion: 0.25}
+
 # How commands of one instruction are joined; connectives belong to no command.
 connectives: [and, and, and then, then, ",", ", then", ", and", after that, afterwards, next,
               ", and then", and after that, "", "", also, ", next", once done, finally,

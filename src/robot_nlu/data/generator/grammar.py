@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from robot_nlu.data.domain import Domain
@@ -36,6 +36,10 @@ class Grammar:
     connectives: tuple[str, ...]
     prefixes: tuple[str, ...]
     fillers: tuple[str, ...]
+    # action -> how often an instruction of several commands begins with it, beside the
+    # uniform draw: GPSR chains most often begin by going somewhere ("go to the kitchen, find
+    # the milk"), and a splitter that rarely sees that opening reads the two as one command.
+    leads: dict = field(default_factory=dict)
 
     def templates(self) -> list[Template]:
         return [t for ts in self.commands.values() for t in ts] + list(self.other)
@@ -160,4 +164,11 @@ def load_grammar(domain: Domain, path: str | Path | None = None) -> Grammar:
         if not isinstance(items, list) or not all(isinstance(x, str) for x in items):
             check.fail(data, k if k in data else None, f"'{k}' must be a list of strings (\"\" allowed)")
         words[k] = tuple(items) or ("",)
-    return Grammar(domain=domain, lexicon=lexicon, commands=commands, other=other, **words)
+    leads = check.mapping(data, "leads", required=False)
+    for action, rate in leads.items():
+        if action not in commands:
+            check.fail(leads, action, f"'{action}' is not an action of domain {domain.name}")
+        if isinstance(rate, bool) or not isinstance(rate, (int, float)) or not 0 <= rate <= 1:
+            check.fail(leads, action, f"the lead rate of '{action}' must be between 0 and 1")
+    return Grammar(domain=domain, lexicon=lexicon, commands=commands, other=other,
+                   leads=dict(leads), **words)

@@ -155,8 +155,11 @@ class Sampler:
         return words, tags, values, state.referents, vocab
 
     # ---- one instruction ----------------------------------------------------------------
-    def _choose(self, first: bool, antecedents: dict) -> Template:
+    def _choose(self, first: bool, antecedents: dict, lead: bool = False) -> Template:
         cfg, rng = self.config, self.rng
+        for action, rate in self.grammar.leads.items() if lead else ():
+            if action in self.plain and rng.random() < rate:
+                return rng.choice(self.plain[action])
         if rng.random() < cfg.other_rate:
             return rng.choice(self.other)
         action = rng.choice(list(self.commands))
@@ -214,7 +217,7 @@ class Sampler:
                 if rng.random() < cfg.comma_rate and not joint.startswith(","):
                     joint = ", " + joint
                 self._say(build, joint)
-            self._add(build, self._choose(i == 0, build.antecedents))
+            self._add(build, self._choose(i == 0, build.antecedents, lead=i == 0 and count > 1))
         return self._finish(build, ident), build.templates
 
     def compose(self, parts: Sequence, ident: str = "") -> tuple[Instruction, list]:
