@@ -228,27 +228,31 @@ def test_grammar_errors_name_file_and_line(tmp_path):
     assert err.value.line == 6 and "may not carry slot 'object'" in err.value.problem
 
 
-def _first_actions(grammar, count, **config):
+def _actions_at(grammar, count, position, **config):
     sampler = Sampler(grammar, load_arena("default"), seed=3, config=SamplerConfig(**config))
-    return [sampler.instruction().commands[0].action for _ in range(count)]
+    return [sampler.instruction().commands[position].action for _ in range(count)]
 
 
-def test_a_lead_action_begins_chains_more_often_and_single_commands_as_often_as_before():
+def test_a_lead_action_begins_chains_more_often_and_nothing_else_changes():
     grammar = load_grammar(load_domain("gpsr"))
     assert grammar.leads == {"motion": 0.25}
-    chains = _first_actions(grammar, 600, min_commands=2, max_commands=2, command_weights=(1.0,))
-    alone = _first_actions(grammar, 600, min_commands=1, max_commands=1, command_weights=(1.0,))
-    # 0.25 + 0.75 * 0.88 / 11 of chains begin with a motion, about 1 in 12 single commands are one
-    assert 0.23 < chains.count("motion") / 600 < 0.40
-    assert alone.count("motion") / 600 < 0.14
+    chains = dict(min_commands=2, max_commands=2, command_weights=(1.0,))
+    alone = dict(min_commands=1, max_commands=1, command_weights=(1.0,))
+    # 0.25 + 0.75 * 0.88 / 10 of chains begin with a motion; 0.88 / 10 of other commands are one
+    assert 0.26 < _actions_at(grammar, 600, 0, **chains).count("motion") / 600 < 0.38
+    assert _actions_at(grammar, 600, 1, **chains).count("motion") / 600 < 0.14
+    assert _actions_at(grammar, 600, 0, **alone).count("motion") / 600 < 0.14
 
 
 def test_lead_rates_are_checked(tmp_path):
     bad = tmp_path / "g.yaml"
     base = "domain: gpsr\nlexicon:\n  go: [go]\ncommands:\n" + "".join(
-        f"  {a}:\n    - {a}\n" for a in load_domain("gpsr").actions) + "other: [dance]\n"
-    for leads, problem in (("{motion: 1.5}", "between 0 and 1"), ("{fly: 0.2}", "not an action")):
-        bad.write_text(base + f"leads: {leads}\n")
+        f"  {a}:\n    - {a}\n" for a in load_domain("gpsr").actions) + "other: [dance]\nleads:\n  find: 0.5\n"
+    key_line = base.count("\n") + 1
+    for leads, problem, line in (("  motion: 1.5\n", "between 0 and 1", key_line),
+                                 ("  fly: 0.2\n", "not an action", key_line),
+                                 ("  motion: 0.6\n", "together must be at most 1", key_line - 2)):
+        bad.write_text(base + leads)
         with pytest.raises(ConfigError) as err:
             load_grammar(load_domain("gpsr"), bad)
-        assert problem in err.value.problem and err.value.line == base.count("\n") + 1
+        assert problem in err.value.problem and err.value.line == line

@@ -621,7 +621,7 @@ other:
   - (um|uh|hmm|well|okay|so) (let me think|wait a second|hold on|one moment|just a sec)
 
 # How often an instruction of several commands begins with a motion, beside the uniform draw
-# (about 8 %): the official generator's chains and most referees' commands begin "go to the
+# (about 9 %): the official generator's chains and most referees' commands begin "go to the
 # kitchen, ...", and a bare verb after that opening begins the next command.
 leads: {motion: 0.25}
 

@@ -37,8 +37,9 @@ class Grammar:
     prefixes: tuple[str, ...]
     fillers: tuple[str, ...]
     # action -> how often an instruction of several commands begins with it, beside the
-    # uniform draw: GPSR chains most often begin by going somewhere ("go to the kitchen, find
-    # the milk"), and a splitter that rarely sees that opening reads the two as one command.
+    # uniform draw (every split alike): GPSR chains most often begin by going somewhere ("go to
+    # the kitchen, find the milk"), and a splitter that rarely sees that opening reads the two
+    # as one command.
     leads: dict = field(default_factory=dict)
 
     def templates(self) -> list[Template]:
@@ -170,5 +171,7 @@ def load_grammar(domain: Domain, path: str | Path | None = None) -> Grammar:
             check.fail(leads, action, f"'{action}' is not an action of domain {domain.name}")
         if isinstance(rate, bool) or not isinstance(rate, (int, float)) or not 0 <= rate <= 1:
             check.fail(leads, action, f"the lead rate of '{action}' must be between 0 and 1")
+    if sum(leads.values()) > 1:
+        check.fail(data, "leads", "the lead rates together must be at most 1")
     return Grammar(domain=domain, lexicon=lexicon, commands=commands, other=other,
                    leads=dict(leads), **words)

@@ -157,9 +157,15 @@ class Sampler:
     # ---- one instruction ----------------------------------------------------------------
     def _choose(self, first: bool, antecedents: dict, lead: bool = False) -> Template:
         cfg, rng = self.config, self.rng
-        for action, rate in self.grammar.leads.items() if lead else ():
-            if action in self.plain and rng.random() < rate:
-                return rng.choice(self.plain[action])
+        if lead and self.grammar.leads:
+            # one draw for all leads, so that each begins chains at the rate it was given
+            r, edge = rng.random(), 0.0
+            for action, rate in self.grammar.leads.items():
+                edge += rate
+                if r < edge:
+                    if action in self.plain:
+                        return rng.choice(self.plain[action])
+                    break
         if rng.random() < cfg.other_rate:
             return rng.choice(self.other)
         action = rng.choice(list(self.commands))
