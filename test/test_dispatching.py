@@ -71,3 +71,19 @@ def test_bad_dispatch_file(tmp_path):
 def test_a_domain_without_dispatch_rules_says_so():
     with pytest.raises(ConfigError, match="no dispatch rules for domain 'kitchen_duty'"):
         load_dispatch_rules(domain="kitchen_duty")
+
+
+def test_a_skill_may_have_a_timeout_of_its_own(tmp_path):
+    rules_file = tmp_path / "d.yaml"
+    rules_file.write_text("timeout: 30\nactions:\n  find: {type: service, name: /skills/find, timeout: 2.5}\n"
+                          "  motion: {type: action, name: /skills/motion}\n")
+    rules = load_dispatch_rules(rules_file)
+    assert rules.timeout_of("find") == 2.5 and rules.timeout_of("motion") == 30.0
+
+
+@pytest.mark.parametrize("value", ["0", "-1", "soon", "true"])
+def test_a_skill_timeout_must_be_positive_seconds(tmp_path, value):
+    rules_file = tmp_path / "d.yaml"
+    rules_file.write_text(f"actions:\n  find: {{type: service, name: /skills/find, timeout: {value}}}\n")
+    with pytest.raises(ConfigError, match="'find': timeout must be a positive number"):
+        load_dispatch_rules(rules_file)

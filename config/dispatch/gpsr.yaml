@@ -4,6 +4,9 @@
 #   type: action   -> sends a robot_nlu/ExecuteAction goal to NAME and waits for the result
 #   type: topic    -> publishes the robot_nlu/Command on NAME (fire and forget)
 # requires: slots the skill cannot do without; a command missing one goes to clarification.
+# timeout: seconds a skill has to answer (waiting for its server included), for every skill below
+#   and for one skill with its own `timeout:`; a skill that does not answer in time is a failed
+#   command, and the executive goes on with the next instruction.
 timeout: 60.0
 actions:
   motion: {type: action, name: /skills/motion, requires: [destination]}

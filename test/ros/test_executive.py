@@ -164,7 +164,10 @@ def _exchange(loop, text, answers, timeout=30):
     loop["pub"].publish(String(data=text))
     asked = []
     for answer in answers:
-        asked.append(loop["says"].get(timeout=timeout))
+        said = loop["says"].get(timeout=timeout)
+        while not said.endswith("?"):  # what it does meanwhile ("I will go to the kitchen.")
+            said = loop["says"].get(timeout=timeout)
+        asked.append(said)
         loop["pub"].publish(String(data=answer))
     return loop["results"].get(timeout=timeout), asked
 

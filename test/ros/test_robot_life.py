@@ -1,5 +1,5 @@
 """What happens on a real robot: the NLU dies, a referee cancels, a skill server is missing,
-a person says "it" with nothing before it, instructions pile up (issue 14)."""
+hangs or answers nonsense, a person says "it" with nothing before it, instructions pile up."""
 import signal
 import subprocess
 import sys
@@ -30,20 +30,29 @@ def _nlu(ros_env):
 def life(ros_env, ros_node, tmp_path_factory):
     missing = tmp_path_factory.mktemp("dispatch") / "missing.yaml"
     missing.write_text("timeout: 30\nactions:\n  motion: {type: action, name: /skills_gone/motion}\n"
-                       "  find: {type: service, name: /skills_gone/find}\n")
+                       "  find: {type: service, name: /skills_odd/find, timeout: 5}\n")
+    hanging = missing.parent / "hanging.yaml"
+    hanging.write_text("timeout: 30\nactions:\n  motion: {type: action, name: /skills/motion}\n"
+                       "  find: {type: service, name: /skills/find, timeout: 2}\n")
+    # A skill of the wrong type where the executive expects robot_nlu/Execute.
+    from std_srvs.srv import Trigger, TriggerResponse
+    odd = rospy.Service("/skills_odd/find", Trigger, lambda req: TriggerResponse(True, "nonsense"))
     nlu = _nlu(ros_env)
     procs = [_node(ros_env, "sim_skills", "__name:=sim_life", "_seconds:=0.0"),
              _node(ros_env, "gpsr_executive", "__name:=exec_life", "_nlu:=/nlu_life", "_call_wait:=8.0",
                    "_queue_size:=2", "_answer_timeout:=2.0"),
-             _node(ros_env, "gpsr_executive", "__name:=exec_gone", "_nlu:=/nlu_life", f"_dispatch:={missing}")]
+             _node(ros_env, "gpsr_executive", "__name:=exec_gone", "_nlu:=/nlu_life", f"_dispatch:={missing}"),
+             _node(ros_env, "gpsr_executive", "__name:=exec_hang", "_nlu:=/nlu_life", f"_dispatch:={hanging}")]
     ex, gone = Executive("/exec_life", "/sim_life/log"), Executive("/exec_gone", "/sim_life/log")
-    ex.wait_until_up(procs)
-    gone.wait_until_up(procs)
+    hang = Executive("/exec_hang", "/sim_life/log")
+    for e in (ex, gone, hang):
+        e.wait_until_up(procs)
     rospy.wait_for_service("/skills/find", timeout=30)
-    state = {"nlu": nlu, "ex": ex, "gone": gone, "procs": procs, "env": ros_env}
+    state = {"nlu": nlu, "ex": ex, "gone": gone, "hang": hang, "procs": procs, "env": ros_env}
     yield state
-    ex.close()
-    gone.close()
+    for e in (ex, gone, hang):
+        e.close()
+    odd.shutdown()
     stop(procs + [state["nlu"]])
 
 
@@ -108,10 +117,63 @@ def test_a_cancel_during_a_skill_returns_to_listen(life):
 
 def test_a_cancel_during_a_service_skill_stops_the_instruction_there(life):
     ex = life["ex"]
-    # find is a service skill: it cannot be interrupted
+    # find is a service skill, called from a worker so that the state machine can leave it
     result, = _cancel_during(ex, ["find a coke and bring it to me"], skill_seconds=3.0, after=1.4)
     assert result["outcome"] == "preempted", result
-    assert [d["action"] for d in result["done"]] == ["find"]  # take never started
+    assert [(d["action"], d["outcome"]) for d in result["done"]] == [("find", "preempted")]  # take never started
+    _alive(life)
+
+
+def _hang(actions):
+    rospy.set_param("/sim_life/hang", actions)
+
+
+def test_a_service_skill_that_never_answers_fails_after_its_timeout_and_the_next_instruction_runs(life):
+    hang = life["hang"]
+    _hang(["find"])
+    try:
+        hang.drain()
+        t0 = time.monotonic()
+        hang.publish("find a coke")
+        hang.publish("go to the kitchen")
+        first = hang.results.get(timeout=30)
+        took = time.monotonic() - t0
+        second = hang.results.get(timeout=30)
+    finally:
+        _hang([])
+    print(f"hung service skill given up after {took:.2f} s (timeout 2 s)")
+    assert first["outcome"] == "failed" and "find timed out after 2 s" in first["error"], first
+    assert 1.9 < took < 6
+    assert second["outcome"] == "succeeded" and second["instruction"] == "go to the kitchen", second
+    says = hang.drain()["says"]
+    assert "I could not find the coke. It took too long." in says, says
+    assert not any("Error" in s or "Exception" in s or "/skills" in s for s in says), says
+    _alive(life)
+
+
+def test_a_cancel_preempts_a_hanging_service_skill_within_a_second(life):
+    hang = life["hang"]
+    _hang(["find"])
+    try:
+        hang.drain()
+        hang.publish("find a coke")
+        time.sleep(1.0)
+        t0 = time.monotonic()
+        hang.cancel()
+        result = hang.results.get(timeout=10)
+        took = time.monotonic() - t0
+    finally:
+        _hang([])
+    print(f"cancel during a hanging service skill: preempted in {took:.3f} s")
+    assert result["outcome"] == "preempted", result
+    assert took <= 1.0
+    assert hang.say("go to the kitchen")["outcome"] == "succeeded"
+
+
+def test_a_skill_that_answers_nonsense_is_a_failed_command(life):
+    gone = life["gone"]
+    result = gone.say("find a coke", timeout=30)
+    assert result["outcome"] == "failed" and "the skill failed" in result["error"], result
     _alive(life)
 
 
@@ -155,7 +217,33 @@ def test_a_full_queue_drops_and_says_so(life):
     assert [r["instruction"] for r in dropped] == ["go to the garage"]
     assert sorted(r["outcome"] for r in results) == ["dropped"] + ["succeeded"] * 3
     time.sleep(0.5)
-    assert any("dropped: go to the garage" in s for s in ex.drain()["says"])
+    assert "My queue is full, please tell me again when I am done." in ex.drain()["says"]
+
+
+def test_a_burst_while_busy_gets_one_busy_sentence_a_second_and_every_drop_is_published(life):
+    ex = life["ex"]
+    _skill_seconds(4.0)
+    try:
+        ex.drain()
+        ex.publish("go to the bedroom")
+        time.sleep(0.8)
+        t0 = time.monotonic()
+        for _ in range(100):
+            ex.publish("go to the kitchen")
+            time.sleep(0.005)  # within the publisher's and subscriber's queues
+        burst = time.monotonic() - t0
+        time.sleep(1.0)
+        ex.cancel()
+        time.sleep(1.0)
+        heard = ex.drain()
+    finally:
+        _skill_seconds(0.0)
+    seconds = int(burst) + 1
+    says = heard["says"]
+    assert 1 <= says.count("I am busy, I will do that next.") <= seconds, says
+    assert 1 <= says.count("My queue is full, please tell me again when I am done.") <= seconds, says
+    dropped = [r for r in heard["results"] if r["outcome"] == "dropped"]
+    assert len(dropped) >= 90 and all("already waiting" in r["error"] for r in dropped)  # the queue holds 2
 
 
 @pytest.mark.parametrize("text, word", [("bring it", '"it"'), ("go there", '"there"'),

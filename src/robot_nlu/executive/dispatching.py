@@ -24,6 +24,7 @@ class Target:
     type: str
     name: str
     requires: tuple[str, ...] = ()
+    timeout: Optional[float] = None  # the file's timeout where None
 
 
 @dataclass(frozen=True)
@@ -31,6 +32,11 @@ class DispatchRules:
     targets: dict[str, Target]
     timeout: float = 60.0
     announce: str = ""
+
+    def timeout_of(self, action: str) -> float:
+        """Seconds the skill of ``action`` has to answer, its wait for the skill server included."""
+        own = self.targets[action].timeout if action in self.targets else None
+        return self.timeout if own is None else own
 
     def clarification(self, command: Command, domain: Domain) -> Optional[str]:
         """Why this command must not be executed as it is, or None when it can be."""
@@ -48,6 +54,10 @@ class DispatchRules:
             words = " and ".join(f'"{s.value}"' for s in pointing)
             return f"I do not know what {words} means in \"{command.phrase}\""
         return None
+
+
+def _seconds(value) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and value > 0
 
 
 def default_dispatch_file(domain: str) -> Path:
@@ -74,8 +84,12 @@ def load_dispatch_rules(path: str | Path | None = None, domain: str = "gpsr") ->
         requires = spec.get("requires", [])
         if not isinstance(requires, list):
             check.fail(spec, "requires", f"'{action}': requires must be a list of slot names")
-        targets[str(action)] = Target(spec["type"], spec["name"], tuple(requires))
+        own = spec.get("timeout")
+        if own is not None and not _seconds(own):
+            check.fail(spec, "timeout", f"'{action}': timeout must be a positive number of seconds")
+        targets[str(action)] = Target(spec["type"], spec["name"], tuple(requires),
+                                      None if own is None else float(own))
     timeout = data.get("timeout", 60.0)
-    if not isinstance(timeout, (int, float)) or timeout <= 0:
+    if not _seconds(timeout):
         check.fail(data, "timeout", "timeout must be a positive number of seconds")
     return DispatchRules(targets, float(timeout), str(data.get("announce", "") or ""))

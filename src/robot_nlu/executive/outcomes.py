@@ -21,14 +21,3 @@ class Outcome(str, Enum):
             return "Unclear"
         return "".join(part.capitalize() for part in self.value.split("_"))
 
-
-def spoken(outcome: Outcome, error: str) -> str:
-    """What the robot says when an instruction ends this way ("" for nothing): the reason,
-    where it needs the person to say more or again. A failed skill speaks for itself."""
-    if outcome is Outcome.CLARIFY:
-        return error
-    if outcome is Outcome.NOT_UNDERSTOOD:
-        return f"Sorry, I did not understand: {error}"
-    if outcome is Outcome.PREEMPTED:
-        return "Stopped."
-    return ""

@@ -19,7 +19,8 @@ from robot_nlu.data.yamlfile import ConfigError
 from robot_nlu.executive.clarifying import Answer, Dialogue, Question, load_dialogue_rules, next_step
 from robot_nlu.executive.dispatching import load_dispatch_rules
 from robot_nlu.executive.inbox import Inbox
-from robot_nlu.executive.outcomes import Outcome, spoken
+from robot_nlu.executive.outcomes import Outcome
+from robot_nlu.executive.voice import NLU_DOWN, Throttle, VoiceLines, ending, load_voice_lines
 from robot_nlu.ros.introspection import IntrospectionServer
 from robot_nlu.ros.master_watch import watch_master
 from robot_nlu.ros.skill_client import Dispatcher
@@ -105,7 +106,7 @@ class _Stage(smach.State):
             ud.error = str(exc)
         except Exception as exc:  # noqa: BLE001 - a dead NLU must not take the executive with it
             rospy.logwarn("%s: the NLU did not answer: %r", type(self).__name__, exc)
-            ud.error = f"the language understanding server did not answer ({type(exc).__name__}: {exc})"
+            ud.error = f"{NLU_DOWN} ({type(exc).__name__}: {exc})"
         return Outcome.NOT_UNDERSTOOD.value
 
 
@@ -157,12 +158,13 @@ class Dispatch(smach.State):
     dialogue, and otherwise stops the instruction for clarification. The commands left to do
     stay in ``pending``, so that Dispatch goes on after an answer where it stopped."""
 
-    def __init__(self, dispatcher: Dispatcher, domain: Domain, cancel: Cancel, say, dialogue=None):
+    def __init__(self, dispatcher: Dispatcher, domain: Domain, cancel: Cancel, say, voice: VoiceLines,
+                 dialogue=None):
         super().__init__(outcomes=[o.value for o in DISPATCH_OUTCOMES] + [ASK],
                          input_keys=["pending", "instruction", "done", "skipped", "confirmed"],
                          output_keys=["done", "error", "pending", "question", "skipped"])
         self.dispatcher, self.domain, self.cancel, self.say = dispatcher, domain, cancel, say
-        self.dialogue = dialogue
+        self.voice, self.dialogue = voice, dialogue
 
     def execute(self, ud):
         done = list(ud.done)
@@ -172,7 +174,7 @@ class Dispatch(smach.State):
         except Exception as exc:  # noqa: BLE001 - a skill's odd error must not end the executive
             rospy.logerr("Dispatch: %r", exc)
             ud.error = f"dispatch failed ({type(exc).__name__}: {exc})"
-            self.say(f"Sorry, something went wrong: {exc}")
+            self.say(self.voice.say("went_wrong"))
             return Outcome.FAILED.value
 
     def _ask(self, ud, question, pending) -> str:
@@ -201,16 +203,16 @@ class Dispatch(smach.State):
                     break
                 continue
             self.dispatcher.announce(cmd)
-            outcome, message = self.dispatcher.execute(cmd, self.cancel)
-            done.append({"action": cmd.action, "outcome": outcome, "message": message,
+            self.say(self.voice.will_do(cmd))
+            result = self.dispatcher.execute(cmd, self.cancel)
+            done.append({"action": cmd.action, "outcome": result.outcome, "message": result.message,
                          "command": cmd.to_json()})
-            # A service skill cannot be interrupted: a cancel during it stops what comes after.
-            if outcome == Outcome.PREEMPTED or self.cancel():
+            if result.outcome == Outcome.PREEMPTED or self.cancel():
                 ud.error = "cancelled"
                 return Outcome.PREEMPTED.value
-            if outcome == Outcome.FAILED:
-                ud.error = f"{cmd.action} failed: {message}"
-                self.say(f"Sorry, I could not {cmd.action}: {message}")
+            if result.outcome == Outcome.FAILED:
+                ud.error = f"{cmd.action} failed: {result.message}"
+                self.say(self.voice.could_not(cmd, result.why))
                 return Outcome.FAILED.value
         ud.pending = []
         if skipped:
@@ -288,17 +290,16 @@ class Clarify(smach.State):
 
 
 def build_state_machine(stages, dispatcher: Dispatcher, inbox: Inbox, cancel: Cancel, domain: Domain,
-                        publish_result, say, dialogue=None, answer_timeout: float = 10.0):
+                        publish_result, say, voice: VoiceLines, dialogue=None, answer_timeout: float = 10.0):
     sm = smach.StateMachine(outcomes=["preempted"])
     for key, value in USERDATA:
         sm.userdata[key] = value
 
     def finish(outcome: Outcome):
         def cb(ud):
+            # Said first, so that a client that has the result has heard the robot too.
+            say(ending(voice, outcome, ud.error))
             publish_result(outcome, ud)
-            words = spoken(outcome, ud.error)
-            if words:
-                say(words)
             return "done"
         return cb
 
@@ -311,7 +312,7 @@ def build_state_machine(stages, dispatcher: Dispatcher, inbox: Inbox, cancel: Ca
             smach.StateMachine.add(name, state(stages, domain.name, cancel),
                                    transitions={done: nxt, Outcome.NOT_UNDERSTOOD.value: Outcome.NOT_UNDERSTOOD.state,
                                                 Outcome.PREEMPTED.value: Outcome.PREEMPTED.state})
-        smach.StateMachine.add("Dispatch", Dispatch(dispatcher, domain, cancel, say, dialogue),
+        smach.StateMachine.add("Dispatch", Dispatch(dispatcher, domain, cancel, say, voice, dialogue),
                                transitions={**{o.value: o.state for o in DISPATCH_OUTCOMES}, ASK: "Clarify"})
         smach.StateMachine.add("Clarify", Clarify(inbox, cancel, say, dialogue, answer_timeout),
                                transitions={"answered": "Dispatch", "again": "Clarify",
@@ -401,12 +402,20 @@ def main():
     cancel = Cancel()
     stages, domain, grounder = _stages(mode, rospy.get_param("~domain", "gpsr"), cancel)
     rules = load_dispatch_rules(rospy.get_param("~dispatch", "") or None, domain.name)
+    try:
+        voice = load_voice_lines(domain.name, rospy.get_param("~voice_file", "") or None, list(rules.targets),
+                                 keyword_values=domain.span_style != "span")
+    except ConfigError as exc:
+        rospy.logfatal("gpsr_executive cannot start: %s", exc)
+        raise SystemExit(1)
     inbox = Inbox(int(rospy.get_param("~queue_size", 3)))
     result_pub = rospy.Publisher("~result", String, queue_size=10)
     say_pub = rospy.Publisher("~say", String, queue_size=10)
+    throttle = Throttle(1.0)
 
     def say(text):
-        say_pub.publish(String(data=text))
+        if text:
+            say_pub.publish(String(data=text))
 
     def publish(outcome: Outcome, instruction, error, commands=(), done=(), dialogue=()):
         result_pub.publish(String(data=json.dumps({
@@ -417,24 +426,32 @@ def main():
         dropped = inbox.put(text)
         if dropped is not None:
             rospy.logwarn("gpsr_executive: %d instructions waiting, dropped %r", inbox.limit, dropped)
-            say(f"Sorry, I am busy and dropped: {dropped}")
             publish(Outcome.DROPPED, dropped, f"{inbox.limit} instructions were already waiting")
+            if throttle.allow("queue_full"):
+                say(voice.say("queue_full"))
+        elif busy() and throttle.allow("busy"):
+            say(voice.say("busy"))
+
+    def busy() -> bool:
+        # Listening, it takes the instruction at once; asking, what comes is the answer.
+        active = set(sm.get_active_states())
+        return bool(active) and not active & {"Listen", "Clarify"}
 
     def on_cancel(_):
         # The referee's "stop" also drops what was said meanwhile, so nothing runs twice.
         for text in inbox.clear(on_clear=cancel.request):
             publish(Outcome.PREEMPTED, text, "cancelled before it started")
 
+    sm = build_state_machine(stages, Dispatcher(rules), inbox, cancel, domain,
+                             lambda outcome, ud: publish(outcome, ud.instruction, ud.error, ud.commands, ud.done,
+                                                         ud.dialogue),
+                             say, voice, _dialogue(stages, domain, rules, grounder),
+                             float(rospy.get_param("~answer_timeout", 10.0)))
     rospy.Subscriber("~instruction", String, lambda m: hear(m.data), queue_size=10)
     if rospy.get_param("~asr", False):
         from robot_nlu.ros.audio import listen_for_speech
         words = rospy.get_param("~arena", "") or "default"
         listen_for_speech(hear, "default" if words == "none" else words, rospy.get_param("~asr_engine", "whisper"))
-
-    sm = build_state_machine(stages, Dispatcher(rules), inbox, cancel, domain,
-                             lambda outcome, ud: publish(outcome, ud.instruction, ud.error, ud.commands, ud.done,
-                                                         ud.dialogue),
-                             say, _dialogue(stages, domain, rules, grounder), float(rospy.get_param("~answer_timeout", 10.0)))
     rospy.Subscriber("~cancel", Empty, on_cancel)
     intro = IntrospectionServer(rospy.get_name(), sm, "/GPSR",
                                 accept_initial_states=rospy.get_param("~accept_container_init", False))

@@ -2,9 +2,9 @@
 
 Serves every dispatch target of the dispatch file (``~dispatch``, default
 config/dispatch/``~domain``.yaml), logs each request (``~log``, JSON),
-and fails or dawdles on demand: ``~fail`` (list of actions that fail) and ``~seconds``
-(how long a skill takes; an action skill can be cancelled meanwhile, a service skill cannot)
-are read on every request.
+and fails, dawdles or hangs on demand: ``~fail`` (list of actions that fail), ``~seconds``
+(how long a skill takes; an action skill can be cancelled meanwhile) and ``~hang`` (list of
+service skills that do not answer while they are listed) are read on every request.
 """
 from __future__ import annotations
 
@@ -50,6 +50,8 @@ def main():
     def do(action, msg, wait=False) -> tuple[bool, str]:
         if wait:  # a service skill takes its time in the call (an action skill in ActionSkill.run)
             time.sleep(float(rospy.get_param("~seconds", 0.0)))
+            while action in rospy.get_param("~hang", []) and not rospy.is_shutdown():
+                time.sleep(0.1)
         cmd = msg_to_command(msg)
         fail = action in rospy.get_param("~fail", [])
         what = ", ".join(f"{s.name}={s.referent or s.value}" for s in cmd.slots)

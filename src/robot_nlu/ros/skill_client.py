@@ -1,11 +1,14 @@
 """Hands commands to the robot's skills as config/dispatch/DOMAIN.yaml says.
 
 Every wait (for a skill server to appear, for a result) is a ``waits.wait_sliced``, so that a
-cancel stops it at once instead of after the dispatch timeout."""
+cancel stops it at once, and every skill has its timeout: a service call runs in a worker
+thread, since rospy's call cannot be interrupted, and a hung one is given up (its connection
+closed, a late answer logged and dropped) so that the executive goes on."""
 from __future__ import annotations
 
+import threading
 import time
-from typing import Callable
+from typing import Callable, NamedTuple
 
 import actionlib
 import rospy
@@ -17,6 +20,12 @@ from robot_nlu.msg import ExecuteAction, ExecuteGoal
 from robot_nlu.ros.convert import command_to_msg
 from robot_nlu.ros.waits import service_up, wait_sliced
 from robot_nlu.srv import Execute
+
+class SkillResult(NamedTuple):
+    outcome: str   # 'succeeded' | 'failed' | 'preempted'
+    message: str   # for ~result and the log
+    why: str = ""  # for the robot's voice: '' (the skill said), 'timed_out' or 'unavailable'
+
 
 POLL = 0.005  # seconds between looks at a goal's state: a skill's result waits at most this
 
@@ -39,7 +48,6 @@ class Dispatcher:
         self.rules = rules
         self._publishers = {}
         self._clients = {}
-        self._proxies = {}
         if rules.announce:
             self._publishers[rules.announce] = rospy.Publisher(rules.announce, CommandMsg, queue_size=10)
 
@@ -47,37 +55,49 @@ class Dispatcher:
         if self.rules.announce:
             self._publishers[self.rules.announce].publish(command_to_msg(command))
 
-    def execute(self, command: Command, cancelled) -> tuple[str, str]:
-        """('succeeded' | 'failed' | 'preempted', message) for one command."""
+    def execute(self, command: Command, cancelled) -> SkillResult:
+        """What came of one command: a skill that is
+        missing, dies, times out or answers something unreadable is a failed command."""
         target = self.rules.targets[command.action]
+        timeout = self.rules.timeout_of(command.action)
         msg = command_to_msg(command)
         try:
             if target.type == "topic":
                 return self._topic(target, msg)
             if target.type == "service":
-                return self._service(target, msg, cancelled)
-            return self._action(target, msg, cancelled)
-        except (rospy.ROSException, rospy.ServiceException) as exc:
-            return "failed", f"{target.name}: {exc}"
+                return self._service(command.action, target, msg, cancelled, timeout)
+            return self._action(command.action, target, msg, cancelled, timeout)
+        except Exception as exc:  # noqa: BLE001 - whatever a skill does, the executive goes on
+            rospy.logwarn("skill %s (%s): %r", command.action, target.name, exc)
+            return SkillResult("failed", f"{command.action}: the skill failed ({type(exc).__name__})")
 
     def _topic(self, target: Target, msg):
         if target.name not in self._publishers:
             self._publishers[target.name] = rospy.Publisher(target.name, CommandMsg, queue_size=10)
         self._publishers[target.name].publish(msg)
-        return "succeeded", f"published on {target.name}"
+        return SkillResult("succeeded", f"published on {target.name}")
 
-    def _service(self, target: Target, msg, cancelled):
-        waited = wait_sliced(service_up(target.name), self.rules.timeout, cancelled)
+    def _service(self, action: str, target: Target, msg, cancelled, timeout: float):
+        deadline = time.monotonic() + timeout
+        waited = wait_sliced(service_up(target.name), timeout, cancelled)
         if waited == "preempted":
-            return "preempted", f"{target.name}: cancelled"
+            return SkillResult("preempted", f"{action}: cancelled")
         if waited == "timeout":
-            return "failed", f"{target.name}: no such service within {self.rules.timeout} s"
-        if target.name not in self._proxies:
-            self._proxies[target.name] = rospy.ServiceProxy(target.name, Execute, persistent=False)
-        resp = self._proxies[target.name](command=msg)
-        return ("succeeded" if resp.success else "failed"), resp.message
+            return SkillResult("failed", f"{action}: no skill at {target.name} after {timeout:g} s", "unavailable")
+        call = _ServiceCall(target.name, msg)
+        waited = wait_sliced(call.finished, max(0.0, deadline - time.monotonic()), cancelled)
+        if waited != "ready":
+            call.abandon()
+            if waited == "preempted":
+                return SkillResult("preempted", f"{action}: cancelled")
+            return SkillResult("failed", f"{action} timed out after {timeout:g} s", "timed_out")
+        if call.error is not None:
+            rospy.logwarn("skill %s (%s): %r", action, target.name, call.error)
+            return SkillResult("failed", f"{action}: the skill failed ({type(call.error).__name__})")
+        resp = call.response
+        return SkillResult("succeeded" if resp.success else "failed", resp.message)
 
-    def _action(self, target: Target, msg, cancelled):
+    def _action(self, action: str, target: Target, msg, cancelled, timeout: float):
         # actionlib's ActionClient and the goal's own handle, not SimpleActionClient: that one
         # assigns the handle after send_goal returns, and a skill that answers before then has
         # its result dropped ("a goal handle that we're not tracking"), so that
@@ -85,19 +105,54 @@ class Dispatcher:
         client = self._clients.get(target.name)
         if client is None:
             client = self._clients[target.name] = actionlib.ActionClient(target.name, ExecuteAction)
-        waited = wait_sliced(lambda s: client.wait_for_server(rospy.Duration(s)), self.rules.timeout, cancelled)
+        deadline = time.monotonic() + timeout
+        waited = wait_sliced(lambda s: client.wait_for_server(rospy.Duration(s)), timeout, cancelled)
         if waited == "preempted":
-            return "preempted", f"{target.name}: cancelled"
+            return SkillResult("preempted", f"{action}: cancelled")
         if waited == "timeout":
-            return "failed", f"{target.name}: no action server within {self.rules.timeout} s"
+            return SkillResult("failed", f"{action}: no skill at {target.name} after {timeout:g} s", "unavailable")
         goal = client.send_goal(ExecuteGoal(command=msg))
-        waited = wait_sliced(_done(goal), self.rules.timeout, cancelled)
+        waited = wait_sliced(_done(goal), max(0.0, deadline - time.monotonic()), cancelled)
         if waited != "ready":
             goal.cancel()
             if waited == "preempted":
-                return "preempted", f"{target.name}: cancelled"
-            return "failed", f"{target.name}: no result within {self.rules.timeout} s"
+                return SkillResult("preempted", f"{action}: cancelled")
+            return SkillResult("failed", f"{action} timed out after {timeout:g} s", "timed_out")
         result = goal.get_result()
         if result is None:
-            return "failed", f"{target.name}: aborted"
-        return ("succeeded" if result.success else "failed"), result.message
+            return SkillResult("failed", f"{action}: the skill gave up")
+        return SkillResult("succeeded" if result.success else "failed", result.message)
+
+
+class _ServiceCall:
+    """One call of a service skill in a worker thread, so that waiting for it can be given up.
+
+    A persistent proxy of its own, so that abandoning it closes the connection (and a skill
+    that answers later finds nobody listening) instead of leaving the thread blocked."""
+
+    def __init__(self, name: str, msg):
+        self.name = name
+        self.response = self.error = None
+        self._abandoned = False
+        self._done = threading.Event()
+        self._proxy = rospy.ServiceProxy(name, Execute, persistent=True)
+        threading.Thread(target=self._run, args=(msg,), name=f"skill {name}", daemon=True).start()
+
+    def _run(self, msg):
+        try:
+            self.response = self._proxy(command=msg)
+        except BaseException as exc:  # noqa: BLE001 - reported to the waiting side, not raised here
+            self.error = exc
+        finally:
+            if self._abandoned and self.error is None:
+                rospy.loginfo("skill %s answered after it was given up; the answer is dropped: %s", self.name,
+                              self.response)
+            self._proxy.close()
+            self._done.set()
+
+    def finished(self, seconds: float) -> bool:
+        return self._done.wait(seconds)
+
+    def abandon(self):
+        self._abandoned = True
+        self._proxy.close()

@@ -1,0 +1,3 @@
+string path
+string[] initial_states
+string local_data
