@@ -25,7 +25,8 @@ ROS_DEBS := python3-venv python3-rospy python3-rosmaster python3-roslaunch pytho
   python3-rostopic python3-rosnode python3-rosparam python3-rosmsg python3-rostest \
   python3-std-msgs python3-std-srvs ros-std-msgs rosbash catkin ros-message-generation \
   python3-actionlib python3-actionlib-msgs python3-catkin-pkg ros-actionlib-msgs libactionlib-msgs-dev \
-  ros-message-runtime libstd-msgs-dev librostest-dev python3-rosunit espeak-ng
+  ros-message-runtime libstd-msgs-dev librostest-dev python3-rosunit espeak-ng \
+  graphviz chromium fonts-dejavu-core
 
 # Runs a command with the venv first on PATH and the catkin workspace sourced.
 ROS_ENV = source $(VENV)/bin/activate && set +u && source $(DEVEL)/setup.bash && set -u && \

@@ -15,6 +15,8 @@
   <arg name="queue_size" default="3" doc="instructions waiting while one runs; more are dropped, and said so"/>
   <arg name="respawn" default="true" doc="restart nodes that die"/>
   <arg name="sim" default="true" doc="start sim_skills in place of a robot's skills"/>
+  <arg name="view" default="false" doc="serve a live view of the state machine on http://localhost:VIEW_PORT/"/>
+  <arg name="view_port" default="8765" doc="port of the live view"/>
   <include file="$(find robot_nlu)/launch/nlu.launch">
     <arg name="domain" value="$(arg domain)"/>
     <arg name="model" value="$(arg model)"/>
@@ -40,5 +42,9 @@
     <param name="answer_timeout" value="$(arg answer_timeout)"/>
     <param name="confirm" value="$(arg confirm)"/>
     <param name="queue_size" value="$(arg queue_size)"/>
+  </node>
+  <node if="$(arg view)" pkg="robot_nlu" type="smach_view" name="smach_view" output="screen" respawn="$(arg respawn)">
+    <param name="port" value="$(arg view_port)"/>
+    <param name="server" value="/gpsr_executive"/>
   </node>
 </launch>

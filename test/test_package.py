@@ -57,12 +57,12 @@ def test_every_path_the_readme_names_is_in_the_package():
     assert named and missing == []
 
 
-def test_every_private_parameter_of_the_nodes_is_in_the_readme():
-    readme = (ROOT / "README.md").read_text()
+def test_every_private_parameter_of_the_nodes_is_in_the_ros_reference():
+    readme = (ROOT / "docs" / "ros.md").read_text()
     used = set()
     for path in (ROOT / "src" / "robot_nlu" / "ros").glob("*.py"):
         used |= set(re.findall(r'get_param\("(~[a-z_]+)"', path.read_text()))
-    assert {"~call_wait", "~queue_size", "~accept_container_init"} <= used
+    assert {"~call_wait", "~queue_size", "~accept_container_init", "~voice_file", "~port"} <= used
     assert sorted(p for p in used if f"`{p}`" not in readme) == []
 
 
