@@ -107,7 +107,7 @@ def test_a_minilm_bundle_without_its_graph_or_with_a_foreign_one_is_refused(tiny
     out = _copy(folder, tmp_path / "b")
     (out / "transformer.onnx").write_bytes(b"not a graph")
     _relist(out, json.loads((folder / MANIFEST).read_text())["files"])
-    with pytest.raises(BundleError, match="ONNX Runtime refuses"):
+    with pytest.raises(BundleError, match="transformer.onnx: not an ONNX graph"):
         Parser.load(out)
 
 

@@ -4,4 +4,13 @@ The core library (everything outside ``robot_nlu.ros``) never imports rospy, so 
 tests without a ROS master.
 """
 
+import os
+
 __version__ = "0.1.0"
+
+# ONNX Runtime's Linux builds send usage events to a telemetry host and write a device id
+# under ~/.cache unless this is set before onnxruntime is first imported (its native module
+# reads it then; disable_telemetry_events() afterwards stops neither). A robot's NLU sends
+# nothing anywhere, so it is set here, before any of our modules can import onnxruntime, and
+# for every process started from this one.
+os.environ["ORT_DISABLE_TELEMETRY"] = "1"

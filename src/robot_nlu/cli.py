@@ -8,6 +8,7 @@ import time
 from pathlib import Path
 
 from robot_nlu.data.yamlfile import ConfigError
+from robot_nlu.nlu.limits import STOPPING
 
 
 def _grammar_and_arena(args):
@@ -461,6 +462,10 @@ def main(argv=None) -> int:
         return _fail(str(exc))
     except OSError as exc:  # an input or output path: say which and why, not a traceback
         return _fail(f"{exc.filename}: {exc.strerror}" if exc.filename else str(exc))
+    except STOPPING:
+        raise
+    except BaseException as exc:  # noqa: B036 - a bug or native code's panic: one line, not a traceback
+        return _fail(f"internal error: {type(exc).__name__}: {(str(exc).splitlines() or [''])[0][:300]}")
 
 
 def _fail(message: str) -> int:

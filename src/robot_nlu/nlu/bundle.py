@@ -10,17 +10,25 @@ nothing the manifest does not list (format 1 held a pickled rejector, which runs
 loaded). Format 3 keeps the network weights as arrays too (weights.npz), so that a parser is
 built without torch; format 2's weights.pt is still read, through torch's ``weights_only``
 loader, where torch is installed.
+
+Nor is a file trusted to be the size or the kind it says (docs/security.md): every file is a
+regular one (no link, FIFO or device), inside the folder, under a cap per file, read once and
+checked against its checksum as read; arrays are parsed with their declared sizes checked
+before anything is allocated, an ONNX graph is checked before ONNX Runtime sees it (no
+external data, standard operators only), and the training config names no path outside the
+bundle. Whatever goes wrong is one BundleError line naming the file and the reason.
 """
 from __future__ import annotations
 
 import hashlib
+import io
 import json
 import os
 import pickle
 import platform
 import re
+import reprlib
 import time
-import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -31,7 +39,9 @@ from robot_nlu.data.domain import Domain
 from robot_nlu.nlu.embeddings import Embeddings, Vocabulary
 from robot_nlu.nlu.encoder_config import EncoderConfig
 from robot_nlu.nlu.features import Featurizer
-from robot_nlu.nlu.inference import InferenceDetector, InferenceEncoder, InferenceJoint, InferenceTagger
+from robot_nlu.nlu.files import UnsafeFile, npy_array, npz_arrays, read_regular
+from robot_nlu.nlu.inference import GATES, InferenceDetector, InferenceEncoder, InferenceJoint, InferenceTagger
+from robot_nlu.nlu.limits import STOPPING
 from robot_nlu.nlu.rejection import OtherRejector
 
 if TYPE_CHECKING:
@@ -53,8 +63,27 @@ FORMAT_1_REJECTOR = "rejector.joblib"  # a pickle: never loaded, only recognised
 _SHA256 = re.compile(r"^[0-9a-f]{64}$")
 
 
+_MiB = 1 << 20
+# The most bytes each file may have: several times the shipped bundles' (the MiniLM graph is
+# 22 MB, the GloVe rows 5 MB, the LSTM weights 2-5 MB), far below what would exhaust a robot.
+# An .npz may unpack to at most its own cap (numpy.savez stores arrays uncompressed).
+MAX_BYTES = {MANIFEST: 1 * _MiB, "config.json": 1 * _MiB, "vocab.json": 16 * _MiB,
+             "pretrained.npy": 128 * _MiB, "pretrained.json": 16 * _MiB, WEIGHTS: 128 * _MiB,
+             FORMAT_2_WEIGHTS: 128 * _MiB, "rejector.json": 1 * _MiB, "rejector.npz": 16 * _MiB,
+             "transformer.onnx": 128 * _MiB, "tokenizer.json": 16 * _MiB, "curves.json": 16 * _MiB,
+             "metrics.json": 16 * _MiB, "METRICS.md": 4 * _MiB}
+# Sizes a bundle's config may give a recurrent encoder: the shipped ones have 1-2 layers of
+# 96-128 units, and each must fit the weights it comes with (checked before building).
+MAX_LAYERS, MAX_UNITS = 8, 4096
+# Operator domains of a graph ONNX Runtime may run: the standard ones (no contrib or custom ops).
+STANDARD_DOMAINS = ("", "ai.onnx", "ai.onnx.ml")
+
+
 class BundleError(ValueError):
-    pass
+    """One line: the file and what is wrong with it."""
+
+    def __init__(self, message):
+        super().__init__(" ".join(str(message).split()))
 
 
 def sha256(path: Path) -> str:
@@ -93,10 +122,12 @@ def write_manifest(folder: str | Path, files: list[str], info: dict) -> dict:
 def _read_manifest(folder: Path) -> dict:
     path = folder / MANIFEST
     try:
-        manifest = json.loads(path.read_text(encoding="utf-8"))
+        manifest = json.loads(read_regular(path, MAX_BYTES[MANIFEST]).decode("utf-8"))
     except FileNotFoundError:
         raise BundleError(f"{path}: missing; {folder} is not a robot_nlu model bundle") from None
-    except (OSError, ValueError) as exc:
+    except UnsafeFile as exc:
+        raise BundleError(str(exc)) from None
+    except (OSError, ValueError, RecursionError) as exc:
         raise BundleError(f"{path}: unreadable manifest ({exc})") from None
     if not isinstance(manifest, dict):
         raise BundleError(f"{path}: a manifest is a JSON object, this is a {type(manifest).__name__}")
@@ -108,7 +139,7 @@ def _read_manifest(folder: Path) -> dict:
                           "it: load rejector.joblib, save it with OtherRejector.save, delete it and "
                           "rewrite the manifest")
     if version not in READ_FORMATS:
-        raise BundleError(f"{path}: bundle format {version!r}, this robot_nlu reads formats "
+        raise BundleError(f"{path}: bundle format {reprlib.repr(version)}, this robot_nlu reads formats "
                           f"{' and '.join(map(str, READ_FORMATS))}; retrain with `python -m robot_nlu train`")
     files = manifest.get("files")
     if not isinstance(files, dict) or not all(isinstance(d, str) and _SHA256.match(d) for d in files.values()):
@@ -119,7 +150,13 @@ def _read_manifest(folder: Path) -> dict:
 
 def check_bundle(folder: str | Path) -> dict:
     """The manifest, once the folder holds exactly the files it lists, each known and intact."""
-    folder = Path(folder)
+    return _verify(Path(folder))[0]
+
+
+def _verify(folder: Path, keep=()) -> tuple[dict, dict[str, bytes]]:
+    """(the manifest, the bytes of the listed files named in ``keep``): every listed file read
+    once (bounded) and checked against its checksum as read, so that what is loaded is what
+    was checked, even if the folder changes meanwhile."""
     if not folder.is_dir():
         raise BundleError(f"{folder}: no model bundle here (not a directory)")
     manifest = _read_manifest(folder)
@@ -127,24 +164,31 @@ def check_bundle(folder: str | Path) -> dict:
     files, loaded = _files_of(version)
     for name in listed:
         if name not in files:  # also any path: "../x", "sub/x" are not in FILES
-            raise BundleError(f"{folder / MANIFEST}: lists {name!r}, which is no file of a format-{version} "
+            raise BundleError(f"{folder / MANIFEST}: lists {name[:100]!r}, which is no file of a format-{version} "
                               f"bundle (those are {', '.join(files)})")
     for name in loaded:
         if name not in listed:
             raise BundleError(f"{folder / MANIFEST}: no complete file list ({name} is not listed)")
     for entry in sorted(p.name for p in folder.iterdir()):
         if entry != MANIFEST and entry not in listed:
-            raise BundleError(f"{folder / entry}: not listed in the manifest; a bundle holds only the "
+            raise BundleError(f"{folder / entry[:100]}: not listed in the manifest; a bundle holds only the "
                               "files its manifest lists (remove it, or retrain)")
+    contents = {}
     for name, digest in listed.items():
         f = folder / name
-        if f.is_symlink() or (f.exists() and not f.is_file()):
-            raise BundleError(f"{f}: not a plain file")
-        if not f.is_file():
-            raise BundleError(f"{f}: missing from the bundle")
-        if sha256(f) != digest:
+        try:
+            data = read_regular(f, MAX_BYTES[name])
+        except FileNotFoundError:
+            raise BundleError(f"{f}: missing from the bundle") from None
+        except UnsafeFile as exc:
+            raise BundleError(str(exc)) from None
+        except OSError as exc:
+            raise BundleError(f"{f}: unreadable ({exc.strerror or exc})") from None
+        if hashlib.sha256(data).hexdigest() != digest:
             raise BundleError(f"{f}: corrupt or truncated (checksum does not match the manifest)")
-    return manifest
+        if name in keep:
+            contents[name] = data
+    return manifest, contents
 
 
 def _files_of(version: int) -> tuple[tuple, tuple]:
@@ -233,14 +277,19 @@ def load(folder: str | Path, backend: str = "auto", threads: int = 1) -> "Parser
     wrong shape inside is a BundleError naming the folder. ``backend``: how the networks run
     (``inference.BACKENDS``), on ``threads`` threads (one: the robot's other nodes keep theirs)."""
     folder = Path(folder)
-    manifest = check_bundle(folder)
+    manifest, contents = _verify(folder, keep=LOADED + TRANSFORMER_FILES + (FORMAT_2_WEIGHTS,))
     try:
-        return _build(folder, manifest["files"], backend, threads)
-    except BundleError:
+        return _build(folder, contents, backend, threads)
+    except (BundleError, *STOPPING):
         raise
-    # What a bundle's JSON or arrays of the wrong shape raise while the models are built.
-    except (KeyError, IndexError, TypeError, AttributeError, ValueError, RuntimeError, OSError) as exc:
-        raise BundleError(f"{folder}: cannot build the models from this bundle ({exc})") from exc
+    # What a bundle's JSON or arrays of the wrong shape raise while the models are built, and
+    # what native code raises on a file it cannot read (a Rust panic is a BaseException).
+    except BaseException as exc:  # noqa: B036
+        raise BundleError(f"{folder}: cannot build the models from this bundle ({_first_line(exc)})") from None
+
+
+def _first_line(exc: BaseException) -> str:
+    return (str(exc).strip().splitlines() or [type(exc).__name__])[0][:300] or type(exc).__name__
 
 
 def write_card_section(folder: str | Path, title: str, text: str) -> None:
@@ -265,14 +314,27 @@ def _replace(path: Path, text: str) -> None:
     os.replace(part, path)
 
 
+# An arena a bundle may name: one of config/arenas/ by name, never a path (a bundle from a
+# shared drive must not make us read files outside it; a team's own arena is given with
+# --arena or ~arena).
+_ARENA_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]{0,63}$")
+
+
 def train_config(folder: str | Path) -> dict:
-    """The training config a bundle records (config.json's train_config), as a plain dict."""
+    """The training config a bundle records (config.json's train_config), as a plain dict,
+    once the arena it names is a name (``config/arenas/NAME.yaml``), not a path."""
     folder = Path(folder)
-    check_bundle(folder)
+    contents = _verify(folder, keep=("config.json",))[1]
     try:
-        return dict(json.loads((folder / "config.json").read_text(encoding="utf-8"))["train_config"])
-    except (KeyError, TypeError, ValueError) as exc:
+        config = dict(json.loads(contents["config.json"].decode("utf-8"))["train_config"])
+    except (KeyError, TypeError, ValueError, RecursionError) as exc:
         raise BundleError(f"{folder}/config.json: no training config ({exc})") from None
+    arena = config.get("arena", "default")
+    if not isinstance(arena, str) or not _ARENA_NAME.match(arena):
+        raise BundleError(f"{folder}/config.json: train_config.arena {str(arena)[:100]!r} is a path, which "
+                          "may point outside the bundle: only an arena name is followed (give the arena "
+                          "with --arena or ~arena)")
+    return config
 
 
 def _write_json(path: Path, obj, indent=None) -> None:
@@ -293,32 +355,39 @@ def save_weights(path: Path, networks: dict[str, dict]) -> None:
 
 def load_weights(path: Path) -> dict[str, dict]:
     """What ``save_weights`` wrote, as float32 arrays per network; read without pickle."""
-    with open(path, "rb") as fh:
-        if fh.read(4) != b"PK\x03\x04":  # else np.load would go on to see whether it is a pickle
-            raise BundleError(f"{path}: not a .npz archive of arrays")
-    networks: dict[str, dict] = {}
     try:
-        with np.load(path, allow_pickle=False) as arrays:
-            for key in arrays.files:
-                net, sep, name = key.partition("/")
-                a = arrays[key]
-                if not sep or a.dtype.kind != "f":
-                    raise ValueError(f"{key!r} is not NETWORK/PARAMETER holding numbers")
-                networks.setdefault(net, {})[name] = a.astype(np.float32)
-    except (ValueError, KeyError, TypeError, OSError, EOFError, zipfile.BadZipFile) as exc:
+        data = read_regular(path, MAX_BYTES[WEIGHTS])
+    except UnsafeFile as exc:
+        raise BundleError(str(exc)) from None
+    return _weights(data, Path(path))
+
+
+def _weights(data: bytes, path: Path) -> dict[str, dict]:
+    if not data.startswith(b"PK\x03\x04"):  # else numpy would go on to see whether it is a pickle
+        raise BundleError(f"{path}: not a .npz archive of arrays")
+    try:
+        arrays = npz_arrays(data, MAX_BYTES[WEIGHTS])
+    except UnsafeFile as exc:
         raise BundleError(f"{path}: not a bundle's weights ({exc})") from None
+    networks: dict[str, dict] = {}
+    for key, a in arrays.items():
+        net, sep, name = key.partition("/")
+        if not sep:
+            raise BundleError(f"{path}: not a bundle's weights ({key[:100]!r} is not NETWORK/PARAMETER)")
+        networks.setdefault(net, {})[name] = a.astype(np.float32)
     return networks
 
 
-def _load_format_2_weights(path: Path) -> dict[str, dict]:
-    """weights.pt through torch's safe unpickler: tensors and plain containers, never code."""
+def _load_format_2_weights(data: bytes, path: Path) -> dict[str, dict]:
+    """weights.pt (its checked bytes) through torch's safe unpickler: tensors and plain
+    containers, never code."""
     try:
         import torch
     except ImportError:
         raise BundleError(f"{path}: a format-2 bundle's torch weights need torch; retrain, or load it "
                           "once where torch is installed and save it again") from None
     try:
-        state = torch.load(path, map_location="cpu", weights_only=True)
+        state = torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)
     except pickle.UnpicklingError as exc:
         raise BundleError(f"{path}: refused by torch's safe loader, which reads only tensors and plain "
                           f"containers ({_torch_reason(exc)}); loading it any other way could run code") from None
@@ -343,19 +412,68 @@ def _torch_reason(exc: Exception) -> str:
     return found.group(0) if found else (str(exc).strip().splitlines() or [type(exc).__name__])[0]
 
 
-def _build(folder: Path, listed: dict, backend: str, threads: int) -> "Parser":
+def _json(contents: dict, folder: Path, name: str):
+    try:
+        return json.loads(contents[name].decode("utf-8"))
+    except (ValueError, RecursionError) as exc:
+        raise BundleError(f"{folder / name}: not JSON ({exc})") from None
+
+
+def _pretrained(contents: dict, folder: Path) -> Embeddings:
+    """The bundle's pretrained rows (``Embeddings.save``'s two files), checked: words and one
+    row of numbers per word."""
+    meta = _json(contents, folder, "pretrained.json")
+    words = meta.get("words") if isinstance(meta, dict) else None
+    if not isinstance(words, list) or not all(isinstance(w, str) for w in words) or \
+            not isinstance(meta.get("name"), str):
+        raise BundleError(f"{folder}/pretrained.json: not a table's name and words")
+    try:
+        vectors = npy_array(contents["pretrained.npy"])
+    except UnsafeFile as exc:
+        raise BundleError(f"{folder}/pretrained.npy: {exc}") from None
+    if vectors.ndim != 2 or vectors.shape[0] != len(words) or vectors.shape[1] > MAX_UNITS:
+        raise BundleError(f"{folder}/pretrained.npy: shape {list(vectors.shape)} for {len(words)} words")
+    return Embeddings(meta["name"], Vocabulary(words), vectors.astype(np.float32))
+
+
+def _check_encoder(cfg: EncoderConfig, state: dict, where: str, prefix: str = "encoder.") -> None:
+    """The config's sizes within bounds and those of the weights it comes with, before anything
+    is allocated by them (a layer of 10^9 units would take gigabytes to set up)."""
+    sizes = {"layers": cfg.layers, "hidden": cfg.hidden, "word_dim": cfg.word_dim, "char_dim": cfg.char_dim,
+             "char_filters": cfg.char_filters}
+    for key, value in sizes.items():
+        low, high = (1, MAX_LAYERS) if key == "layers" else (1 if key == "hidden" else 0, MAX_UNITS)
+        if not isinstance(value, int) or isinstance(value, bool) or not low <= value <= high:
+            raise BundleError(f"{where}: {key} {str(value)[:20]} is not a whole number from {low} to {high})")
+    g = GATES[cfg.cell] * cfg.hidden
+    for layer in range(cfg.layers):
+        for suffix in ("", "_reverse")[:2 if cfg.bidirectional else 1]:
+            expected = {"weight_hh": (g, cfg.hidden), "bias_ih": (g,), "bias_hh": (g,)}
+            for name, shape in expected.items():
+                key = f"{prefix}rnn.{name}_l{layer}{suffix}"
+                if key not in state or tuple(np.shape(state[key])) != shape:
+                    raise BundleError(f"{where}: {key} does not fit {cfg.layers} {cfg.cell} "
+                                      f"layers of {cfg.hidden} units)")
+            ih = state.get(f"{prefix}rnn.weight_ih_l{layer}{suffix}")
+            if ih is None or np.ndim(ih) != 2 or np.shape(ih)[0] != g:
+                raise BundleError(f"{where}: {prefix}rnn.weight_ih_l{layer}{suffix} does not fit its layers)")
+
+
+def _build(folder: Path, contents: dict, backend: str, threads: int) -> "Parser":
     from robot_nlu.nlu.parser import SPLIT_TAGS, JointParser, Parser
-    config = json.loads((folder / "config.json").read_text(encoding="utf-8"))
-    vocab = json.loads((folder / "vocab.json").read_text(encoding="utf-8"))
+    config = _json(contents, folder, "config.json")
+    vocab = _json(contents, folder, "vocab.json")
     domain = Domain.from_dict(config["domain"])
-    pretrained = Embeddings.load(folder)
+    pretrained = _pretrained(contents, folder)
     featurizer = Featurizer(Vocabulary(vocab["words"]), pretrained.vocab, Vocabulary(vocab["chars"]))
-    weights = (load_weights(folder / WEIGHTS) if (folder / WEIGHTS).exists()
-               else _load_format_2_weights(folder / FORMAT_2_WEIGHTS))
+    weights = (_weights(contents[WEIGHTS], folder / WEIGHTS) if WEIGHTS in contents
+               else _load_format_2_weights(contents[FORMAT_2_WEIGHTS], folder / FORMAT_2_WEIGHTS))
 
     def encoder(name, state):
-        return InferenceEncoder(EncoderConfig.from_dict(config["models"][name]), state, pretrained.vectors,
-                                featurizer.unknown_word, backend=backend, threads=threads)
+        cfg = EncoderConfig.from_dict(config["models"][name])
+        _check_encoder(cfg, state, f"{folder}: cannot build the models from this bundle (its {name}")
+        return InferenceEncoder(cfg, state, pretrained.vectors, featurizer.unknown_word, backend=backend,
+                                threads=threads)
 
     def network(key: str) -> dict:
         if key not in weights:
@@ -363,7 +481,7 @@ def _build(folder: Path, listed: dict, backend: str, threads: int) -> "Parser":
         return weights[key]
 
     try:
-        rejector = OtherRejector.load(folder)
+        rejector = OtherRejector.from_bytes(contents["rejector.json"], contents["rejector.npz"], folder)
     except ValueError as exc:  # its message names the file
         raise BundleError(str(exc)) from None
     if rejector.n_actions != len(domain.actions):
@@ -371,7 +489,7 @@ def _build(folder: Path, listed: dict, backend: str, threads: int) -> "Parser":
                           f"{len(domain.actions)}")
     if config.get("architecture", "separate") == "joint":
         state = network("joint")
-        joint = InferenceJoint(transformer(folder, listed, config, threads) if config.get("encoder") == "minilm"
+        joint = InferenceJoint(transformer(folder, contents, config, threads) if config.get("encoder") == "minilm"
                                else encoder("encoder", state), state, SPLIT_TAGS, vocab["slot_tags"])
         _check_joint_shapes(featurizer, joint, len(domain.labels))
         return JointParser(domain, featurizer, pretrained, joint, rejector)
@@ -388,17 +506,95 @@ def _build(folder: Path, listed: dict, backend: str, threads: int) -> "Parser":
                   marks_referred=bool(config.get("detector_marks_referred", False)))
 
 
-def transformer(folder: Path, listed: dict, config: dict, threads: int):
+def transformer(folder: Path, contents: dict, config: dict, threads: int):
     """The transformer encoder of a minilm bundle (``onnx_transformer.TransformerRuntime``);
-    ``listed``: the files its checked manifest lists."""
+    ``contents``: the checked bytes of the files its manifest lists."""
     from robot_nlu.nlu.encoder_config import TransformerConfig
     from robot_nlu.nlu.onnx_transformer import TransformerRuntime
     for name in TRANSFORMER_FILES:
-        if name not in listed:
+        if name not in contents:
             raise BundleError(f"{folder / MANIFEST}: a minilm bundle, but {name} is not listed")
+    check_graph(contents["transformer.onnx"], folder / "transformer.onnx")
+    tokenizer = _check_tokenizer(contents["tokenizer.json"], folder / "tokenizer.json")
     return TransformerRuntime(TransformerConfig.from_dict(config["models"]["encoder"]),
-                              (folder / "transformer.onnx").read_bytes(),
-                              (folder / "tokenizer.json").read_text(encoding="utf-8"), threads)
+                              contents["transformer.onnx"], tokenizer, threads)
+
+
+# The parts a BERT WordPiece tokenizer is made of (None: absent), the only ones handed to the
+# Rust library: some others panic on a malformed setting while they are read.
+_TOKENIZER_PARTS = {"normalizer": (None, "BertNormalizer"), "pre_tokenizer": (None, "BertPreTokenizer"),
+                    "model": ("WordPiece",), "post_processor": (None, "TemplateProcessing", "BertProcessing"),
+                    "decoder": (None, "WordPiece")}
+
+
+def _check_tokenizer(data: bytes, path: Path) -> str:
+    """The tokenizer's JSON text, once it is a WordPiece tokenizer of BERT's parts."""
+    try:
+        text = data.decode("utf-8")
+        tok = json.loads(text)
+    except (ValueError, RecursionError) as exc:
+        raise BundleError(f"{path}: no WordPiece tokenizer (not JSON: {exc})") from None
+    if not isinstance(tok, dict):
+        raise BundleError(f"{path}: no WordPiece tokenizer (not a JSON object)")
+    for part, kinds in _TOKENIZER_PARTS.items():
+        value = tok.get(part)
+        kind = value.get("type") if isinstance(value, dict) else value
+        if kind not in kinds:
+            raise BundleError(f"{path}: no WordPiece tokenizer ({part} {str(kind)[:60]!r}; "
+                              f"a bundle's may be {', '.join(map(str, kinds))})")
+    return text
+
+
+def check_graph(model: bytes, path: Path) -> None:
+    """BundleError unless ``model`` is an ONNX graph of standard operators whose every tensor
+    lies inside it: ONNX Runtime would read a tensor's external data from a file named by the
+    graph (relative to the working directory for a graph given as bytes), and run a custom
+    domain's operators from code it was given."""
+    try:
+        import onnx
+    except ImportError:
+        raise BundleError(f"{path}: checking a transformer graph needs the onnx package (requirements.txt "
+                          "and requirements-noetic.txt pin it)") from None
+    try:
+        proto = onnx.ModelProto()
+        proto.ParseFromString(model)
+    except Exception as exc:  # noqa: BLE001 - protobuf's DecodeError and its kin
+        raise BundleError(f"{path}: not an ONNX graph ({_first_line(exc)})") from None
+    problem = _graph_problem(proto, onnx)
+    if problem:
+        raise BundleError(f"{path}: refused: {problem}")
+
+
+def _graph_problem(proto, onnx) -> str:
+    """What makes the graph unsafe to hand to ONNX Runtime ("" for nothing)."""
+    for opset in proto.opset_import:
+        if opset.domain not in STANDARD_DOMAINS:
+            return f"operator set {opset.domain[:100]!r} is not a standard ONNX domain"
+    if len(proto.functions):
+        return "it defines functions of its own (only standard operators are run)"
+    graphs, tensors = [proto.graph], []
+    while graphs:
+        graph = graphs.pop()
+        tensors += list(graph.initializer)
+        for sparse in graph.sparse_initializer:
+            tensors += [sparse.values, sparse.indices]
+        for node in graph.node:
+            if node.domain not in STANDARD_DOMAINS:
+                return f"operator {node.domain[:100]}.{node.op_type[:100]} is not a standard ONNX operator"
+            for a in node.attribute:
+                if a.HasField("t"):
+                    tensors.append(a.t)
+                tensors += list(a.tensors)
+                for sparse in ([a.sparse_tensor] if a.HasField("sparse_tensor") else []) + list(a.sparse_tensors):
+                    tensors += [sparse.values, sparse.indices]
+                if a.HasField("g"):
+                    graphs.append(a.g)
+                graphs += list(a.graphs)
+    for t in tensors:
+        if t.data_location == onnx.TensorProto.EXTERNAL or len(t.external_data):
+            where = next((e.value for e in t.external_data if e.key == "location"), "")
+            return f"tensor {t.name[:100]!r} keeps its data in an external file ({where[:100]!r})"
+    return ""
 
 
 def _check_shapes(featurizer, splitter, detector, taggers, n_labels: int) -> None:

@@ -55,8 +55,14 @@ class Grounding:
     alternatives: tuple[str, ...] = ()  # the closest entities, when nothing was close enough
 
 
+# Lemmas kept, the most recently asked: simplemma's module-level function keeps up to a
+# million, so a server grounding endless distinct words would grow by megabytes an hour.
+KEPT_LEMMAS = 4096
+_LEMMATIZER = simplemma.Lemmatizer(cache_max_size=KEPT_LEMMAS)
+
+
 def _lemmas(words: Sequence[str]) -> str:
-    return " ".join(simplemma.lemmatize(w, lang="en") for w in words)
+    return " ".join(_LEMMATIZER.lemmatize(w, "en") for w in words)
 
 
 def core(value: str) -> str:

@@ -4,11 +4,15 @@ A service answers everyone on the ROS graph: one request with 100,000 phrases or
 20,000-word phrase would hold the parser (and every other caller) for seconds and take
 gigabytes. An instruction is at most ``MAX_TOKENS`` words, so no stage request built from one
 needs more; anything beyond is refused with a message, as is a number that is not finite.
+Every text a person or a node hands in (an instruction on a topic or a service, the answer to
+a question) is held to the same limit (``check_text``), and what is logged or published of it
+is a bounded prefix (``preview``), so that a 100 MB message is neither parsed nor echoed.
 """
 from __future__ import annotations
 
 import math
-from typing import Sequence
+import reprlib
+from typing import Optional, Sequence
 
 MAX_CHARS = 4000        # characters of one instruction, or of all phrases of one request
 MAX_TOKENS = 150        # words of one instruction, or of all phrases of one request
@@ -17,6 +21,36 @@ MAX_PHRASES = 32        # phrases (commands) of one request
 # room to spare; a bigger one is refused before it becomes Python objects (a 100,000-phrase
 # request would otherwise take tens of MB to unpack, and keep them).
 MAX_REQUEST_BYTES = 64 * 1024
+
+
+# What a request handler lets through instead of answering: the process is being stopped.
+# Everything else a request raises, native code's BaseException subclasses included (a Rust
+# panic in the tokenizer is a pyo3 PanicException), is turned into an error answer.
+STOPPING = (KeyboardInterrupt, SystemExit, GeneratorExit)
+# Characters of a text kept where it is logged, published or quoted back.
+PREVIEW_CHARS = 120
+
+
+def check_text(text) -> Optional[str]:
+    """None for a text within the instruction limits, else why not ("too long: ..."). Cheap
+    (it counts characters, then whitespace-separated words), so it runs before any work."""
+    if not isinstance(text, str):
+        return f"not text: {type(text).__name__}"
+    if len(text) > MAX_CHARS:
+        return f"too long: {len(text)} characters (limit {MAX_CHARS})"
+    words = len(text.split())
+    if words > MAX_TOKENS:
+        return f"too long: {words} words (limit {MAX_TOKENS})"
+    return None
+
+
+def preview(text, n: int = PREVIEW_CHARS) -> str:
+    """At most ``n`` characters of ``text`` (any value, as str), saying how long the rest was."""
+    if not isinstance(text, str):
+        return reprlib.repr(text)[:n]
+    if len(text) <= n:
+        return text
+    return f"{text[:n]}... ({len(text)} characters)"
 
 
 def check_phrases(phrases: Sequence[str]) -> list[list[str]]:

@@ -109,6 +109,8 @@ class TransformerEncoder(nn.Module):
         quarter of the size, about three times faster on one core (`bench int8`)."""
         import logging
 
+        from robot_nlu.nlu.runtime import onnxruntime
+        onnxruntime()  # telemetry off before the quantiser imports it
         from onnxruntime.quantization import QuantType, quantize_dynamic
         root = logging.getLogger()
         level = root.level

@@ -45,8 +45,10 @@ class OnnxRecurrent:
 
     def __init__(self, cell: str, hidden: int, bidirectional: bool, layers: Sequence[Sequence[dict]],
                  threads: int = 1):
-        import onnxruntime as ort
         from onnx import TensorProto, helper, numpy_helper
+
+        from robot_nlu.nlu.runtime import onnxruntime, session
+        onnxruntime()  # ImportError here, where onnxruntime is missing: the numpy loop
         op = {"lstm": "LSTM", "gru": "GRU", "rnn": "RNN"}[cell]
         n_dir = 2 if bidirectional else 1
         extra = {"linear_before_reset": 1} if cell == "gru" else {}   # torch's GRU
@@ -73,14 +75,10 @@ class OnnxRecurrent:
             [helper.make_tensor_value_info("outputs", TensorProto.FLOAT, ["T", "B", hidden * n_dir]),
              helper.make_tensor_value_info("final", TensorProto.FLOAT, ["B", hidden * n_dir])], inits)
         model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", OPSET)])
-        options = ort.SessionOptions()
-        options.intra_op_num_threads = options.inter_op_num_threads = max(1, int(threads))
-        options.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
-        options.log_severity_level = 3
         # ONNX Runtime's errors are its own classes, and weights of the wrong shape show only
         # when the graph runs: both here, at load time, as the ValueError a bundle's loader reports.
         try:
-            self.session = ort.InferenceSession(model.SerializeToString(), options, providers=["CPUExecutionProvider"])
+            self.session = session(model.SerializeToString(), threads, threads)
             self(np.zeros((1, 1, np.shape(layers[0][0]["weight_ih"])[1]), np.float32), np.ones(1, np.int64))
         except Exception as exc:  # noqa: BLE001 - onnxruntime raises Fail, InvalidArgument, ...
             raise ValueError(f"ONNX Runtime refuses the recurrent layers ({type(exc).__name__}: {exc})") from None

@@ -20,20 +20,22 @@ class TransformerRuntime:
     family = "minilm"
 
     def __init__(self, cfg: TransformerConfig, model: bytes, tokenizer_json: str, threads: int = 1):
+        from robot_nlu.nlu.limits import STOPPING
+        from robot_nlu.nlu.runtime import onnxruntime, session
         try:
-            import onnxruntime as ort
-        except ImportError:
-            raise ValueError("a transformer bundle runs in ONNX Runtime: install onnxruntime "
-                             "(requirements.txt pins it)") from None
+            onnxruntime()
+        except ImportError as exc:
+            raise ValueError(f"a transformer bundle runs in ONNX Runtime, which does not import ({exc}; "
+                             "requirements.txt pins it)") from None
         self.cfg, self.model = cfg, bytes(model)
-        self.pieces = WordPieces(tokenizer_json)
-        options = ort.SessionOptions()
-        options.intra_op_num_threads = max(1, int(threads))
-        options.inter_op_num_threads = 1
-        options.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
-        options.log_severity_level = 3  # errors only: its warnings are about graph optimisations
         try:
-            self.session = ort.InferenceSession(self.model, options, providers=["CPUExecutionProvider"])
+            self.pieces = WordPieces(tokenizer_json)
+        except STOPPING:
+            raise
+        except BaseException as exc:  # noqa: B036 - the Rust tokenizer's errors and panics
+            raise ValueError(f"tokenizer.json is no WordPiece tokenizer ({_first_line(exc)})") from None
+        try:
+            self.session = session(self.model, threads, 1)
             names = [i.name for i in self.session.get_inputs()]
             if names != ["ids", "mask"]:
                 raise ValueError(f"it takes {names}, not piece ids and mask")
@@ -41,7 +43,7 @@ class TransformerRuntime:
             probe = self.pieces.batch([["go"], []])
             self.out_dim = int(self.session.run(None, {"ids": probe.ids, "mask": probe.mask})[0].shape[-1])
         except Exception as exc:  # ONNX Runtime raises its own types for a graph it cannot read or run
-            raise ValueError(f"ONNX Runtime refuses the transformer graph ({str(exc).splitlines()[0]})") from None
+            raise ValueError(f"ONNX Runtime refuses the transformer graph ({_first_line(exc)})") from None
 
     def model_bytes(self) -> bytes:
         return self.model
@@ -57,3 +59,7 @@ class TransformerRuntime:
         """The mean and the max of the words [a, e) (``minilm.TransformerEncoder.span_pool``)."""
         words = out[a:e]
         return np.concatenate([words.mean(axis=0), words.max(axis=0)])
+
+
+def _first_line(exc: BaseException) -> str:
+    return (str(exc).strip().splitlines() or [type(exc).__name__])[0][:300]

@@ -18,7 +18,6 @@ folder someone sent must never run code.
 from __future__ import annotations
 
 import json
-import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -27,6 +26,10 @@ import numpy as np
 METHODS = ("svm", "svm_scores", "class")
 SVM_METHODS = ("svm", "svm_scores")
 JSON_FILE, ARRAYS_FILE = "rejector.json", "rejector.npz"
+# The most a rejector's files may hold (a fitted SVM keeps a few thousand support vectors of
+# one to three features: kilobytes), and the most actions it may be made for.
+MAX_JSON_BYTES, MAX_ARRAYS_BYTES = 1 << 20, 16 << 20
+MAX_ACTIONS = 1000
 
 
 def max_inside_score(scores: np.ndarray, n_actions: int) -> np.ndarray:
@@ -128,27 +131,43 @@ class OtherRejector:
     @classmethod
     def load(cls, folder: str | Path) -> "OtherRejector":
         """Reads what ``save`` wrote; anything else is a ValueError naming the file."""
+        from robot_nlu.nlu.files import read_regular
         folder = Path(folder)
         meta_path, arrays_path = folder / JSON_FILE, folder / ARRAYS_FILE
-        meta = json.loads(meta_path.read_text(encoding="utf-8"))
+        return cls.from_bytes(read_regular(meta_path, MAX_JSON_BYTES), read_regular(arrays_path, MAX_ARRAYS_BYTES),
+                              folder)
+
+    @classmethod
+    def from_bytes(cls, meta_bytes: bytes, arrays_bytes: bytes, folder: str | Path) -> "OtherRejector":
+        """``load`` of the two files' contents, read by the caller (a bundle's checked loader);
+        ``folder`` names them in messages."""
+        from robot_nlu.nlu.files import UnsafeFile, npz_arrays
+        meta_path, arrays_path = Path(folder) / JSON_FILE, Path(folder) / ARRAYS_FILE
+        try:
+            meta = json.loads(meta_bytes.decode("utf-8"))
+        except (ValueError, RecursionError) as exc:
+            raise ValueError(f"{meta_path}: not JSON ({exc})") from None
         if not isinstance(meta, dict) or not isinstance(meta.get("svms"), dict):
             raise ValueError(f"{meta_path}: not a rejector (needs 'method', 'n_actions' and 'svms')")
         n_actions = meta.get("n_actions")
-        if not isinstance(n_actions, int) or isinstance(n_actions, bool) or n_actions < 1:
-            raise ValueError(f"{meta_path}: 'n_actions' must be a positive whole number, got {n_actions!r}")
+        if not isinstance(n_actions, int) or isinstance(n_actions, bool) or not 1 <= n_actions <= MAX_ACTIONS:
+            raise ValueError(f"{meta_path}: 'n_actions' must be a whole number from 1 to {MAX_ACTIONS}, "
+                             f"got {n_actions!r}")
         if meta.get("method") not in METHODS:
             raise ValueError(f"{meta_path}: unknown rejection method {meta.get('method')!r}")
         rejector = cls(n_actions, meta["method"])
         if "auto_accuracy" in meta:
             rejector.auto_accuracy = meta["auto_accuracy"]
-        with open(arrays_path, "rb") as fh:
-            if fh.read(4) != b"PK\x03\x04":  # else np.load would go on to see whether it is a pickle
-                raise ValueError(f"{arrays_path}: not a .npz archive of arrays")
         try:
-            with np.load(arrays_path, allow_pickle=False) as arrays:
-                for m, spec in meta["svms"].items():
-                    rejector.svms[m] = _svm_from_disk(m, spec, arrays, n_actions)
-        except (ValueError, KeyError, TypeError, OSError, EOFError, zipfile.BadZipFile) as exc:
+            arrays = npz_arrays(arrays_bytes, MAX_ARRAYS_BYTES)
+        except UnsafeFile as exc:
+            if not arrays_bytes.startswith(b"PK\x03\x04"):
+                raise ValueError(f"{arrays_path}: {exc}") from None
+            raise ValueError(f"{arrays_path}: not a rejector's arrays ({exc})") from None
+        try:
+            for m, spec in meta["svms"].items():
+                rejector.svms[m] = _svm_from_disk(m, spec, arrays, n_actions)
+        except (ValueError, KeyError, TypeError) as exc:
             raise ValueError(f"{arrays_path}: not a rejector's arrays ({exc})") from None
         missing = [m for m in SVM_METHODS if m not in rejector.svms]
         if missing:

@@ -30,3 +30,34 @@ def limit_malloc_arenas(arenas: int = 2) -> None:
         ctypes.CDLL(None).mallopt(-8, int(arenas))  # -8: M_ARENA_MAX in glibc's malloc.h
     except (OSError, AttributeError):
         pass
+
+
+def onnxruntime():
+    """The onnxruntime module with its telemetry off. ``robot_nlu``'s import has set
+    ORT_DISABLE_TELEMETRY, which is what stops it on Linux; where onnxruntime was imported
+    before robot_nlu (so without it), ImportError, rather than parsing with events sent out."""
+    import os
+    already = "onnxruntime" in sys.modules
+    import onnxruntime as ort
+    if already and os.environ.get("ORT_DISABLE_TELEMETRY") != "1":
+        raise ImportError("onnxruntime was imported before robot_nlu, with its telemetry on; import "
+                          "robot_nlu first, or set ORT_DISABLE_TELEMETRY=1")
+    disable = getattr(ort, "disable_telemetry_events", None)  # Windows' ETW events
+    if disable is not None:
+        disable()
+    return ort
+
+
+def session(model: bytes, intra_threads: int = 1, inter_threads: int = 1):
+    """An ONNX Runtime session of a graph given as bytes (never a path: ONNX Runtime then has
+    no folder to look for external weight files in), on the CPU, sequential, errors only in
+    its log, telemetry off."""
+    ort = onnxruntime()
+    options = ort.SessionOptions()
+    options.intra_op_num_threads = max(1, int(intra_threads))
+    options.inter_op_num_threads = max(1, int(inter_threads))
+    options.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
+    options.log_severity_level = 3  # its warnings are about graph optimisations
+    # An ONNX graph only: the ORT flatbuffer format is another parser for a hostile file to reach.
+    options.add_session_config_entry("session.load_model_format", "ONNX")
+    return ort.InferenceSession(model, options, providers=["CPUExecutionProvider"])

@@ -5,6 +5,7 @@ parsing, so that both cut a word into the same pieces."""
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Sequence
 
 import numpy as np
@@ -13,8 +14,9 @@ import numpy as np
 MAX_PIECES = 256
 # Pieces kept of one word: a name is a few, a 4,000-character string of noise would be hundreds.
 MAX_WORD_PIECES = 8
-# Words whose pieces are kept, as the featurizer keeps its words: a server fed random text stops here.
-KEPT_WORDS = 20000
+# Words whose pieces are kept, the most recently read: a robot hears a few thousand words, and
+# a server fed endless distinct words keeps no more than these (a few hundred KB).
+KEPT_WORDS = 4096
 
 
 @dataclass
@@ -37,16 +39,12 @@ class WordPieces:
         if None in ids:
             raise ValueError("the tokenizer has no [CLS], [SEP] or [UNK] piece: not a BERT WordPiece tokenizer")
         self.cls, self.sep, self.unk = ids
-        self._words: dict[str, list[int]] = {}
+        self.word = lru_cache(maxsize=KEPT_WORDS)(self._pieces)
 
-    def word(self, w: str) -> list[int]:
-        """The pieces of one word; [UNK] for a word the normaliser leaves nothing of."""
-        hit = self._words.get(w)
-        if hit is None:
-            hit = self.tokenizer.encode(w, add_special_tokens=False).ids[:MAX_WORD_PIECES] or [self.unk]
-            if len(self._words) < KEPT_WORDS:
-                self._words[w] = hit
-        return hit
+    def _pieces(self, w: str) -> tuple[int, ...]:
+        """The pieces of one word; [UNK] for a word the normaliser leaves nothing of (``word``,
+        through a bounded cache)."""
+        return tuple(self.tokenizer.encode(w, add_special_tokens=False).ids[:MAX_WORD_PIECES]) or (self.unk,)
 
     def batch(self, sequences: Sequence[Sequence[str]]) -> Pieces:
         longest = max([len(s) for s in sequences] + [1])

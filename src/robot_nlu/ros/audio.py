@@ -16,22 +16,43 @@ def audio_data_class():
             "audio_common_msgs/AudioData"]
 
 
-def listen_for_speech(on_text, arena: str = "default", engine: str = "whisper"):
+def listen_for_speech(on_text, arena: str = "default", engine: str = "whisper", max_seconds=None, on_error=None):
     """Subscribes ``~audio_file`` (std_msgs/String: a WAV path) and ``~audio``
     (audio_common_msgs/AudioData holding one complete 16-bit WAV utterance); what is heard goes
-    to ``on_text`` -- an empty string when nothing could be recognised, so it is reported."""
+    to ``on_text`` -- an empty string when nothing could be recognised, so it is reported.
+    Audio that cannot be understood (not a regular file, a rate outside 8-48 kHz, longer than
+    ``max_seconds``, default ``~max_audio_seconds`` or 30 s) goes, with the reason, to
+    ``on_error`` where given, else to ``on_text`` as "": never a hang or an exception."""
     from robot_nlu.data.arena import load_arena
-    from robot_nlu.speech.asr import arena_bias, make_asr
-    asr = make_asr(engine, prompt=arena_bias(load_arena(arena)))
+    from robot_nlu.nlu.limits import STOPPING, preview
+    from robot_nlu.ros.convert import bounded_message, too_big
+    from robot_nlu.speech.asr import MAX_SECONDS, arena_bias, audio_bytes_cap, make_asr
+    if max_seconds is None:
+        max_seconds = float(rospy.get_param("~max_audio_seconds", MAX_SECONDS))
+    asr = make_asr(engine, prompt=arena_bias(load_arena(arena)), max_seconds=max_seconds)
 
-    def heard(audio):
+    def refused(reason: str):
+        rospy.logwarn("%s", preview(reason, 300))
+        (on_error or (lambda _: on_text("")))(reason)
+
+    def heard(message, audio):
         try:
-            text = asr.transcribe(audio).text
-        except ValueError as exc:
-            rospy.logwarn("could not read audio: %s", exc)
-            text = ""
-        rospy.loginfo("heard: %r", text)
-        on_text(text)
+            if too_big(message):
+                return refused(f"audio not understood: {too_big(message)}")
+            try:
+                text = asr.transcribe(audio()).text
+            except ValueError as exc:
+                return refused(str(exc))
+            rospy.loginfo("heard: %r", preview(text))
+            on_text(text)
+        except STOPPING:
+            raise
+        except BaseException as exc:  # noqa: B036 - the subscriber thread must live on
+            refused(f"audio not understood: {type(exc).__name__}: {preview(str(exc))}")
 
-    return [rospy.Subscriber("~audio_file", String, lambda m: heard(m.data), queue_size=5),
-            rospy.Subscriber("~audio", audio_data_class(), lambda m: heard(bytes(m.data)), queue_size=5)]
+    # Messages over the byte cap are not unpacked (a path is short; a WAV within the duration
+    # cap fits the audio cap).
+    return [rospy.Subscriber("~audio_file", bounded_message(String, 64 * 1024),
+                             lambda m: heard(m, lambda: m.data), queue_size=5),
+            rospy.Subscriber("~audio", bounded_message(audio_data_class(), audio_bytes_cap(max_seconds)),
+                             lambda m: heard(m, lambda: bytes(m.data)), queue_size=5)]

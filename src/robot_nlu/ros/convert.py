@@ -9,7 +9,7 @@ import rospy
 from robot_nlu.data.records import Command, Slot
 from robot_nlu.msg import Command as CommandMsg
 from robot_nlu.msg import Slot as SlotMsg
-from robot_nlu.nlu.limits import MAX_REQUEST_BYTES
+from robot_nlu.nlu.limits import MAX_REQUEST_BYTES, STOPPING, check_text, preview
 from robot_nlu.srv import ParseResponse
 
 
@@ -35,6 +35,27 @@ def bounded(service_class, max_bytes: int = MAX_REQUEST_BYTES):
     return type(service_class.__name__, (), {"_type": service_class._type, "_md5sum": service_class._md5sum,
                                               "_request_class": Request,
                                               "_response_class": service_class._response_class})
+
+
+def bounded_message(message_class, max_bytes: int = MAX_REQUEST_BYTES):
+    """``message_class`` (for a Subscriber) whose messages bigger than ``max_bytes`` are not
+    unpacked: they arrive empty with ``oversized`` set to their size, as ``bounded`` does for
+    service requests (a 100 MB std_msgs/String would otherwise become a 100 MB str)."""
+    class Bounded(message_class):
+        __slots__ = ("oversized",)
+
+        def __init__(self, *args, **kwds):
+            super().__init__(*args, **kwds)
+            self.oversized = 0
+
+        def deserialize(self, buff):
+            if len(buff) > max_bytes:
+                self.oversized = len(buff)
+                return self
+            return super().deserialize(buff)
+
+    Bounded.__name__ = Bounded.__qualname__ = message_class.__name__
+    return Bounded
 
 
 def too_big(request) -> str:
@@ -63,13 +84,19 @@ def safe_parse(parse: Callable[[str, str], Sequence[Command]], text: str, domain
     domain): ``ok`` is false with its message. Anything else is a bug, logged with its
     traceback, and still answered, so the node never dies on a request.
     """
+    refused = check_text(text)
+    if refused:
+        return [], False, refused
     try:
         return list(parse(text, domain)), True, ""
     except ValueError as exc:
         return [], False, str(exc)
-    except Exception as exc:  # noqa: BLE001 - every request gets an answer
-        rospy.logerr("parse failed on %r:\n%s", str(text)[:200], traceback.format_exc())
-        return [], False, f"internal error: {exc}"
+    except STOPPING:
+        raise
+    # A bug, or native code's BaseException (a Rust panic in the tokenizer): still answered.
+    except BaseException as exc:  # noqa: B036 - every request gets an answer
+        rospy.logerr("parse failed on %r:\n%s", preview(text), traceback.format_exc())
+        return [], False, f"internal error: {type(exc).__name__}: {preview(str(exc))}"
 
 
 def parse_handler(parse: Callable[[str, str], Sequence[Command]]):

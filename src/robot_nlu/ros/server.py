@@ -12,7 +12,8 @@ from robot_nlu.nlu.grounding import arena_for
 from robot_nlu.nlu.parser import Parser
 from robot_nlu.nlu.runtime import limit_malloc_arenas, tune_for_parsing
 from robot_nlu.paths import model_folder
-from robot_nlu.ros.convert import bounded, parse_handler, safe_parse
+from robot_nlu.nlu.limits import STOPPING, preview
+from robot_nlu.ros.convert import bounded, bounded_message, parse_handler, safe_parse, too_big
 from robot_nlu.ros.master_watch import watch_master
 from robot_nlu.ros.stages import LocalStages, serve_stages
 from robot_nlu.srv import Parse
@@ -43,11 +44,20 @@ def main():
     pub = rospy.Publisher("~commands", String, queue_size=10)
 
     def on_text(msg: String):
-        # Topic-based robots get the same answer as the service, as JSON.
-        commands, ok, error = safe_parse(stages.parse, msg.data)
-        pub.publish(String(data=json.dumps({"text": msg.data, "ok": ok, "error": error,
-                                            "commands": [c.to_json() for c in commands]})))
-    rospy.Subscriber("~text", String, on_text, queue_size=10)
+        # Topic-based robots get the same answer as the service, as JSON; a text over the
+        # limit is answered with its prefix, never parsed or echoed whole.
+        try:
+            if too_big(msg):
+                commands, ok, error = [], False, too_big(msg)
+            else:
+                commands, ok, error = safe_parse(stages.parse, msg.data)
+            pub.publish(String(data=json.dumps({"text": preview(msg.data), "ok": ok, "error": error,
+                                                "commands": [c.to_json() for c in commands]})))
+        except STOPPING:
+            raise
+        except BaseException as exc:  # noqa: B036 - the subscriber thread must live on
+            rospy.logerr("robot_nlu: could not answer on ~commands: %s", preview(repr(exc)))
+    rospy.Subscriber("~text", bounded_message(String), on_text, queue_size=10)
     watch_master()
     rospy.loginfo("robot_nlu ready: %s on %s (domains: %s)", rospy.resolve_name("~parse"), model,
                   ", ".join(sorted(parsers)))

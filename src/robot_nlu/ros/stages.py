@@ -11,7 +11,8 @@ import numpy as np
 import rospy
 
 from robot_nlu.data.records import Command
-from robot_nlu.nlu.limits import check_confidences, check_phrases, check_scores, check_tokens
+from robot_nlu.nlu.limits import (STOPPING, check_confidences, check_phrases, check_scores, check_text, check_tokens,
+                                  preview)
 from robot_nlu.nlu.parser import Parser
 from robot_nlu.ros.convert import bounded, command_to_msg, msg_to_command, too_big
 from robot_nlu.ros.waits import service_up, wait_sliced
@@ -172,12 +173,19 @@ def serve_stages(stages: LocalStages):
                 return response(ok=True, error="", **fn(req))
             except ValueError as exc:
                 return response(ok=False, error=str(exc), **empty)
-            except Exception as exc:  # noqa: BLE001 - every request gets an answer
-                rospy.logerr("stage failed: %r", exc)
-                return response(ok=False, error=f"internal error: {exc}", **empty)
+            except STOPPING:
+                raise
+            # A bug, or native code's BaseException (a Rust panic in the tokenizer): answered.
+            except BaseException as exc:  # noqa: B036 - every request gets an answer
+                rospy.logerr("stage failed: %s", preview(repr(exc)))
+                return response(ok=False, error=f"internal error: {type(exc).__name__}: {preview(str(exc))}",
+                                **empty)
         return handle
 
     def split(req):
+        refused = check_text(req.text)
+        if refused:
+            raise ValueError(refused)
         tokens, phrases = stages.split(req.text, req.domain)
         return {"tokens": tokens, "phrases": [" ".join(p) for p in phrases]}
 

@@ -7,6 +7,7 @@ objects, which helps it spell the arena's words as the parser knows them.
 """
 from __future__ import annotations
 
+import io
 import os
 import shutil
 import subprocess
@@ -19,6 +20,10 @@ from typing import Optional, Protocol, Sequence, Union
 import numpy as np
 
 SAMPLE_RATE = 16000
+# Rates a recording may have: telephone quality to studio; anything else is a broken or a
+# hostile header. And the longest command, by default: a spoken command takes seconds.
+MIN_RATE, MAX_RATE = 8000, 48000
+MAX_SECONDS = 30.0
 Audio = Union[str, Path, np.ndarray, bytes]
 
 
@@ -40,64 +45,91 @@ def arena_bias(arena, limit: int = 60) -> str:
     return ", ".join(words[:limit])
 
 
-def wav_bytes_to_array(data: bytes) -> np.ndarray:
-    """16-bit PCM WAV bytes (any rate, mono or stereo) -> float32 mono at 16 kHz; ValueError
-    for anything else."""
+def audio_bytes_cap(max_seconds: float = MAX_SECONDS) -> int:
+    """The most bytes an utterance of ``max_seconds`` may take: 16-bit stereo at the highest
+    rate, and room for a WAV's header chunks."""
+    return int(max_seconds * MAX_RATE * 2 * 2) + (1 << 20)
+
+
+def _refuse(reason: str) -> ValueError:
+    return ValueError(f"audio not understood: {reason}")
+
+
+def wav_bytes_to_array(data: bytes, max_seconds: float = MAX_SECONDS) -> np.ndarray:
+    """16-bit PCM WAV bytes (8-48 kHz, mono or stereo, at most ``max_seconds``) -> float32 mono
+    at 16 kHz; ValueError ("audio not understood: ...") for anything else. The rate and the
+    length the header declares are checked before anything is decoded or resampled: a 4 KB
+    file declaring 1 Hz would otherwise resample to half an hour of samples."""
     import io
+    if len(data) > audio_bytes_cap(max_seconds):
+        raise _refuse(f"{len(data)} bytes, more than {max_seconds:g} s of audio can take")
     try:
         with wave.open(io.BytesIO(data)) as w:
             if w.getsampwidth() != 2:
-                raise ValueError("only 16-bit PCM WAV audio is supported")
-            raw = np.frombuffer(w.readframes(w.getnframes()), np.int16).astype(np.float32) / 32768.0
-            if w.getnchannels() > 1:
-                raw = raw.reshape(-1, w.getnchannels()).mean(axis=1)
-            rate = w.getframerate()
+                raise _refuse("only 16-bit PCM WAV audio is supported")
+            rate, channels, frames = w.getframerate(), w.getnchannels(), w.getnframes()
+            if not MIN_RATE <= rate <= MAX_RATE:
+                raise _refuse(f"sample rate {rate} Hz (supported: {MIN_RATE}-{MAX_RATE} Hz)")
+            if not 1 <= channels <= 2:
+                raise _refuse(f"{channels} channels (supported: mono or stereo)")
+            if frames > max_seconds * rate:
+                raise _refuse(f"{frames / rate:.1f} s long (limit {max_seconds:g} s a command)")
+            raw = np.frombuffer(w.readframes(frames), np.int16).astype(np.float32) / 32768.0
     except (EOFError, wave.Error) as exc:
-        raise ValueError(f"unreadable WAV audio ({exc})") from None
+        raise _refuse(f"unreadable WAV ({exc})") from None
+    if channels > 1:
+        raw = raw[:len(raw) - len(raw) % channels].reshape(-1, channels).mean(axis=1)
     if rate != SAMPLE_RATE and len(raw):
         idx = np.arange(0, len(raw), rate / SAMPLE_RATE)
         raw = np.interp(idx, np.arange(len(raw)), raw).astype(np.float32)
     return raw
 
 
-def load_audio(audio: Audio) -> np.ndarray:
+def load_audio(audio: Audio, max_seconds: float = MAX_SECONDS) -> np.ndarray:
     """Any audio an engine accepts, as float32 mono samples at 16 kHz: an array as it is, WAV
     bytes, or a file (WAV read here; other formats through faster-whisper's decoder where it
-    is installed). ValueError for audio that cannot be read."""
+    is installed). A file must be a regular one (a FIFO would block, a device never end) and
+    every input at most ``max_seconds`` long. ValueError for audio that cannot be read."""
+    from robot_nlu.nlu.files import UnsafeFile, read_regular
     if isinstance(audio, np.ndarray):
+        if audio.ndim != 1 or len(audio) > max_seconds * SAMPLE_RATE:
+            raise _refuse(f"{audio.shape} samples, not one channel of at most {max_seconds:g} s")
         return audio
-    if isinstance(audio, bytes):
-        return wav_bytes_to_array(audio)
+    if isinstance(audio, (bytes, bytearray)):
+        return wav_bytes_to_array(bytes(audio), max_seconds)
     path = Path(audio)
     try:
-        with open(path, "rb") as fh:
-            wav = fh.read(4) == b"RIFF"
-            data = fh.read() if wav else b""  # other formats: faster-whisper reads the file itself
+        data = read_regular(path, audio_bytes_cap(max_seconds))
+    except UnsafeFile as exc:
+        raise _refuse(str(exc)) from None
     except OSError as exc:
-        raise ValueError(f"{path}: unreadable audio ({exc.strerror or exc})") from None
-    if wav:
+        raise _refuse(f"{path}: unreadable ({exc.strerror or exc})") from None
+    if data.startswith(b"RIFF"):
         try:
-            return wav_bytes_to_array(b"RIFF" + data)
+            return wav_bytes_to_array(data, max_seconds)
         except ValueError as exc:
-            raise ValueError(f"{path}: {exc}") from None
+            raise _refuse(f"{path}: {str(exc).split(': ', 1)[-1]}") from None
     try:
         from faster_whisper import decode_audio
     except ImportError:
-        raise ValueError(f"{path}: not a WAV file (other formats need faster-whisper)") from None
+        raise _refuse(f"{path}: not a WAV file (other formats need faster-whisper)") from None
     try:
-        return decode_audio(str(path), sampling_rate=SAMPLE_RATE)
+        samples = decode_audio(io.BytesIO(data), sampling_rate=SAMPLE_RATE)
     except Exception as exc:  # PyAV raises its own error types for broken files
-        raise ValueError(f"{path}: unreadable audio ({exc})") from None
+        raise _refuse(f"{path}: unreadable ({exc})") from None
+    if len(samples) > max_seconds * SAMPLE_RATE:
+        raise _refuse(f"{path}: {len(samples) / SAMPLE_RATE:.1f} s long (limit {max_seconds:g} s a command)")
+    return samples
 
 
 def _silent(audio: np.ndarray) -> bool:
     return len(audio) / SAMPLE_RATE < 0.1 or float(np.abs(audio).max(initial=0.0)) < 1e-4
 
 
-def _transcript(audio: Audio, recognise) -> Transcript:
+def _transcript(audio: Audio, recognise, max_seconds: float = MAX_SECONDS) -> Transcript:
     """What every engine does around its own ``recognise(samples) -> (text, alternatives)``:
     read the audio (ValueError if it cannot be), skip silence, time the recognition."""
-    samples = load_audio(audio)
+    samples = load_audio(audio, max_seconds)
     duration = len(samples) / SAMPLE_RATE
     if _silent(samples):
         return Transcript("", [], 0.0, duration)
@@ -118,7 +150,8 @@ class WhisperASR:
     name = "faster-whisper tiny.en int8"
 
     def __init__(self, model_path: Optional[str] = None, prompt: str = "", hotwords: str = "",
-                 beam_size: int = 5, threads: int = 2):
+                 beam_size: int = 5, threads: int = 2, max_seconds: float = MAX_SECONDS):
+        self.max_seconds = max_seconds
         os.environ.setdefault("HF_HUB_OFFLINE", "1")
         from faster_whisper import WhisperModel
         if model_path is None:
@@ -128,7 +161,7 @@ class WhisperASR:
         self.prompt, self.hotwords, self.beam_size = prompt or None, hotwords or None, beam_size
 
     def transcribe(self, audio: Audio) -> Transcript:
-        return _transcript(audio, self._recognise)
+        return _transcript(audio, self._recognise, self.max_seconds)
 
     def _recognise(self, samples: np.ndarray):
         segments, _ = self.model.transcribe(samples, beam_size=self.beam_size, language="en",
@@ -174,13 +207,14 @@ class PocketsphinxASR:
 
     name = "pocketsphinx en-us"
 
-    def __init__(self, nbest: int = 5):
+    def __init__(self, nbest: int = 5, max_seconds: float = MAX_SECONDS):
+        self.max_seconds = max_seconds
         from pocketsphinx import Decoder
         self.decoder = Decoder(samprate=SAMPLE_RATE, logfn="/dev/null")
         self.nbest = nbest
 
     def transcribe(self, audio: Audio) -> Transcript:
-        return _transcript(audio, self._recognise)
+        return _transcript(audio, self._recognise, self.max_seconds)
 
     def _recognise(self, samples: np.ndarray):
         import itertools
@@ -196,7 +230,10 @@ class PocketsphinxASR:
 ENGINES = {"whisper": WhisperASR, "pocketsphinx": PocketsphinxASR}
 
 
-def make_asr(engine: str = "whisper", prompt: str = "") -> ASR:
+def make_asr(engine: str = "whisper", prompt: str = "", max_seconds: float = MAX_SECONDS) -> ASR:
     if engine not in ENGINES:
         raise ValueError(f"unknown speech engine {engine!r} (known: {', '.join(ENGINES)})")
-    return WhisperASR(prompt=prompt) if engine == "whisper" else PocketsphinxASR()
+    if not 0 < max_seconds <= 600:
+        raise ValueError(f"max audio seconds must be above 0 and at most 600, got {max_seconds}")
+    return (WhisperASR(prompt=prompt, max_seconds=max_seconds) if engine == "whisper"
+            else PocketsphinxASR(max_seconds=max_seconds))
