@@ -151,17 +151,23 @@ def test_a_service_skill_that_never_answers_fails_after_its_timeout_and_the_next
     _alive(life)
 
 
+def _cancelled_after(ex, text, seconds):
+    """The result of ``text`` cancelled ``seconds`` after it was said, and how long the
+    cancel took to end it."""
+    ex.drain()
+    ex.publish(text)
+    time.sleep(seconds)
+    t0 = time.monotonic()
+    ex.cancel()
+    result = ex.results.get(timeout=20)
+    return result, time.monotonic() - t0
+
+
 def test_a_cancel_preempts_a_hanging_service_skill_within_a_second(life):
     hang = life["hang"]
     _hang(["find"])
     try:
-        hang.drain()
-        hang.publish("find a coke")
-        time.sleep(1.0)
-        t0 = time.monotonic()
-        hang.cancel()
-        result = hang.results.get(timeout=10)
-        took = time.monotonic() - t0
+        result, took = _cancelled_after(hang, "find a coke", 1.0)
     finally:
         _hang([])
     print(f"cancel during a hanging service skill: preempted in {took:.3f} s")
@@ -179,14 +185,9 @@ def test_a_skill_that_answers_nonsense_is_a_failed_command(life):
 
 def test_a_cancel_stops_the_wait_for_a_missing_skill_server(life):
     gone = life["gone"]
-    gone.drain()
-    gone.publish("go to the kitchen")
-    time.sleep(1.5)
-    t0 = time.monotonic()
-    gone.cancel()
-    result = gone.results.get(timeout=20)
+    result, took = _cancelled_after(gone, "go to the kitchen", 1.5)
     assert result["outcome"] == "preempted", result
-    assert time.monotonic() - t0 < 5
+    assert took < 5
     _alive(life)
     assert gone.say("   ")["outcome"] == "not_understood"  # and it listens again
 
