@@ -5,6 +5,7 @@ tests without a ROS master.
 """
 
 import os
+import sys
 
 __version__ = "0.1.0"
 
@@ -13,4 +14,7 @@ __version__ = "0.1.0"
 # reads it then; disable_telemetry_events() afterwards stops neither). A robot's NLU sends
 # nothing anywhere, so it is set here, before any of our modules can import onnxruntime, and
 # for every process started from this one.
+# Where onnxruntime was imported before us without it, its telemetry is on for good:
+# ``nlu.runtime.onnxruntime`` then refuses to use it.
+ORT_TELEMETRY_ON = "onnxruntime" in sys.modules and os.environ.get("ORT_DISABLE_TELEMETRY") != "1"
 os.environ["ORT_DISABLE_TELEMETRY"] = "1"

@@ -237,6 +237,12 @@ def cmd_bench(args) -> int:
     elif args.what == "hostile-ros":
         from robot_nlu.ros.service_bench import bench_hostile_services
         result = bench_hostile_services(args.model or _default_model(args.domain), count, seed)
+    elif args.what == "parse-soak":
+        result = bench.bench_parse_soak(args.model or _default_model(args.domain), args.minutes * 60,
+                                        args.warmup, seed)
+        print(f"RSS growth after warm-up: {result['rss_growth_mb']:+.1f} MB "
+              f"(max {result['rss_growth_max_mb']:+.1f} MB) over {result['parses']} distinct parses "
+              f"in {args.minutes:g} min", file=sys.stderr)
     elif args.what == "soak":
         from robot_nlu.ros.service_bench import bench_soak
         result = bench_soak(args.model or _default_model(args.domain), count)
@@ -379,7 +385,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.set_defaults(func=cmd_parse)
 
     b = sub.add_parser("bench", help="benchmarks that print numbers (also as JSON with --json)")
-    b.add_argument("what", choices=("generator", "latency", "split", "speech", "ros", "soak", "hostile",
+    b.add_argument("what", choices=("generator", "latency", "split", "speech", "ros", "soak", "parse-soak", "hostile",
                                         "hostile-ros", "competition", "dialogue", "int8", "draws"))
     b.add_argument("--limit", type=int, default=0, help="speech: at most this many sentences per gold file")
     b.add_argument("--engine", choices=("whisper", "pocketsphinx"), default="whisper", help="speech: recogniser")
@@ -391,6 +397,9 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--arena", help="competition: arena of the commands (default: the bundle's; a "
                                    "CompetitionTemplate folder works)")
     b.add_argument("--repeats", type=int, default=300)
+    b.add_argument("--minutes", type=float, default=10.0,
+                   help="parse-soak: minutes of distinct parses after the warm-up (10)")
+    b.add_argument("--warmup", type=float, default=60.0, help="parse-soak: seconds of warm-up (60)")
     b.add_argument("--threads", type=int, default=1, help="torch threads for in-process parsing")
     b.add_argument("--beside", nargs="*", metavar="MODEL",
                    help="latency, ros: measure these bundles too, in the same run (e.g. gpsr-lstm)")

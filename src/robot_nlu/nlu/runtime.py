@@ -36,10 +36,10 @@ def onnxruntime():
     """The onnxruntime module with its telemetry off. ``robot_nlu``'s import has set
     ORT_DISABLE_TELEMETRY, which is what stops it on Linux; where onnxruntime was imported
     before robot_nlu (so without it), ImportError, rather than parsing with events sent out."""
-    import os
-    already = "onnxruntime" in sys.modules
     import onnxruntime as ort
-    if already and os.environ.get("ORT_DISABLE_TELEMETRY") != "1":
+
+    import robot_nlu
+    if robot_nlu.ORT_TELEMETRY_ON:
         raise ImportError("onnxruntime was imported before robot_nlu, with its telemetry on; import "
                           "robot_nlu first, or set ORT_DISABLE_TELEMETRY=1")
     disable = getattr(ort, "disable_telemetry_events", None)  # Windows' ETW events
