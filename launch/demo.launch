@@ -17,6 +17,8 @@
   <arg name="sim" default="true" doc="start sim_skills in place of a robot's skills"/>
   <arg name="view" default="false" doc="serve a live view of the state machine on http://localhost:VIEW_PORT/"/>
   <arg name="view_port" default="8765" doc="port of the live view"/>
+  <arg name="listen" default="false" doc="listen to a microphone stream and hand what is heard to the executive"/>
+  <arg name="audio_topic" default="/audio/audio" doc="where audio_capture publishes (audio_common_msgs/AudioData)"/>
   <include file="$(find robot_nlu)/launch/nlu.launch">
     <arg name="domain" value="$(arg domain)"/>
     <arg name="model" value="$(arg model)"/>
@@ -42,6 +44,12 @@
     <param name="answer_timeout" value="$(arg answer_timeout)"/>
     <param name="confirm" value="$(arg confirm)"/>
     <param name="queue_size" value="$(arg queue_size)"/>
+  </node>
+  <node if="$(arg listen)" pkg="robot_nlu" type="listener" name="listener" output="screen" respawn="$(arg respawn)">
+    <remap from="audio" to="$(arg audio_topic)"/>
+    <param name="nlu" value="$(arg nlu)"/>
+    <param name="arena" value="$(arg arena)"/>
+    <param name="forward" value="/gpsr_executive/instruction"/>
   </node>
   <node if="$(arg view)" pkg="robot_nlu" type="smach_view" name="smach_view" output="screen" respawn="$(arg respawn)">
     <param name="port" value="$(arg view_port)"/>
