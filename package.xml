@@ -32,6 +32,8 @@
   <exec_depend>smach_msgs</exec_depend>
   <!-- The robot's microphone (ros/audio.py reads audio_common_msgs/AudioData). -->
   <exec_depend>audio_common_msgs</exec_depend>
+  <!-- The robot's voice (ros/speaker.py speaks through a sound_play node where one runs). -->
+  <exec_depend>sound_play</exec_depend>
   <!-- What the nodes import, by rosdep key where rosdep has one (docs/ros.md lists the keys
        and why the rest are not here). -->
   <exec_depend>python3-numpy</exec_depend>

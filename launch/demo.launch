@@ -53,6 +53,6 @@
   </node>
   <node if="$(arg view)" pkg="robot_nlu" type="smach_view" name="smach_view" output="screen" respawn="$(arg respawn)">
     <param name="port" value="$(arg view_port)"/>
-    <param name="server" value="/gpsr_executive"/>
+    <param name="server" value="gpsr_executive"/>
   </node>
 </launch>

@@ -13,7 +13,7 @@ from robot_nlu.paths import package_root
 ROOT = package_root()
 # ROS packages: their import name is the package name.
 ROS_PACKAGES = {"rospy", "std_msgs", "genpy", "actionlib", "actionlib_msgs", "rosgraph", "smach", "smach_msgs",
-                "audio_common_msgs", "sound_play_msgs"}
+                "audio_common_msgs", "sound_play"}
 # Import name -> rosdep key, for the packages that have one (ros/rosdistro rosdep/python.yaml).
 ROSDEP_KEYS = {"numpy": "python3-numpy", "yaml": "python3-yaml", "sklearn": "python3-sklearn",
                "scipy": "python3-scipy", "tqdm": "python3-tqdm", "onnxruntime": "python3-onnxruntime-pip",

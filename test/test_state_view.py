@@ -66,3 +66,27 @@ def test_a_structure_change_is_a_new_version():
 def test_names_that_would_break_the_graph_are_quoted():
     svg = layout_svg(Container(path="p", children=['say "hi"\\', "B"], edges=[("go\n", 'say "hi"\\', "B")]).to_dot())
     assert svg.startswith("<svg") and "say &quot;hi&quot;" in svg
+
+
+def test_a_small_pickle_of_shared_references_stays_small_and_fast():
+    import time
+    value = []
+    for _ in range(7):  # ten references to the level below, seven levels: 10**7 leaves as text
+        value = [value] * 10
+    cyclic = []
+    cyclic.append(cyclic)
+    data = _pickled({"shared": value, "cyclic": cyclic, "huge": 10 ** 5000, "deep": [[[[[[[[1]]]]]]]]})
+    assert len(data) < 4000  # the 5000-digit integer is most of it
+    t0 = time.perf_counter()
+    shown = plain_userdata(data)
+    assert time.perf_counter() - t0 < 1.0
+    assert all(len(v) <= 120 for v in shown.values()) and "…" in shown["cyclic"]
+    assert "bit integer" in shown["huge"] and "…" in shown["deep"]
+
+
+def test_the_active_state_follows_whatever_the_userdata_holds():
+    view = StateView()
+    view.on_structure("/ex", "/SM", ["A", "B"], ["A"], ["B"], ["go"], [])
+    view.on_status("/ex", "/SM", ["A"], _pickled({"x": 1}))
+    view.on_status("/ex", "/SM", ["B"], "garbage that is not base64 !")
+    assert view.status()["containers"][0]["active"] == ["B"]

@@ -76,3 +76,21 @@ def test_a_burst_gets_one_sentence_a_second():
         said.append(throttle.allow("busy"))
     assert sum(said) == 2
     assert throttle.allow("queue_full")  # another sentence has its own second
+    assert throttle.recent("queue_full") and not throttle.recent("went_wrong")
+
+
+@pytest.mark.parametrize("line", ["I am busy {", "I am busy {}", "I am busy {0}", "I am {self.busy}", "I am {x[0]}"])
+def test_a_line_that_cannot_be_said_is_refused_at_load(tmp_path, line):
+    import yaml
+    good = load_voice_lines("gpsr")
+    data = {"will": {a: list(v) for a, v in good.will.items()},
+            "could_not": {a: list(v) for a, v in good.failed.items()}, **dict(good.sentences)}
+    data["busy"] = line
+    bad = tmp_path / "v.yaml"
+    bad.write_text(yaml.safe_dump(data))
+    with pytest.raises(ConfigError, match="'busy': cannot say"):
+        load_voice_lines("gpsr", bad)
+    data["busy"], data["will"]["motion"] = "I am busy.", ["I will go to the {destination"]
+    bad.write_text(yaml.safe_dump(data))
+    with pytest.raises(ConfigError, match="'will.motion': cannot say"):
+        load_voice_lines("gpsr", bad)

@@ -14,6 +14,7 @@ could_not:
   BRINGING: ["I could not bring {theme}.", "I could not bring it."]
 timed_out: "It took too long."
 unavailable: "That skill is not available."
+skill_busy: "It is still busy with what I asked it before."
 went_wrong: "Sorry, something went wrong."
 not_understood: "Sorry, I did not understand that."
 nlu_down: "Sorry, I did not understand: my language understanding is not answering. Please say it again."

@@ -18,8 +18,9 @@ from pathlib import Path
 from typing import Iterable, Iterator, Sequence
 
 # What a node imports when it starts, by module, with the requirement that provides it.
-NODE_MODULES = {"numpy": "numpy", "yaml": "PyYAML", "onnxruntime": "onnxruntime", "tokenizers": "tokenizers",
-                "rapidfuzz": "RapidFuzz", "simplemma": "simplemma", "num2words": "num2words", "smach": "smach"}
+NODE_MODULES = {"rospy": "rospy (ROS 1)", "actionlib": "actionlib (ROS 1)", "numpy": "numpy", "yaml": "PyYAML",
+                "onnxruntime": "onnxruntime", "tokenizers": "tokenizers", "rapidfuzz": "RapidFuzz",
+                "simplemma": "simplemma", "num2words": "num2words", "smach": "smach"}
 RECORD = Path("share") / "robot_nlu" / "interpreter"
 TRIED = "ROBOT_NLU_INTERPRETERS_TRIED"
 
@@ -95,5 +96,7 @@ def use_package_interpreter(source: str, argv: Sequence[str] | None = None,
             os.environ[TRIED] = os.pathsep.join(tried)
             os.execv(candidate, [candidate, *argv])
     names = ", ".join(NODE_MODULES.get(m, m) for m in missing)
-    sys.stderr.write(f"robot_nlu: {sys.executable} lacks {names}: {install_hint(source)}\n")
+    others = [p for p in tried if p != sys.executable]
+    also = f" (so do {', '.join(others)})" if others else ""
+    sys.stderr.write(f"robot_nlu: {sys.executable} lacks {names}{also}: {install_hint(source)}\n")
     sys.exit(1)

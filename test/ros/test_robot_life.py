@@ -30,17 +30,23 @@ def _nlu(ros_env):
 def life(ros_env, ros_node, tmp_path_factory):
     missing = tmp_path_factory.mktemp("dispatch") / "missing.yaml"
     missing.write_text("timeout: 30\nactions:\n  motion: {type: action, name: /skills_gone/motion}\n"
-                       "  find: {type: service, name: /skills_odd/find, timeout: 5}\n")
+                       "  find: {type: service, name: /skills_odd/find, timeout: 5}\n"
+                       "  follow: {type: service, name: /skills_odd/follow, timeout: 5}\n")
     hanging = missing.parent / "hanging.yaml"
     hanging.write_text("timeout: 30\nactions:\n  motion: {type: action, name: /skills/motion}\n"
                        "  find: {type: service, name: /skills/find, timeout: 2}\n")
     # A skill of the wrong type where the executive expects robot_nlu/Execute.
     from std_srvs.srv import Trigger, TriggerResponse
     odd = rospy.Service("/skills_odd/find", Trigger, lambda req: TriggerResponse(True, "nonsense"))
+    from robot_nlu.srv import Execute
+
+    def dies(req):
+        raise RuntimeError("the skill's process fell over")
+    dying = rospy.Service("/skills_odd/follow", Execute, dies)
     nlu = _nlu(ros_env)
     procs = [_node(ros_env, "sim_skills", "__name:=sim_life", "_seconds:=0.0"),
              _node(ros_env, "gpsr_executive", "__name:=exec_life", "_nlu:=/nlu_life", "_call_wait:=8.0",
-                   "_queue_size:=2", "_answer_timeout:=2.0"),
+                   "_queue_size:=2", "_answer_timeout:=2.0", "_call_timeout:=3.0"),
              _node(ros_env, "gpsr_executive", "__name:=exec_gone", "_nlu:=/nlu_life", f"_dispatch:={missing}"),
              _node(ros_env, "gpsr_executive", "__name:=exec_hang", "_nlu:=/nlu_life", f"_dispatch:={hanging}")]
     ex, gone = Executive("/exec_life", "/sim_life/log"), Executive("/exec_gone", "/sim_life/log")
@@ -53,6 +59,7 @@ def life(ros_env, ros_node, tmp_path_factory):
     for e in (ex, gone, hang):
         e.close()
     odd.shutdown()
+    dying.shutdown()
     stop(procs + [state["nlu"]])
 
 
@@ -176,10 +183,41 @@ def test_a_cancel_preempts_a_hanging_service_skill_within_a_second(life):
     assert hang.say("go to the kitchen")["outcome"] == "succeeded"
 
 
-def test_a_skill_that_answers_nonsense_is_a_failed_command(life):
+def test_a_skill_that_answers_nonsense_or_dies_in_the_call_is_a_failed_command(life):
     gone = life["gone"]
-    result = gone.say("find a coke", timeout=30)
-    assert result["outcome"] == "failed" and "the skill failed" in result["error"], result
+    for text in ("find a coke", "follow mary"):
+        result = gone.say(text, timeout=30)
+        assert result["outcome"] == "failed" and "the skill failed" in result["error"], result
+    _alive(life)
+
+
+def test_a_hung_nlu_is_not_understood_after_its_timeout_and_a_cancel_stops_the_wait(life):
+    ex, nlu = life["ex"], life["nlu"]
+    nlu.send_signal(signal.SIGSTOP)  # alive and connected, answering nothing
+    try:
+        result, took = _cancelled_after(ex, "go to the kitchen", 0.5)
+        print(f"cancel while the NLU hangs: preempted in {took:.3f} s")
+        assert result["outcome"] == "preempted" and took <= 1.0, result
+        # the given-up call still hangs: the next one is refused at once, not piled on
+        t0 = time.monotonic()
+        result = ex.say("find a coke", timeout=30)
+        assert result["outcome"] == "not_understood" and "still busy" in result["error"], result
+        assert time.monotonic() - t0 < 2
+    finally:
+        nlu.send_signal(signal.SIGCONT)
+    time.sleep(1.0)
+    assert ex.say("find a coke", timeout=30)["outcome"] == "succeeded"
+    nlu.send_signal(signal.SIGSTOP)
+    try:
+        t0 = time.monotonic()
+        result = ex.say("find a coke", timeout=30)
+        took = time.monotonic() - t0
+    finally:
+        nlu.send_signal(signal.SIGCONT)
+    assert result["outcome"] == "not_understood" and "did not answer within 3 s" in result["error"], result
+    assert 2.5 < took < 8
+    time.sleep(1.0)
+    assert ex.say("find a coke", timeout=30)["outcome"] == "succeeded"
     _alive(life)
 
 
@@ -243,6 +281,8 @@ def test_a_burst_while_busy_gets_one_busy_sentence_a_second_and_every_drop_is_pu
     says = heard["says"]
     assert 1 <= says.count("I am busy, I will do that next.") <= seconds, says
     assert 1 <= says.count("My queue is full, please tell me again when I am done.") <= seconds, says
+    full = says.index("My queue is full, please tell me again when I am done.")
+    assert "I am busy, I will do that next." not in says[full:full + 2]
     dropped = [r for r in heard["results"] if r["outcome"] == "dropped"]
     assert len(dropped) >= 90 and all("already waiting" in r["error"] for r in dropped)  # the queue holds 2
 

@@ -50,11 +50,57 @@ def plain_userdata(local_data: str) -> dict:
         return {"(userdata)": f"not shown: a {type(data).__name__}, not a mapping"}
     out = {}
     for key in list(data)[:MAX_KEYS]:
-        text = json.dumps(data[key], default=repr, ensure_ascii=False)
-        out[str(key)[:MAX_VALUE_CHARS]] = text if len(text) <= MAX_VALUE_CHARS else text[:MAX_VALUE_CHARS - 1] + "…"
+        name = key[:MAX_VALUE_CHARS] if isinstance(key, str) else short(key, MAX_VALUE_CHARS)
+        out[name] = short(data[key], MAX_VALUE_CHARS)
     if len(data) > MAX_KEYS:
         out["…"] = f"{len(data) - MAX_KEYS} more keys"
     return out
+
+
+def short(value, budget: int) -> str:
+    """A value as at most ``budget`` characters of JSON-like text, built piece by piece so that
+    a small pickle of shared or cyclic references cannot make it large or slow."""
+    parts: list = []
+    _write(value, parts, [budget + 1], 0, set())
+    text = "".join(parts)
+    return text if len(text) <= budget else text[:budget - 1] + "…"
+
+
+def _write(value, parts: list, left: list, depth: int, seen: set) -> None:
+    def put(text: str):
+        text = text[:left[0]]
+        parts.append(text)
+        left[0] -= len(text)
+    if left[0] <= 0:
+        return
+    if isinstance(value, str):
+        put(json.dumps(value[:left[0]], ensure_ascii=False))
+    elif isinstance(value, bool) or value is None:
+        put(json.dumps(value))
+    elif isinstance(value, int):
+        put(str(value) if value.bit_length() < 200 else f"<{value.bit_length()}-bit integer>")
+    elif isinstance(value, float):
+        put(repr(value))
+    elif isinstance(value, (list, tuple, set, frozenset, dict)):
+        if id(value) in seen or depth >= 6:
+            put("…")
+            return
+        seen.add(id(value))
+        pairs = value.items() if isinstance(value, dict) else ((None, v) for v in value)
+        put("{" if isinstance(value, dict) else "[")
+        for i, (k, v) in enumerate(pairs):
+            if left[0] <= 0:
+                break
+            if i:
+                put(", ")
+            if isinstance(value, dict):
+                _write(k, parts, left, depth + 1, seen)
+                put(": ")
+            _write(v, parts, left, depth + 1, seen)
+        put("}" if isinstance(value, dict) else "]")
+        seen.discard(id(value))
+    else:
+        put(f"<{type(value).__name__}>")
 
 
 @dataclass
@@ -105,7 +151,11 @@ def layout_svg(dot: str) -> str:
     if exe is None:
         return ('<svg xmlns="http://www.w3.org/2000/svg" width="480" height="40"><text x="4" y="24">'
                 "Graphviz is not installed: apt-get install graphviz</text></svg>")
-    done = subprocess.run([exe, "-Tsvg"], input=dot, capture_output=True, text=True, timeout=DOT_TIMEOUT)
+    try:
+        done = subprocess.run([exe, "-Tsvg"], input=dot, capture_output=True, text=True, timeout=DOT_TIMEOUT)
+    except subprocess.TimeoutExpired:
+        return ('<svg xmlns="http://www.w3.org/2000/svg" width="480" height="40"><text x="4" y="24">'
+                f"Graphviz took more than {DOT_TIMEOUT:g} s</text></svg>")
     if done.returncode != 0:
         return ('<svg xmlns="http://www.w3.org/2000/svg" width="480" height="40"><text x="4" y="24">'
                 f"{html.escape(done.stderr.strip()[:200])}</text></svg>")
@@ -120,6 +170,7 @@ class StateView:
         self._lock = threading.Lock()
         self._containers: dict[str, Container] = {}
         self._svg: dict[str, tuple[int, str]] = {}
+        self._layout = threading.Lock()  # one Graphviz at a time, however often the page asks
 
     def on_structure(self, server: str, path: str, children, outcomes_from, outcomes_to, internal_outcomes,
                      container_outcomes):
@@ -133,10 +184,15 @@ class StateView:
 
     def on_status(self, server: str, path: str, active_states, local_data: str):
         key = f"{server}:{path}"
-        userdata = plain_userdata(local_data)
         with self._lock:
             c = self._containers.setdefault(key, Container(path=key))
-            c.active, c.userdata = list(active_states), userdata
+            c.active = list(active_states)
+        try:
+            userdata = plain_userdata(local_data)
+        except Exception as exc:  # noqa: BLE001 - what a status holds must not stop the view
+            userdata = {"(userdata)": f"not shown: {type(exc).__name__}"}
+        with self._lock:
+            c.userdata = userdata
 
     def status(self) -> dict:
         with self._lock:
@@ -151,9 +207,14 @@ class StateView:
             cached = self._svg.get(key)
         if cached and cached[0] == version:
             return cached[1]
-        svg = layout_svg(dot)
-        with self._lock:
-            self._svg[key] = (version, svg)
+        with self._layout:
+            with self._lock:
+                cached = self._svg.get(key)
+            if cached and cached[0] == version:
+                return cached[1]
+            svg = layout_svg(dot)
+            with self._lock:
+                self._svg[key] = (version, svg)
         return svg
 
 
@@ -241,6 +302,7 @@ def serve(view: StateView, host: str = "127.0.0.1", port: int = 8765) -> Threadi
         def log_message(self, *args):  # the node's log, not stderr per request
             pass
 
+    Handler.timeout = 10  # seconds a client may take: a slow one does not hold a thread for ever
     server = ThreadingHTTPServer((host, port), Handler)
     server.daemon_threads = True
     threading.Thread(target=server.serve_forever, name="smach_view http", daemon=True).start()

@@ -22,7 +22,8 @@ from robot_nlu.paths import config_dir
 
 # The sentences every voice file must say, with the values each may use.
 SENTENCES = {"not_understood": (), "nlu_down": (), "unclear": ("reason",), "stopped": (), "done": (),
-             "busy": (), "queue_full": (), "went_wrong": (), "timed_out": (), "unavailable": ()}
+             "busy": (), "queue_full": (), "went_wrong": (), "timed_out": (), "unavailable": (),
+             "skill_busy": ()}
 # How the executive's error begins when the NLU server did not answer (the result says the rest).
 NLU_DOWN = "the language understanding server did not answer"
 TO_LISTENER = {"me": "you", "my": "your", "mine": "yours", "i": "you", "myself": "yourself", "us": "you",
@@ -60,7 +61,7 @@ class VoiceLines:
 
     def could_not(self, command: Command, why: str = "") -> str:
         """What it could not do and, where it is known, why in plain words ("I could not find
-        the coke. It took too long."). ``why``: '', 'timed_out' or 'unavailable'."""
+        the coke. It took too long."). ``why``: '', 'timed_out', 'unavailable' or 'skill_busy'."""
         said = self._first(self.failed.get(command.action, ()), command) or self.sentences["went_wrong"]
         reason = self.sentences.get(why, "") if why else ""
         return f"{said} {reason}".strip()
@@ -89,17 +90,31 @@ def load_voice_lines(domain: str, path: str | Path | None = None, actions: Seque
         for action, lines in table.items():
             if not isinstance(lines, list) or not lines or not all(isinstance(x, str) for x in lines):
                 check.fail(table, action, f"'{key}.{action}' must be a list of sentences")
+            for line in lines:
+                _values_named(check, table, action, f"{key}.{action}", line)
         tables[key] = {str(a): tuple(v) for a, v in table.items()}
     sentences = {}
     for name, allowed in SENTENCES.items():
         text = data.get(name)
         if not isinstance(text, str):
             check.fail(data, name if name in data else None, f"'{name}' must be a sentence")
-        names = {f for _, f, _, _ in string.Formatter().parse(text) if f}
-        if not names <= set(allowed):
+        if not _values_named(check, data, name, name, text) <= set(allowed):
             check.fail(data, name, f"'{name}' may name only {', '.join(allowed) or 'no values'}")
         sentences[name] = text
     return VoiceLines(tables["will"], tables["could_not"], sentences, keyword_values)
+
+
+def _values_named(check, container, key, where: str, line: str) -> set:
+    """The values a line names ({object}, ...), the line refused (ConfigError at its line)
+    where it could not be said: an unmatched brace, an empty, numbered or indexed field."""
+    try:
+        names = [f for _, f, _, _ in string.Formatter().parse(line) if f is not None]
+        if not all(n.isidentifier() for n in names):
+            raise ValueError("a value must be named, as in {object}")
+        line.format(**{n: "x" for n in names})
+    except (ValueError, IndexError, KeyError) as exc:
+        check.fail(container, key, f"'{where}': cannot say {line!r}: {exc}")
+    return set(names)
 
 
 @dataclass
@@ -110,6 +125,11 @@ class Throttle:
     clock: Callable[[], float] = time.monotonic
     _last: dict = field(default_factory=dict)
     _lock: threading.Lock = field(default_factory=threading.Lock)
+
+    def recent(self, key: str) -> bool:
+        """Whether ``key`` was let through within the last period."""
+        with self._lock:
+            return self.clock() - self._last.get(key, float("-inf")) < self.period
 
     def allow(self, key: str) -> bool:
         with self._lock:

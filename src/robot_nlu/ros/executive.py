@@ -25,6 +25,7 @@ from robot_nlu.ros.introspection import IntrospectionServer
 from robot_nlu.ros.master_watch import watch_master
 from robot_nlu.ros.skill_client import Dispatcher
 from robot_nlu.ros.smach_compat import import_smach
+from robot_nlu.ros.speaker import Speaker
 from robot_nlu.ros.stages import Cancelled
 
 smach = import_smach()
@@ -392,7 +393,8 @@ def _stages(mode: str, domain: str, cancel: Cancel):
     nlu_ns = rospy.get_param("~nlu", "robot_nlu")
     rospy.loginfo("gpsr_executive: waiting for %s stage services", rospy.resolve_name(nlu_ns))
     stages = RemoteStages(nlu_ns, timeout=rospy.get_param("~wait", 60.0),
-                          call_wait=rospy.get_param("~call_wait", 15.0), cancelled=cancel)
+                          call_wait=rospy.get_param("~call_wait", 15.0), cancelled=cancel,
+                          call_timeout=rospy.get_param("~call_timeout", 10.0))
     return stages, load_domain(domain), None
 
 
@@ -410,12 +412,8 @@ def main():
         raise SystemExit(1)
     inbox = Inbox(int(rospy.get_param("~queue_size", 3)))
     result_pub = rospy.Publisher("~result", String, queue_size=10)
-    say_pub = rospy.Publisher("~say", String, queue_size=10)
+    say = Speaker()
     throttle = Throttle(1.0)
-
-    def say(text):
-        if text:
-            say_pub.publish(String(data=text))
 
     def publish(outcome: Outcome, instruction, error, commands=(), done=(), dialogue=()):
         result_pub.publish(String(data=json.dumps({
@@ -429,7 +427,8 @@ def main():
             publish(Outcome.DROPPED, dropped, f"{inbox.limit} instructions were already waiting")
             if throttle.allow("queue_full"):
                 say(voice.say("queue_full"))
-        elif busy() and throttle.allow("busy"):
+        # Not "I will do that next" for a second after "my queue is full": the next one may be dropped.
+        elif busy() and not throttle.recent("queue_full") and throttle.allow("busy"):
             say(voice.say("busy"))
 
     def busy() -> bool:

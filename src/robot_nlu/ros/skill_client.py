@@ -3,10 +3,9 @@
 Every wait (for a skill server to appear, for a result) is a ``waits.wait_sliced``, so that a
 cancel stops it at once, and every skill has its timeout: a service call runs in a worker
 thread, since rospy's call cannot be interrupted, and a hung one is given up (its connection
-closed, a late answer logged and dropped) so that the executive goes on."""
+closed, a late answer logged and dropped; waits.BoundedCalls) so that the executive goes on."""
 from __future__ import annotations
 
-import threading
 import time
 from typing import Callable, NamedTuple
 
@@ -18,13 +17,13 @@ from robot_nlu.executive.dispatching import DispatchRules, Target
 from robot_nlu.msg import Command as CommandMsg
 from robot_nlu.msg import ExecuteAction, ExecuteGoal
 from robot_nlu.ros.convert import command_to_msg
-from robot_nlu.ros.waits import service_up, wait_sliced
+from robot_nlu.ros.waits import BoundedCalls, Cancelled, CallTimeout, service_up, wait_sliced
 from robot_nlu.srv import Execute
 
 class SkillResult(NamedTuple):
     outcome: str   # 'succeeded' | 'failed' | 'preempted'
     message: str   # for ~result and the log
-    why: str = ""  # for the robot's voice: '' (the skill said), 'timed_out' or 'unavailable'
+    why: str = ""  # for the robot's voice: '' (the skill said), 'timed_out', 'unavailable' or 'skill_busy'
 
 
 POLL = 0.005  # seconds between looks at a goal's state: a skill's result waits at most this
@@ -48,6 +47,7 @@ class Dispatcher:
         self.rules = rules
         self._publishers = {}
         self._clients = {}
+        self._calls = BoundedCalls()
         if rules.announce:
             self._publishers[rules.announce] = rospy.Publisher(rules.announce, CommandMsg, queue_size=10)
 
@@ -84,17 +84,14 @@ class Dispatcher:
             return SkillResult("preempted", f"{action}: cancelled")
         if waited == "timeout":
             return SkillResult("failed", f"{action}: no skill at {target.name} after {timeout:g} s", "unavailable")
-        call = _ServiceCall(target.name, msg)
-        waited = wait_sliced(call.finished, max(0.0, deadline - time.monotonic()), cancelled)
-        if waited != "ready":
-            call.abandon()
-            if waited == "preempted":
-                return SkillResult("preempted", f"{action}: cancelled")
-            return SkillResult("failed", f"{action} timed out after {timeout:g} s", "timed_out")
-        if call.error is not None:
-            rospy.logwarn("skill %s (%s): %r", action, target.name, call.error)
-            return SkillResult("failed", f"{action}: the skill failed ({type(call.error).__name__})")
-        resp = call.response
+        try:
+            resp = self._calls.call(target.name, Execute, max(0.0, deadline - time.monotonic()), cancelled, command=msg)
+        except Cancelled:
+            return SkillResult("preempted", f"{action}: cancelled")
+        except CallTimeout as exc:
+            busy = "still busy" in str(exc)
+            return SkillResult("failed", f"{action}: {exc}" if busy else f"{action} timed out after {timeout:g} s",
+                               "skill_busy" if busy else "timed_out")
         return SkillResult("succeeded" if resp.success else "failed", resp.message)
 
     def _action(self, action: str, target: Target, msg, cancelled, timeout: float):
@@ -122,37 +119,3 @@ class Dispatcher:
         if result is None:
             return SkillResult("failed", f"{action}: the skill gave up")
         return SkillResult("succeeded" if result.success else "failed", result.message)
-
-
-class _ServiceCall:
-    """One call of a service skill in a worker thread, so that waiting for it can be given up.
-
-    A persistent proxy of its own, so that abandoning it closes the connection (and a skill
-    that answers later finds nobody listening) instead of leaving the thread blocked."""
-
-    def __init__(self, name: str, msg):
-        self.name = name
-        self.response = self.error = None
-        self._abandoned = False
-        self._done = threading.Event()
-        self._proxy = rospy.ServiceProxy(name, Execute, persistent=True)
-        threading.Thread(target=self._run, args=(msg,), name=f"skill {name}", daemon=True).start()
-
-    def _run(self, msg):
-        try:
-            self.response = self._proxy(command=msg)
-        except BaseException as exc:  # noqa: BLE001 - reported to the waiting side, not raised here
-            self.error = exc
-        finally:
-            if self._abandoned and self.error is None:
-                rospy.loginfo("skill %s answered after it was given up; the answer is dropped: %s", self.name,
-                              self.response)
-            self._proxy.close()
-            self._done.set()
-
-    def finished(self, seconds: float) -> bool:
-        return self._done.wait(seconds)
-
-    def abandon(self):
-        self._abandoned = True
-        self._proxy.close()

@@ -15,7 +15,7 @@ from robot_nlu.nlu.limits import (STOPPING, check_confidences, check_phrases, ch
                                   preview)
 from robot_nlu.nlu.parser import Parser
 from robot_nlu.ros.convert import bounded, command_to_msg, msg_to_command, too_big
-from robot_nlu.ros.waits import service_up, wait_sliced
+from robot_nlu.ros.waits import BoundedCalls, Cancelled, service_up, wait_sliced  # noqa: F401 - Cancelled for callers
 from robot_nlu.srv import CheckOther, Classify, FillSlots, Split
 
 
@@ -27,10 +27,6 @@ class Decisions:
 
 
 Phrases = List[List[str]]
-
-
-class Cancelled(Exception):
-    """A cancel arrived while a stage waited for the NLU."""
 
 
 class Stages(Protocol):
@@ -109,11 +105,11 @@ class RemoteStages:
     SERVICES = (("split", Split), ("classify", Classify), ("check_other", CheckOther), ("fill_slots", FillSlots))
 
     def __init__(self, namespace: str = "robot_nlu", timeout: float = 30.0, call_wait: float = 15.0,
-                 cancelled: Callable[[], bool] = lambda: False):
+                 cancelled: Callable[[], bool] = lambda: False, call_timeout: float = 10.0):
         self.ns = namespace.rstrip("/")
-        self.call_wait, self.cancelled = call_wait, cancelled
-        self._proxies = {name: rospy.ServiceProxy(f"{self.ns}/{name}", srv, persistent=False)
-                         for name, srv in self.SERVICES}
+        self.call_wait, self.cancelled, self.call_timeout = call_wait, cancelled, call_timeout
+        self._services = dict(self.SERVICES)
+        self._calls = BoundedCalls()
         try:
             for name, _ in self.SERVICES:
                 rospy.wait_for_service(f"{self.ns}/{name}", timeout=timeout)
@@ -122,25 +118,30 @@ class RemoteStages:
                           self.ns, name, timeout, call_wait)
 
     def _call(self, name, **kwargs):
-        proxy = self._proxies[name]
+        """The stage's answer; a server that hangs is given up after ``call_timeout`` and a
+        cancel stops the call at once, a server that is gone is waited for (``call_wait``)."""
+        resolved = rospy.resolve_name(f"{self.ns}/{name}")
+
+        def once():
+            return self._calls.call(resolved, self._services[name], self.call_timeout, self.cancelled, **kwargs)
         try:
-            resp = proxy(**kwargs)
+            resp = once()
         except rospy.ServiceException:
             if rospy.is_shutdown():
                 raise
-            self._wait_for(proxy)
-            resp = proxy(**kwargs)
+            self._wait_for(resolved)
+            resp = once()
         if not resp.ok:
             raise ValueError(resp.error)
         return resp
 
-    def _wait_for(self, proxy):
+    def _wait_for(self, resolved: str):
         """Until the service is back (ROSException after ``call_wait``); Cancelled at once on a cancel."""
-        waited = wait_sliced(service_up(proxy.resolved_name), self.call_wait, self.cancelled)
+        waited = wait_sliced(service_up(resolved), self.call_wait, self.cancelled)
         if waited == "preempted":
-            raise Cancelled(f"cancelled while waiting for {proxy.resolved_name}")
+            raise Cancelled(f"cancelled while waiting for {resolved}")
         if waited == "timeout":
-            raise rospy.ROSException(f"{proxy.resolved_name} did not come back within {self.call_wait} s")
+            raise rospy.ROSException(f"{resolved} did not come back within {self.call_wait} s")
 
     def split(self, text, domain=""):
         r = self._call("split", text=text, domain=domain)
