@@ -38,6 +38,16 @@ def _drawn(url):
     return {name for _, name in nodes}, [name for active, name in nodes if active]
 
 
+def _drawn_when(url, active, timeout=30):
+    """What the page draws once it highlights ``active`` (the last look, if it never does)."""
+    deadline = time.monotonic() + timeout
+    while True:
+        states, shown = _drawn(url)
+        if shown == active or time.monotonic() > deadline:
+            return states, shown
+        time.sleep(0.3)
+
+
 @pytest.mark.golden
 def test_the_live_view_draws_the_machine_and_follows_the_active_state(ros_env, ros_node, tmp_path):
     port = _free_port()
@@ -55,23 +65,20 @@ def test_the_live_view_draws_the_machine_and_follows_the_active_state(ros_env, r
             except OSError:
                 assert time.monotonic() < deadline, "smach_view did not serve its page"
                 time.sleep(0.3)
-        time.sleep(2.5)  # its first look for introspection topics
-        states, active = _drawn(url)
+        states, active = _drawn_when(url, ["Listen"])
         assert set(STATES) <= states and active == ["Listen"], (states, active)
 
-        rospy.set_param("/sim_skills/seconds", 8.0)
+        rospy.set_param("/sim_skills/seconds", 15.0)
         ex.drain()
         ex.publish("go to the kitchen")
-        time.sleep(1.5)
-        states, active = _drawn(url)
+        states, active = _drawn_when(url, ["Dispatch"], timeout=12)
         assert active == ["Dispatch"], active
         shot = os.environ.get("ROBOT_NLU_VIEW_SCREENSHOT") or str(tmp_path / "view.png")
         _browser(url, "--window-size=1400,1000", f"--screenshot={shot}")
         assert os.path.getsize(shot) > 10000
 
         assert ex.results.get(timeout=30)["outcome"] == "succeeded"
-        time.sleep(0.5)
-        assert _drawn(url)[1] == ["Listen"]
+        assert _drawn_when(url, ["Listen"])[1] == ["Listen"]
     finally:
         rospy.set_param("/sim_skills/seconds", 0.0)
         ex.close()
