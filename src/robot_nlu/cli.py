@@ -201,6 +201,24 @@ def cmd_parse(args) -> int:
     return 0
 
 
+def _speech_grid(args) -> dict:
+    from robot_nlu.evaluation import speech_grid
+    from robot_nlu.paths import data_dir
+    gold = args.gold or [str(data_dir() / "gpsr_dev.jsonl"), str(data_dir() / "huric" / "rockin1_dev.jsonl")]
+    settings = [speech_grid.Recogniser.parse(a) for a in args.asr]
+    result = speech_grid.run_grid(gold, {"gpsr": _default_model("gpsr"), "fbm3": _default_model("fbm3")}, settings,
+                                  args.voices or (), args.conditions or speech_grid.CONDITIONS, args.limit,
+                                  progress=lambda line: print(line, file=sys.stderr, flush=True))
+    if args.out:
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        for s in settings:
+            name = s.label.replace("/", "-").replace("+", "-")
+            (out / f"{name}.md").write_text(speech_grid.table(result["rows"], s.label) + "\n")
+            speech_grid.plot(result["rows"], s.label, out / f"{name}.png")
+    return result
+
+
 def cmd_bench(args) -> int:
     from robot_nlu.evaluation import bench
     count = args.count or {"hostile": 10000, "hostile-ros": 2000, "competition": 1000}.get(args.what, 100000)
@@ -234,6 +252,8 @@ def cmd_bench(args) -> int:
     elif args.what == "speech":
         result = bench.bench_speech(args.gold or [], {"gpsr": _default_model("gpsr"), "fbm3": _default_model("fbm3")},
                                     limit=args.limit, engine=args.engine)
+    elif args.what == "speech-grid":
+        result = _speech_grid(args)
     elif args.what == "hostile-ros":
         from robot_nlu.ros.service_bench import bench_hostile_services
         result = bench_hostile_services(args.model or _default_model(args.domain), count, seed)
@@ -385,8 +405,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.set_defaults(func=cmd_parse)
 
     b = sub.add_parser("bench", help="benchmarks that print numbers (also as JSON with --json)")
-    b.add_argument("what", choices=("generator", "latency", "split", "speech", "ros", "soak", "parse-soak", "hostile",
-                                        "hostile-ros", "competition", "dialogue", "int8", "draws"))
+    b.add_argument("what", choices=("generator", "latency", "split", "speech", "speech-grid", "ros", "soak",
+                                    "parse-soak", "hostile", "hostile-ros", "competition", "dialogue", "int8", "draws"))
     b.add_argument("--limit", type=int, default=0, help="speech: at most this many sentences per gold file")
     b.add_argument("--engine", choices=("whisper", "pocketsphinx"), default="whisper", help="speech: recogniser")
     b.add_argument("--domain", default="gpsr")
@@ -414,6 +434,12 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3],
                    help="draws: one training per seed, each its own draw of held-out templates (1 2 3)")
     b.add_argument("--keep", help="draws: keep the bundles under this folder (seed<N>/)")
+    b.add_argument("--voices", nargs="*", help="speech-grid: test voices (default all five: espeak-ng festival-slt "
+                                               "piper-joe festival-kal festival-ked)")
+    b.add_argument("--conditions", nargs="*", help="speech-grid: clean noise reverb noise+reverb (default all)")
+    b.add_argument("--asr", nargs="*", default=["tiny.en:commands"],
+                   help="speech-grid: recogniser settings MODEL[:none|words|commands][+2nd] (tiny.en:commands)")
+    b.add_argument("--out", help="speech-grid: also write a markdown table and a plot per recogniser here")
     b.add_argument("--json", help="also write the result here")
     b.set_defaults(func=cmd_bench)
 

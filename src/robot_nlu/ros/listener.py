@@ -5,10 +5,11 @@
 (audio_common_msgs/AudioInfo: rate, channels, format; or the parameters ``~rate``,
 ``~channels``, ``~format``), cuts utterances with a voice activity detector (``~vad``:
 silero or webrtc; ``~threshold``, ``~min_speech``, ``~end_silence``, ``~max_utterance``),
-recognises each one (``~asr_engine``, biased to ``~arena``) and publishes it on ``~heard``
-(std_msgs/String, JSON: text, confidence, start and end as ROS times, cut, and its parse by
-the ``~nlu`` server: commands, ok, error) and its text on ``~text``, which ``~forward`` (a
-topic, e.g. /gpsr_executive/instruction) also receives.
+recognises each one (``~asr_engine``, ``~asr_model``, prompted with example commands in
+``~arena``'s words; ``~second_pass`` also reads it without the prompt), keeps the reading the
+``~nlu`` server understands best, and publishes it on ``~heard`` (std_msgs/String, JSON: text,
+readings, confidence, start and end as ROS times, cut, commands, ok, error) and its text on
+``~text``, which ``~forward`` (a topic, e.g. /gpsr_executive/instruction) also receives.
 While ``~speaking`` (std_msgs/Bool, from the robot's voice) is true, it hears nothing.
 
 Audio is handled in one worker thread behind a queue of at most ``~max_backlog`` seconds:
@@ -24,6 +25,7 @@ import genpy.dynamic
 import rospy
 from std_msgs.msg import Bool, String
 
+DEFAULT_MODEL = "tiny.en"
 AUDIO_INFO = ("uint8 channels\nuint32 sample_rate\nstring sample_format\nuint32 bitrate\nstring coding_format\n")
 
 
@@ -88,28 +90,42 @@ class _Worker:
                 rospy.logerr("listener: could not recognise an utterance: %r", exc)
 
 
-def _parser(nlu: str):
-    """The parse of a text by the NLU server's service, as JSON fields; an NLU that does not
-    answer is an error in the answer, not a stop of the listening."""
+def _understand(nlu: str):
+    """What the NLU server makes of an utterance: of its readings the one the parser
+    understands best (speech/choosing.py), with its commands, as JSON fields. An NLU that does
+    not answer is an error in the answer, not a stop of the listening."""
     from robot_nlu.ros.convert import msg_to_command
+    from robot_nlu.speech.choosing import choose
     from robot_nlu.srv import Parse
     name = rospy.resolve_name(f"{nlu}/parse")
     proxy = rospy.ServiceProxy(name, Parse, persistent=False)
+    errors = {}
 
-    def parse(text: str) -> dict:
+    def parse(text: str):
         try:
             rospy.wait_for_service(name, timeout=2.0)
             resp = proxy(text=text, domain="")
         except (rospy.ROSException, rospy.ServiceException) as exc:
-            return {"commands": [], "ok": False, "error": f"{name} did not answer: {type(exc).__name__}"}
-        return {"commands": [msg_to_command(c).to_json() for c in resp.commands], "ok": resp.ok, "error": resp.error}
-    return parse
+            errors[text] = f"{name} did not answer: {type(exc).__name__}"
+            return []
+        if not resp.ok:
+            errors[text] = resp.error
+        return [msg_to_command(c) for c in resp.commands]
+
+    def understand(readings) -> dict:
+        errors.clear()
+        text, commands = choose(readings, parse)
+        text = text or readings[0]
+        return {"text": text, "commands": [c.to_json() for c in commands], "ok": text not in errors,
+                "error": errors.get(text, "")}
+    return understand
 
 
 def main():
     rospy.init_node("listener")
     from robot_nlu.data.arena import load_arena
-    from robot_nlu.speech.asr import arena_bias, make_asr
+    from robot_nlu.speech.asr import make_asr
+    from robot_nlu.speech.prompts import command_prompt
     from robot_nlu.speech.stream import AudioFormat, StreamListener
     from robot_nlu.speech.vad import Segmenter, VadConfig, make_vad
 
@@ -124,7 +140,9 @@ def main():
         make_vad(vad_name)
         words = rospy.get_param("~arena", "") or "default"
         asr = make_asr(rospy.get_param("~asr_engine", "whisper"),
-                       prompt=arena_bias(load_arena("default" if words == "none" else words)))
+                       prompt=command_prompt(load_arena("default" if words == "none" else words)),
+                       model=rospy.get_param("~asr_model", DEFAULT_MODEL),
+                       second_pass=bool(rospy.get_param("~second_pass", False)))
     except (ValueError, RuntimeError) as exc:
         rospy.logfatal("listener cannot start: %s", exc)
         raise SystemExit(1)
@@ -137,18 +155,20 @@ def main():
     forward = rospy.get_param("~forward", "")
     forward_pub = rospy.Publisher(forward, String, queue_size=10) if forward else None
     began = rospy.Time.now()
-    parse = _parser(rospy.get_param("~nlu", "robot_nlu"))
+    understand = _understand(rospy.get_param("~nlu", "robot_nlu"))
 
     def publish(h):
         stamp = lambda s: (began + rospy.Duration.from_sec(s)).to_sec()  # noqa: E731
-        rospy.loginfo("listener: heard %r (%.1f-%.1f s, recognised in %.2f s)", h.text[:200], h.start, h.end,
+        understood = understand([h.text, *h.alternatives])
+        text = understood["text"]
+        rospy.loginfo("listener: heard %r (%.1f-%.1f s, recognised in %.2f s)", text[:200], h.start, h.end,
                       h.recognition_seconds)
-        heard_pub.publish(String(data=json.dumps({"text": h.text, "confidence": h.confidence,
-                                                  "start": stamp(h.start), "end": stamp(h.end), "cut": h.cut,
-                                                  **parse(h.text)})))
-        text_pub.publish(String(data=h.text))
+        heard_pub.publish(String(data=json.dumps({"confidence": h.confidence, "start": stamp(h.start),
+                                                  "end": stamp(h.end), "cut": h.cut,
+                                                  "readings": [h.text, *h.alternatives], **understood})))
+        text_pub.publish(String(data=text))
         if forward_pub is not None:
-            forward_pub.publish(String(data=h.text))
+            forward_pub.publish(String(data=text))
 
     worker = _Worker(make_listener, publish, float(rospy.get_param("~max_backlog", 10.0)))
     from robot_nlu.ros.audio import audio_data_class

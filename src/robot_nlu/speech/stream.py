@@ -73,6 +73,7 @@ class Heard:
     end: float
     cut: bool                    # the utterance reached the longest one allowed
     recognition_seconds: float
+    alternatives: tuple = ()     # other readings of it, for the parser to choose among
 
 
 class StreamListener:
@@ -102,5 +103,5 @@ class StreamListener:
     def recognise(self, utterance: Utterance) -> Heard:
         t0 = time.perf_counter()
         transcript = self.asr.transcribe(utterance.samples)
-        return Heard(transcript.text.strip(), getattr(transcript, "confidence", None), utterance.start,
-                     utterance.end, utterance.cut, time.perf_counter() - t0)
+        return Heard(transcript.text.strip(), transcript.confidence, utterance.start, utterance.end, utterance.cut,
+                     time.perf_counter() - t0, tuple(transcript.alternatives))

@@ -1,0 +1,45 @@
+"""The speech benchmark's parts: what it hears in each condition, and its recogniser settings."""
+import numpy as np
+import pytest
+
+from robot_nlu.evaluation.speech_grid import SAMPLE_RATE, Recogniser, degrade, table
+from robot_nlu.speech.prompts import command_prompt
+
+
+def test_noise_is_mixed_at_ten_decibels_and_reverberation_lengthens_the_sound(tmp_path):
+    t = np.arange(SAMPLE_RATE) / SAMPLE_RATE
+    speech = (0.3 * np.sin(2 * np.pi * 220 * t)).astype(np.float32)
+    babble = np.random.default_rng(0).normal(0, 0.1, SAMPLE_RATE * 3).astype(np.float32)
+    pad = SAMPLE_RATE // 4
+    clean = degrade(speech, "clean", 0, babble, tmp_path)
+    assert np.allclose(clean[pad:pad + len(speech)], speech)
+    for k in (0, 1):  # household noise, babble
+        noisy = degrade(speech, "noise", k, babble, tmp_path)
+        noise = noisy[pad:pad + len(speech)] - speech
+        snr = 10 * np.log10(np.mean(speech ** 2) / np.mean(noise ** 2))
+        assert abs(snr - 10) < 0.5
+    reverb = degrade(speech, "reverb", 0, babble, tmp_path)
+    assert len(reverb) > len(clean) and not np.allclose(reverb[pad:pad + len(speech)], speech)
+
+
+def test_recogniser_settings_are_read_from_their_names():
+    assert Recogniser.parse("base:commands+2nd") == Recogniser("base", "commands", True)
+    assert Recogniser.parse("tiny.en") == Recogniser("tiny.en", "commands", False)
+    assert Recogniser.parse("tiny.en:none").label == "tiny.en/none"
+    with pytest.raises(ValueError, match="MODEL"):
+        Recogniser.parse("large:commands")
+
+
+def test_the_prompt_is_example_commands_in_the_arenas_words():
+    from robot_nlu.data.arena import load_arena
+    arena = load_arena("default")
+    prompt = command_prompt(arena, 3)
+    assert prompt.count(".") == 3 and arena.rooms[0] in prompt and arena.objects[0] in prompt
+    assert ", ".join(arena.rooms[:3]) not in prompt  # sentences, not a list of words
+
+
+def test_the_table_puts_conditions_side_by_side():
+    rows = [{"set": "gpsr_dev", "voice": "v", "condition": c, "recogniser": "tiny.en/commands", "wer": 0.1,
+             "exact": 0.9, "action_accuracy": 1.0} for c in ("clean", "noise")]
+    text = table(rows, "tiny.en/commands")
+    assert "clean: WER / exact / action" in text and "| gpsr_dev | v | 0.100 / 0.900 / 1.000 | 0.100" in text
