@@ -27,7 +27,7 @@ ROS_DEBS := python3-venv python3-rospy python3-rosmaster python3-roslaunch pytho
   python3-actionlib python3-actionlib-msgs python3-catkin-pkg ros-actionlib-msgs libactionlib-msgs-dev \
   ros-message-runtime libstd-msgs-dev librostest-dev python3-rosunit espeak-ng \
   graphviz chromium fonts-dejavu-core \
-  sox festival festvox-us-slt-hts festvox-kallpc16k festvox-kdlpc16k
+  sox festival festvox-us-slt-hts festvox-kallpc16k festvox-kdlpc16k strace
 
 # Runs a command with the venv first on PATH and the catkin workspace sourced.
 ROS_ENV = source $(VENV)/bin/activate && set +u && source $(DEVEL)/setup.bash && set -u && \

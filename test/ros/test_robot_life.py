@@ -1,5 +1,6 @@
 """What happens on a real robot: the NLU dies, a referee cancels, a skill server is missing,
 hangs or answers nonsense, a person says "it" with nothing before it, instructions pile up."""
+import json
 import signal
 import subprocess
 import sys
@@ -319,3 +320,40 @@ def test_a_clean_shutdown_does_not_look_like_a_forgotten_node(ros_env, ros_node,
     proc.send_signal(signal.SIGINT)
     out, err = proc.communicate(timeout=20)
     assert "forgotten" not in out + err
+
+
+def test_megabytes_on_the_instruction_topic_are_refused_unread_and_the_executive_goes_on(life):
+    ex = life["ex"]
+    t0 = time.monotonic()
+    result = ex.say("go to the kitchen " * 600_000, timeout=30)  # 10.8 MB
+    assert result["outcome"] == "not_understood" and "request too large" in result["error"], result["error"]
+    assert time.monotonic() - t0 < 10 and len(json.dumps(result)) < 10_000
+    result = ex.say("find the coke " * 400, timeout=30)  # 5,600 characters: within the bytes, over the limit
+    assert result["outcome"] == "not_understood" and "too long" in result["error"], result["error"]
+    assert len(result["instruction"]) <= 4100 and result["instruction"].endswith("(5600 characters)")
+    assert "Sorry, I did not understand that." in ex.says.get(timeout=5)
+    assert ex.say("go to the kitchen")["outcome"] == "succeeded"
+    _alive(life)
+
+
+def test_an_answer_over_the_instruction_limit_is_not_read_and_introspection_stays_small(life):
+    from robot_nlu.ros.introspection import smach_msgs_classes
+    statuses = []
+    sub = rospy.Subscriber("/exec_life/smach/container_status", smach_msgs_classes()["SmachContainerStatus"],
+                           lambda m: statuses.append(len(m.local_data)))
+    ex = life["ex"]
+    try:
+        ex.drain()
+        ex.publish("bring it to me")
+        question = ex.says.get(timeout=20)
+        while not question.endswith("?"):
+            question = ex.says.get(timeout=20)
+        ex.publish("the milk " * 5000)  # 45,000 characters: a bounded message, an answer over the limit
+        result = ex.results.get(timeout=30)
+        time.sleep(2.5)  # a heartbeat of the introspection
+    finally:
+        sub.unregister()
+    assert result["outcome"] in ("clarify", "succeeded") and ex.drain()["skills"] == [], result
+    assert all(len(turn.get("person", "")) <= 200 for turn in result["dialogue"]), result["dialogue"]
+    assert statuses and max(statuses) < 60_000
+    _alive(life)

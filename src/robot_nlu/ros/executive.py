@@ -21,6 +21,8 @@ from robot_nlu.executive.dispatching import load_dispatch_rules
 from robot_nlu.executive.inbox import Inbox
 from robot_nlu.executive.outcomes import Outcome
 from robot_nlu.executive.voice import NLU_DOWN, Throttle, VoiceLines, ending, load_voice_lines
+from robot_nlu.nlu.limits import MAX_CHARS, check_text, preview
+from robot_nlu.ros.convert import bounded_message, too_big
 from robot_nlu.ros.introspection import IntrospectionServer
 from robot_nlu.ros.master_watch import watch_master
 from robot_nlu.ros.skill_client import Dispatcher
@@ -267,19 +269,24 @@ class Clarify(smach.State):
         if answer is None:
             ud.error = f"{question.reason}; no answer in {self.answer_timeout:g} s to: {question.text}"
             return Outcome.CLARIFY.value
-        dialogue.append({"person": answer})
-        try:
-            result = self.dialogue.answer(question, pending, answer)
-        except Exception as exc:  # noqa: BLE001 - the NLU gone while reading an answer
-            rospy.logwarn("Clarify: could not read the answer %r: %r", answer, exc)
+        dialogue.append({"person": preview(answer)})
+        refused = check_text(answer)
+        if refused:  # an answer is held to an instruction's limits: never parsed over them
+            rospy.logwarn("Clarify: an answer refused: %s", refused)
             result = Answer()
+        else:
+            try:
+                result = self.dialogue.answer(question, pending, answer)
+            except Exception as exc:  # noqa: BLE001 - the NLU gone while reading an answer
+                rospy.logwarn("Clarify: could not read the answer %r: %r", preview(answer), exc)
+                result = Answer()
         if result.ask is not None:
             ud.question = asdict(result.ask)
             return "again"
         if result.pending is None:
             ud.failed_answers = failed + 1
             if failed + 1 >= rules.max_failed_answers:
-                ud.error = f"{question.reason}; I could not use the answer {answer!r}"
+                ud.error = f"{question.reason}; I could not use the answer {preview(answer)!r}"
                 return Outcome.CLARIFY.value
             return "again"
         ud.failed_answers = 0
@@ -416,14 +423,22 @@ def main():
     throttle = Throttle(1.0)
 
     def publish(outcome: Outcome, instruction, error, commands=(), done=(), dialogue=()):
+        # An accepted instruction is within MAX_CHARS, so it goes whole; anything else, a prefix.
         result_pub.publish(String(data=json.dumps({
-            "outcome": outcome.value, "instruction": instruction, "commands": list(commands),
-            "done": list(done), "error": error, "dialogue": list(dialogue)})))
+            "outcome": outcome.value, "instruction": preview(instruction, MAX_CHARS), "commands": list(commands),
+            "done": list(done), "error": preview(error, MAX_CHARS), "dialogue": list(dialogue)})))
 
     def hear(text):
+        refused = check_text(text)
+        if refused and not clarifying():
+            # Refused before any work; an answer to a question is refused where it is read.
+            rospy.logwarn("gpsr_executive: refused %r: %s", preview(text), refused)
+            publish(Outcome.NOT_UNDERSTOOD, text, refused)
+            say(voice.say("not_understood"))
+            return
         dropped = inbox.put(text)
         if dropped is not None:
-            rospy.logwarn("gpsr_executive: %d instructions waiting, dropped %r", inbox.limit, dropped)
+            rospy.logwarn("gpsr_executive: %d instructions waiting, dropped %r", inbox.limit, preview(dropped))
             publish(Outcome.DROPPED, dropped, f"{inbox.limit} instructions were already waiting")
             if throttle.allow("queue_full"):
                 say(voice.say("queue_full"))
@@ -436,6 +451,19 @@ def main():
         active = set(sm.get_active_states())
         return bool(active) and not active & {"Listen", "Clarify"}
 
+    def clarifying() -> bool:
+        return "Clarify" in sm.get_active_states()
+
+    def on_instruction(msg):
+        big = too_big(msg)
+        if big:  # not unpacked: a 100 MB message is never a 100 MB string here
+            rospy.logwarn("gpsr_executive: %s", big)
+            if not clarifying():  # as an answer it is one the person may give again
+                publish(Outcome.NOT_UNDERSTOOD, "", big)
+            say(voice.say("not_understood"))
+            return
+        hear(msg.data)
+
     def on_cancel(_):
         # The referee's "stop" also drops what was said meanwhile, so nothing runs twice.
         for text in inbox.clear(on_clear=cancel.request):
@@ -446,11 +474,13 @@ def main():
                                                          ud.dialogue),
                              say, voice, _dialogue(stages, domain, rules, grounder),
                              float(rospy.get_param("~answer_timeout", 10.0)))
-    rospy.Subscriber("~instruction", String, lambda m: hear(m.data), queue_size=10)
+    rospy.Subscriber("~instruction", bounded_message(String), on_instruction, queue_size=10)
     if rospy.get_param("~asr", False):
         from robot_nlu.ros.audio import listen_for_speech
         words = rospy.get_param("~arena", "") or "default"
-        listen_for_speech(hear, "default" if words == "none" else words, rospy.get_param("~asr_engine", "whisper"))
+        listen_for_speech(hear, "default" if words == "none" else words, rospy.get_param("~asr_engine", "whisper"),
+                          on_error=lambda reason: (publish(Outcome.NOT_UNDERSTOOD, "", reason),
+                                                   say(voice.say("not_understood"))))
     rospy.Subscriber("~cancel", Empty, on_cancel)
     intro = IntrospectionServer(rospy.get_name(), sm, "/GPSR",
                                 accept_initial_states=rospy.get_param("~accept_container_init", False))

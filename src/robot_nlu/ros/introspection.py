@@ -42,6 +42,24 @@ def smach_msgs_classes() -> dict:
         return out
 
 
+def _bounded(value, depth: int = 0):
+    """Userdata as introspection sends it every two seconds: texts cut to an instruction's
+    length, lists to MAX_ITEMS, so that nothing a person said is re-published whole."""
+    from robot_nlu.nlu.limits import MAX_CHARS, preview
+    if isinstance(value, str):
+        return preview(value, MAX_CHARS)
+    if depth > 4:
+        return "…"
+    if isinstance(value, dict):
+        return {k: _bounded(v, depth + 1) for k, v in list(value.items())[:MAX_ITEMS]}
+    if isinstance(value, (list, tuple)):
+        return [_bounded(v, depth + 1) for v in value[:MAX_ITEMS]]
+    return value
+
+
+MAX_ITEMS = 64
+
+
 def _structure(container):
     children, frm, to, outcome = list(container.get_children()), [], [], []
     for (o, f, t) in container.get_internal_edges():
@@ -93,7 +111,8 @@ class IntrospectionServer:
                 internal_outcomes=outcome, outcomes_from=frm, outcomes_to=to,
                 container_outcomes=list(self.container.get_registered_outcomes())))
             try:
-                data = base64.b64encode(pickle.dumps(dict(self.container.userdata._data), 2)).decode("ascii")
+                userdata = {k: _bounded(v) for k, v in self.container.userdata._data.items()}
+                data = base64.b64encode(pickle.dumps(userdata, 2)).decode("ascii")
             except Exception:  # noqa: BLE001 - unpicklable userdata must not stop introspection
                 data = ""
             self._status_pub.publish(self.msgs["SmachContainerStatus"](

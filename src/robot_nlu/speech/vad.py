@@ -42,11 +42,8 @@ class SileroVad:
     context = 64
 
     def __init__(self, threads: int = 1):
-        import onnxruntime as ort
-        opts = ort.SessionOptions()
-        opts.intra_op_num_threads = opts.inter_op_num_threads = threads
-        self.session = ort.InferenceSession(str(silero_graph()), sess_options=opts,
-                                            providers=["CPUExecutionProvider"])
+        from robot_nlu.nlu.runtime import session
+        self.session = session(silero_graph().read_bytes(), threads)
         self.reset()
 
     def reset(self) -> None:
