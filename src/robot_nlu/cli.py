@@ -306,9 +306,10 @@ def cmd_fbm3(args) -> int:
     from robot_nlu.data.arena import load_arena
     from robot_nlu.nlu.parser import Parser
     from robot_nlu.speech import fbm3
-    from robot_nlu.speech.asr import arena_bias, make_asr
+    from robot_nlu.speech.asr import make_asr
+    from robot_nlu.speech.prompts import command_prompt
     parser = Parser.load(args.model or _default_model("fbm3"))
-    asr = make_asr(args.engine, prompt=arena_bias(load_arena(args.arena)))
+    asr = make_asr(args.engine, prompt=command_prompt(load_arena(args.arena)))
     n = fbm3.run(parser, asr, args.audio, args.out, progress=not args.quiet)
     print(f"{n} files -> {args.out}", file=sys.stderr)
     return 0

@@ -346,8 +346,9 @@ def bench_speech(gold_files: list[str], models: dict[str, str], limit: int = 0, 
     from robot_nlu.data.records import read_jsonl
     from robot_nlu.evaluation.harness import evaluate_parser
     from robot_nlu.nlu.parser import Parser
-    from robot_nlu.speech.asr import arena_bias, make_asr, synthesize, word_error_rate
-    asr = make_asr(engine, prompt=arena_bias(load_arena("default")))
+    from robot_nlu.speech.asr import make_asr, synthesize, word_error_rate
+    from robot_nlu.speech.prompts import command_prompt
+    asr = make_asr(engine, prompt=command_prompt(load_arena("default")))
     out = {"engine": asr.name, "voices": [list(v) for v in voices]}
     with tempfile.TemporaryDirectory() as tmp:
         for gold_file in gold_files:

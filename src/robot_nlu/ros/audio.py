@@ -26,10 +26,11 @@ def listen_for_speech(on_text, arena: str = "default", engine: str = "whisper", 
     from robot_nlu.data.arena import load_arena
     from robot_nlu.nlu.limits import STOPPING, preview
     from robot_nlu.ros.convert import bounded_message, too_big
-    from robot_nlu.speech.asr import MAX_SECONDS, arena_bias, audio_bytes_cap, make_asr
+    from robot_nlu.speech.asr import MAX_SECONDS, audio_bytes_cap, make_asr
+    from robot_nlu.speech.prompts import command_prompt
     if max_seconds is None:
         max_seconds = float(rospy.get_param("~max_audio_seconds", MAX_SECONDS))
-    asr = make_asr(engine, prompt=arena_bias(load_arena(arena)), max_seconds=max_seconds)
+    asr = make_asr(engine, prompt=command_prompt(load_arena(arena)), max_seconds=max_seconds)
 
     def refused(reason: str):
         rospy.logwarn("%s", preview(reason, 300))
