@@ -254,6 +254,12 @@ def cmd_bench(args) -> int:
                                     limit=args.limit, engine=args.engine)
     elif args.what == "speech-grid":
         result = _speech_grid(args)
+    elif args.what == "vad":
+        from robot_nlu.data.records import read_jsonl
+        from robot_nlu.evaluation.vad_bench import bench_vad
+        from robot_nlu.paths import data_dir
+        gold = read_jsonl(args.gold[0] if args.gold else data_dir() / "gpsr_dev.jsonl")[: args.limit or 12]
+        result = bench_vad([g.text for g in gold])
     elif args.what == "hostile-ros":
         from robot_nlu.ros.service_bench import bench_hostile_services
         result = bench_hostile_services(args.model or _default_model(args.domain), count, seed)
@@ -406,7 +412,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.set_defaults(func=cmd_parse)
 
     b = sub.add_parser("bench", help="benchmarks that print numbers (also as JSON with --json)")
-    b.add_argument("what", choices=("generator", "latency", "split", "speech", "speech-grid", "ros", "soak",
+    b.add_argument("what", choices=("generator", "latency", "split", "speech", "speech-grid", "vad", "ros", "soak",
                                     "parse-soak", "hostile", "hostile-ros", "competition", "dialogue", "int8", "draws"))
     b.add_argument("--limit", type=int, default=0, help="speech: at most this many sentences per gold file")
     b.add_argument("--engine", choices=("whisper", "pocketsphinx"), default="whisper", help="speech: recogniser")
