@@ -1,5 +1,21 @@
-"""What the ROS tests share: talking to a running executive, stopping nodes."""
+"""What the ROS tests share: talking to a running executive or parse service, stopping nodes."""
+import contextlib
+
 import rospy
+
+
+@contextlib.contextmanager
+def parse_service(env, folder, name):
+    """A persistent proxy of ``/NAME/parse``, served by an nlu_server on ``folder`` for the block."""
+    from robot_nlu.ros.master import start_nlu_server
+    from robot_nlu.srv import Parse
+    proc = start_nlu_server(env, folder, f"__name:={name}")
+    try:
+        rospy.wait_for_service(f"/{name}/parse", timeout=60)
+        yield rospy.ServiceProxy(f"/{name}/parse", Parse, persistent=True)
+    finally:
+        proc.terminate()
+        proc.wait(10)
 
 
 class Executive:

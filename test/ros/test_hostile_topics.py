@@ -6,12 +6,12 @@ import time
 
 import pytest
 import rospy
+from roshelpers import parse_service
 from std_msgs.msg import String
 
 from robot_nlu.nlu.limits import MAX_CHARS
 from robot_nlu.ros.convert import bounded_message, safe_parse, too_big
-from robot_nlu.ros.master import start_nlu_server
-from robot_nlu.srv import Parse, Split
+from robot_nlu.srv import Split
 
 sys.path.insert(0, str(__import__("pathlib").Path(__file__).parent.parent))
 from test_hostile_inputs import rust_panic  # noqa: E402
@@ -20,13 +20,8 @@ from test_hostile_inputs import rust_panic  # noqa: E402
 @pytest.fixture(scope="module")
 def server(tiny, ros_env, ros_node):
     folder, _, _ = tiny
-    proc = start_nlu_server(ros_env, folder, "__name:=nlu_hostile")
-    try:
-        rospy.wait_for_service("/nlu_hostile/parse", timeout=60)
-        yield rospy.ServiceProxy("/nlu_hostile/parse", Parse, persistent=True)
-    finally:
-        proc.terminate()
-        proc.wait(10)
+    with parse_service(ros_env, folder, "nlu_hostile") as proxy:
+        yield proxy
 
 
 def _answer_on_commands(text: str, timeout: float = 30) -> dict:

@@ -6,11 +6,10 @@ import time
 
 import pytest
 import rospy
+from roshelpers import parse_service
 from std_msgs.msg import String
 
 from robot_nlu.paths import package_root
-from robot_nlu.ros.master import start_nlu_server
-from robot_nlu.srv import Parse
 
 SCRIPT = str(package_root() / "scripts" / "nlu_server")
 
@@ -18,13 +17,8 @@ SCRIPT = str(package_root() / "scripts" / "nlu_server")
 @pytest.fixture(scope="module")
 def server(tiny, ros_env, ros_node):
     folder, _, _ = tiny
-    proc = start_nlu_server(ros_env, folder, "__name:=nlu_test")
-    try:
-        rospy.wait_for_service("/nlu_test/parse", timeout=60)
-        yield rospy.ServiceProxy("/nlu_test/parse", Parse, persistent=True)
-    finally:
-        proc.terminate()
-        proc.wait(10)
+    with parse_service(ros_env, folder, "nlu_test") as proxy:
+        yield proxy
 
 
 def test_parse_service_answers_with_commands(server, tiny):

@@ -17,21 +17,7 @@ def bounded(service_class, max_bytes: int = MAX_REQUEST_BYTES):
     """``service_class`` whose requests bigger than ``max_bytes`` are not unpacked: they arrive
     empty with ``oversized`` set to their size, so the handler can refuse them with a message
     (rospy has no limit of its own, and unpacks a request before any handler sees it)."""
-    base = service_class._request_class
-
-    class Request(base):
-        __slots__ = ("oversized",)
-
-        def __init__(self, *args, **kwds):
-            super().__init__(*args, **kwds)
-            self.oversized = 0
-
-        def deserialize(self, buff):
-            if len(buff) > max_bytes:
-                self.oversized = len(buff)
-                return self
-            return super().deserialize(buff)
-
+    Request = bounded_message(service_class._request_class, max_bytes)
     return type(service_class.__name__, (), {"_type": service_class._type, "_md5sum": service_class._md5sum,
                                               "_request_class": Request,
                                               "_response_class": service_class._response_class})
