@@ -47,9 +47,11 @@
   </node>
   <node if="$(arg listen)" pkg="robot_nlu" type="listener" name="listener" output="screen" respawn="$(arg respawn)">
     <remap from="audio" to="$(arg audio_topic)"/>
+    <!-- deaf while the executive's voice speaks -->
+    <remap from="speaking" to="gpsr_executive/speaking"/>
     <param name="nlu" value="$(arg nlu)"/>
     <param name="arena" value="$(arg arena)"/>
-    <param name="forward" value="/gpsr_executive/instruction"/>
+    <param name="forward" value="gpsr_executive/instruction"/>
   </node>
   <node if="$(arg view)" pkg="robot_nlu" type="smach_view" name="smach_view" output="screen" respawn="$(arg respawn)">
     <param name="port" value="$(arg view_port)"/>

@@ -85,3 +85,17 @@ def test_a_minute_of_noise_is_heard_as_nothing_and_memory_stays_bounded(listenin
     print(f"listener RSS {before:.0f} MB -> {after:.0f} MB over a minute of noise")
     assert after < 800 and after - before < 50
     assert listening["node"].poll() is None
+
+
+def test_a_cough_or_a_click_is_no_command(listening):
+    rng = np.random.default_rng(3)
+    burst = rng.normal(0, 0.3, SAMPLE_RATE // 2).astype(np.float32)  # half a second of a loud hiss
+    click = np.zeros(SAMPLE_RATE // 10, np.float32)
+    click[::40] = 0.9
+    pad = np.zeros(SAMPLE_RATE, np.float32)
+    _stream(listening["pub"], np.concatenate([pad, burst, pad, click, pad, burst * 0.5, pad]))
+    time.sleep(4.0)
+    heard = []
+    while not listening["heard"].empty():
+        heard.append(listening["heard"].get())
+    assert not any(h["commands"] and h["commands"][0]["action"] != "other" for h in heard), heard

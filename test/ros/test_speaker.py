@@ -22,9 +22,16 @@ def voices(ros_env, ros_node):
     from sound_play.msg import SoundRequest, SoundRequestAction, SoundRequestResult
     spoken, said_on_topic, speaking = queue.Queue(), queue.Queue(), queue.Queue()
 
+    cut_off = []
+
     def play(goal):  # a sound_play that takes half a second a sentence
         spoken.put(goal.sound_request)
-        time.sleep(0.5)
+        for _ in range(10):
+            time.sleep(0.05)
+            if server.is_preempt_requested():
+                cut_off.append(goal.sound_request.arg)
+                server.set_preempted()
+                return
         server.set_succeeded(SoundRequestResult(playing=False, stamp=rospy.Time.now()))
     server = actionlib.SimpleActionServer("/voice_action", SoundRequestAction, execute_cb=play, auto_start=False)
     server.start()
@@ -43,7 +50,8 @@ def voices(ros_env, ros_node):
     while subs[0].get_num_connections() < 2:
         assert time.monotonic() < deadline, "the executives do not publish on the sound_play topic"
         time.sleep(0.1)
-    yield {"executives": executives, "spoken": spoken, "topic": said_on_topic, "speaking": speaking}
+    yield {"executives": executives, "spoken": spoken, "topic": said_on_topic, "speaking": speaking,
+           "cut_off": cut_off}
     for s in subs:
         s.unregister()
     stop(procs + [nlu])
@@ -75,3 +83,16 @@ def test_without_its_action_sound_play_gets_the_sentence_on_its_topic(voices):
     said = voices["topic"].get(timeout=10)
     assert said.sound == said.SAY and "cannot do that" in said.arg
     assert said.arg == ex.says.get(timeout=5)
+
+
+def test_sentences_said_in_a_row_are_spoken_one_after_the_other(voices):
+    ex = voices["executives"][0]
+    _drain(voices["spoken"])
+    ex.drain()
+    for _ in range(3):
+        ex.publish("what is the capital of france")
+    said = []
+    while sum("cannot do that" in s for s in said) < 3:  # and "I am busy", said meanwhile
+        said.append(voices["spoken"].get(timeout=20).arg)
+    time.sleep(1.0)
+    assert voices["cut_off"] == [], said  # each was finished before the next was sent

@@ -89,35 +89,47 @@ def voices() -> Dict[str, Callable[[str, Path], None]]:
 
 
 def household_noise(n: int, rng: np.random.Generator) -> np.ndarray:
-    """A fan or a fridge: brown noise, its slow drift taken out."""
-    x = np.cumsum(rng.normal(0, 1, n))
-    return (x - np.convolve(x, np.ones(801) / 801, mode="same")).astype(np.float32)
+    """A fan, a fridge, a dishwasher: pink noise (power falling as 1/f, so that it covers the
+    band speech is heard in, not only the rumble below it)."""
+    spectrum = np.fft.rfft(rng.normal(0, 1, n))
+    f = np.fft.rfftfreq(n, 1 / SAMPLE_RATE)
+    spectrum /= np.sqrt(np.maximum(f, 20.0))
+    return np.fft.irfft(spectrum, n).astype(np.float32)
+
+
+def voiced(speech: np.ndarray, threshold: float = 0.01) -> slice:
+    """Where the speech of a synthetic utterance is: from its first to its last loud sample."""
+    loud = np.flatnonzero(np.abs(speech) > threshold * max(float(np.abs(speech).max(initial=0.0)), 1e-9))
+    return slice(int(loud[0]), int(loud[-1]) + 1) if len(loud) else slice(0, 0)
 
 
 def _at_snr(speech: np.ndarray, noise: np.ndarray, snr_db: float) -> np.ndarray:
-    voiced = speech[np.abs(speech) > 1e-3]
-    power = float(np.mean(voiced ** 2)) if len(voiced) else 1e-6
+    """``noise`` scaled so that the speech, over its voiced span, is ``snr_db`` above it."""
+    span = speech[voiced(speech)]
+    power = float(np.mean(span ** 2)) if len(span) else 1e-6
     return noise * np.sqrt(power / (float(np.mean(noise ** 2)) + 1e-12) / 10 ** (snr_db / 10))
 
 
 def degrade(samples: np.ndarray, condition: str, k: int, babble: np.ndarray, tmp: Path) -> np.ndarray:
-    """``samples`` as heard in ``condition``: noise is household noise for even ``k``, babble
-    for odd, at 10 dB SNR; reverberation is sox's (a mid-size room)."""
+    """``samples`` as heard in ``condition``, with a quarter second before and after: noise is
+    household noise for even ``k``, babble for odd, at 10 dB SNR against the speech as it
+    arrives (after the room) and over the pauses too; reverberation is sox's (a mid-size room)."""
+    pad = np.zeros(SAMPLE_RATE // 4, np.float32)
     out = samples
     if "reverb" in condition:
         dry, wet = _write(samples, tmp / "dry.wav"), tmp / "wet.wav"
         _sox(dry, wet, "pad", 0, 0.4, "reverb", 50, 50, 80)  # the room still sounds after the last word
         out = _read(wet)
+    heard = np.concatenate([pad, out.astype(np.float32), pad])
     if "noise" in condition:
         rng = np.random.default_rng(k)
         if k % 2 == 0:
-            noise = household_noise(len(out), rng)
+            noise = household_noise(len(heard), rng)
         else:
-            start = int(rng.integers(0, max(1, len(babble) - len(out))))
-            noise = np.resize(babble[start:], len(out))
-        out = out + _at_snr(samples, noise, 10.0)
-    return np.concatenate([np.zeros(SAMPLE_RATE // 4, np.float32), out.astype(np.float32),
-                           np.zeros(SAMPLE_RATE // 4, np.float32)])
+            start = int(rng.integers(0, max(1, len(babble) - len(heard))))
+            noise = np.resize(babble[start:], len(heard))
+        heard = heard + _at_snr(out, noise, 10.0)
+    return heard.astype(np.float32)
 
 
 def make_babble(tmp: Path) -> np.ndarray:

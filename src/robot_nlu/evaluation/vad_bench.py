@@ -11,7 +11,8 @@ from typing import Sequence
 
 import numpy as np
 
-from robot_nlu.evaluation.speech_grid import SAMPLE_RATE, _at_snr, _read, household_noise, make_babble, voices
+from robot_nlu.evaluation.speech_grid import (SAMPLE_RATE, _at_snr, _read, household_noise, make_babble, voiced,
+                                              voices)
 from robot_nlu.speech.vad import Segmenter, make_vad
 
 CHUNK = 320  # 20 ms, as audio_capture sends it
@@ -50,8 +51,9 @@ def bench_vad(texts: Sequence[str], detectors: Sequence[str] = ("silero", "webrt
                         audio = audio + _at_snr(said, noises[condition](len(audio), k), 10.0)
                     got, took = _stream(name, audio)
                     seconds, audio_seconds = seconds + took, audio_seconds + len(audio) / SAMPLE_RATE
-                    start, end = 2.0, 2.0 + len(said) / SAMPLE_RATE
-                    right += len(got) == 1 and got[0].start <= start + 0.3 and got[0].end >= end - 0.3
+                    span = voiced(said)
+                    start, end = 2.0 + span.start / SAMPLE_RATE, 2.0 + span.stop / SAMPLE_RATE
+                    right += len(got) == 1 and got[0].start <= start + 0.05 and got[0].end >= end - 0.05
                 rows.append({"detector": name, "condition": condition, "commands": len(spoken),
                              "one_utterance_covering_it": round(right / len(spoken), 3),
                              "real_time_factor": round(seconds / audio_seconds, 4)})

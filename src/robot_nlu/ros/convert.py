@@ -41,13 +41,14 @@ def bounded_message(message_class, max_bytes: int = MAX_REQUEST_BYTES):
             return super().deserialize(buff)
 
     Bounded.__name__ = Bounded.__qualname__ = message_class.__name__
+    Bounded.max_bytes = max_bytes
     return Bounded
 
 
 def too_big(request) -> str:
     """The refusal for an oversized request ("" for one within the limit)."""
     size = getattr(request, "oversized", 0)
-    return f"request too large: {size} bytes (limit {MAX_REQUEST_BYTES})" if size else ""
+    return f"request too large: {size} bytes (limit {getattr(request, 'max_bytes', MAX_REQUEST_BYTES)})" if size else ""
 
 
 def command_to_msg(command: Command) -> CommandMsg:

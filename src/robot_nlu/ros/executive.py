@@ -434,7 +434,8 @@ def main():
             # Refused before any work; an answer to a question is refused where it is read.
             rospy.logwarn("gpsr_executive: refused %r: %s", preview(text), refused)
             publish(Outcome.NOT_UNDERSTOOD, text, refused)
-            say(voice.say("not_understood"))
+            if throttle.allow("not_understood"):
+                say(voice.say("not_understood"))
             return
         dropped = inbox.put(text)
         if dropped is not None:
@@ -460,7 +461,8 @@ def main():
             rospy.logwarn("gpsr_executive: %s", big)
             if not clarifying():  # as an answer it is one the person may give again
                 publish(Outcome.NOT_UNDERSTOOD, "", big)
-            say(voice.say("not_understood"))
+            if throttle.allow("not_understood"):
+                say(voice.say("not_understood"))
             return
         hear(msg.data)
 
@@ -468,6 +470,12 @@ def main():
         # The referee's "stop" also drops what was said meanwhile, so nothing runs twice.
         for text in inbox.clear(on_clear=cancel.request):
             publish(Outcome.PREEMPTED, text, "cancelled before it started")
+
+    def bad_audio(reason: str):
+        if not clarifying():  # while a question is asked it is no answer, not an instruction's end
+            publish(Outcome.NOT_UNDERSTOOD, "", reason)
+        if throttle.allow("not_understood"):
+            say(voice.say("not_understood"))
 
     sm = build_state_machine(stages, Dispatcher(rules), inbox, cancel, domain,
                              lambda outcome, ud: publish(outcome, ud.instruction, ud.error, ud.commands, ud.done,
@@ -479,8 +487,7 @@ def main():
         from robot_nlu.ros.audio import listen_for_speech
         words = rospy.get_param("~arena", "") or "default"
         listen_for_speech(hear, "default" if words == "none" else words, rospy.get_param("~asr_engine", "whisper"),
-                          on_error=lambda reason: (publish(Outcome.NOT_UNDERSTOOD, "", reason),
-                                                   say(voice.say("not_understood"))))
+                          on_error=bad_audio)
     rospy.Subscriber("~cancel", Empty, on_cancel)
     intro = IntrospectionServer(rospy.get_name(), sm, "/GPSR",
                                 accept_initial_states=rospy.get_param("~accept_container_init", False))

@@ -3,11 +3,15 @@ sound_play node runs, to it, so that the robot speaks it; ``~speaking`` (std_msg
 while it does, for the listener to stop hearing the robot itself.
 
 sound_play's action (``~sound_play``, default ``sound_play``) is used when its server is up:
-it says when the sentence has been spoken. Else its topic (``robotsound``) when sound_play
-listens there, the speaking time then estimated from the sentence's length.
+it says when a sentence has been spoken, and the sentences are sent one after the other (a
+new goal would cut the one being spoken off). Else its topic (``robotsound``) when sound_play
+listens there, the speaking time then estimated from the sentence's length. A sentence that
+sound_play neither finishes nor refuses within twice its estimated length is given up, so
+``~speaking`` cannot stay true for ever.
 """
 from __future__ import annotations
 
+import collections
 import threading
 import time
 
@@ -16,6 +20,11 @@ import rospy
 from std_msgs.msg import Bool, String
 
 WORDS_PER_SECOND = 2.5
+MAX_WAITING = 10  # sentences waiting to be spoken; older ones are dropped first
+
+
+def speaking_time(text: str) -> float:
+    return 0.5 + len(text.split()) / WORDS_PER_SECOND
 
 
 class Speaker:
@@ -29,8 +38,12 @@ class Speaker:
         self._topic = rospy.Publisher(rospy.get_param("~sound_play_topic", "robotsound"), SoundRequest, queue_size=10)
         self._client = actionlib.ActionClient(rospy.get_param("~sound_play", "sound_play"), SoundRequestAction)
         self._lock = threading.Lock()
-        self._goals = []          # goal handles of sentences being spoken
-        self._until = 0.0         # end of a sentence sent on the topic, estimated
+        self._published = threading.Lock()  # held while the state is read and published
+        self._sending = False
+        self._waiting = collections.deque(maxlen=MAX_WAITING)
+        self._goal_handle = None   # the sentence sound_play is speaking, and when it is given up
+        self._give_up = 0.0
+        self._until = 0.0          # end of the sentences sent on the topic, estimated
         self._was = None
         rospy.Timer(rospy.Duration(0.1), lambda _: self._update())
         self._update()
@@ -39,22 +52,42 @@ class Speaker:
         if not text:
             return
         self._say.publish(String(data=text))
-        request = self._request(sound=self._request.SAY, command=self._request.PLAY_ONCE, volume=self.volume,
-                                arg=text, arg2=self.voice)
         if self._client.wait_for_server(rospy.Duration(0.001)):
             with self._lock:
-                self._goals.append(self._client.send_goal(self._goal(sound_request=request),
-                                                          transition_cb=lambda _: self._update()))
+                self._waiting.append(text)
         elif self._topic.get_num_connections() > 0:
-            self._topic.publish(request)
+            self._topic.publish(self._sound(text))
             with self._lock:
-                self._until = max(self._until, time.monotonic()) + 0.5 + len(text.split()) / WORDS_PER_SECOND
+                self._until = max(self._until, time.monotonic()) + speaking_time(text)
         self._update()
 
+    def _sound(self, text: str):
+        return self._request(sound=self._request.SAY, command=self._request.PLAY_ONCE, volume=self.volume,
+                             arg=text, arg2=self.voice)
+
     def _update(self):
+        # actionlib runs transition callbacks (which call this) in its own threads, under its own
+        # locks: it is never called with ours held, and the state is published in order.
+        now, send, stale = time.monotonic(), None, None
         with self._lock:
-            self._goals = [g for g in self._goals if g.get_comm_state() != actionlib.CommState.DONE]
-            speaking = bool(self._goals) or time.monotonic() < self._until
-            changed, self._was = speaking != self._was, speaking
-        if changed:
-            self._speaking.publish(Bool(data=speaking))
+            goal = self._goal_handle
+            if goal is not None and (goal.get_comm_state() == actionlib.CommState.DONE or now > self._give_up):
+                stale = goal if goal.get_comm_state() != actionlib.CommState.DONE else None
+                self._goal_handle = None
+            if self._goal_handle is None and self._waiting and not self._sending:
+                send, self._sending = self._waiting.popleft(), True
+        if stale is not None:
+            rospy.logwarn("sound_play did not finish a sentence in time: given up")
+            stale.cancel()
+        if send is not None:
+            handle = self._client.send_goal(self._goal(sound_request=self._sound(send)),
+                                            transition_cb=lambda _: self._update())
+            with self._lock:
+                self._goal_handle, self._give_up, self._sending = handle, now + 2 * speaking_time(send) + 2.0, False
+        with self._published:
+            with self._lock:
+                speaking = (self._goal_handle is not None or self._sending or bool(self._waiting)
+                            or time.monotonic() < self._until)
+            if speaking != self._was:
+                self._was = speaking
+                self._speaking.publish(Bool(data=speaking))

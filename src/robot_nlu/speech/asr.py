@@ -180,11 +180,14 @@ class WhisperASR:
                                             condition_on_previous_text=False, vad_filter=False)
         segments = list(segments)
         text = " ".join(s.text.strip() for s in segments).strip()
-        # The mean token probability over the utterance, less the chance it held no speech.
+        # The mean token probability over the utterance, less the chance it held no speech; a
+        # reading that repeats itself (Whisper looping on its prompt over noise) has none.
         chars = sum(len(s.text) for s in segments) or 1
         logprob = sum(s.avg_logprob * len(s.text) for s in segments) / chars
         speech = 1.0 - max((s.no_speech_prob for s in segments), default=1.0)
-        return text, float(np.exp(logprob)) * speech if segments else 0.0
+        if not segments or any(s.compression_ratio > 2.4 for s in segments):
+            return text, 0.0
+        return text, float(np.exp(logprob)) * speech
 
     def _recognise(self, samples: np.ndarray):
         text, confidence = self._decode(samples, self.prompt)

@@ -12,13 +12,14 @@ from robot_nlu.data.records import Command
 
 
 def reading_score(commands: Sequence[Command], other_action: str) -> Tuple[float, float]:
-    """(how much of it is understood, how sure): commands that are no out-of-domain request,
-    their slots grounded in the arena, then the mean confidence."""
+    """(how much of it is understood, how sure): the share of its commands that are no
+    out-of-domain request plus the share of its slots grounded in the arena, then the mean
+    confidence. ``other_action`` in any case, so that GPSR's and FBM3's both count."""
     if not commands:
         return (-1.0, 0.0)
     slots = [s for c in commands for s in c.slots]
     grounded = sum(1 for s in slots if s.grounded) / len(slots) if slots else 0.0
-    in_domain = sum(1 for c in commands if c.action != other_action) / len(commands)
+    in_domain = sum(1 for c in commands if c.action.lower() != other_action.lower()) / len(commands)
     return (in_domain + grounded, sum(c.confidence for c in commands) / len(commands))
 
 
@@ -30,7 +31,10 @@ def choose(readings: Sequence[str], parse: Callable[[str], Sequence[Command]],
     for text in readings:
         if not text.strip():
             continue
-        commands = list(parse(text))
+        try:
+            commands = list(parse(text))
+        except ValueError:  # a reading the parser refuses (too long, say) is understood least
+            commands = []
         score = reading_score(commands, other_action)
         if best is None or score > best[0]:
             best = (score, text, commands)

@@ -107,8 +107,9 @@ class VadConfig:
         if not 0.0 < self.threshold < 1.0:
             raise ValueError(f"the speech threshold must lie between 0 and 1, not {self.threshold}")
         for name in ("min_speech", "end_silence", "max_utterance"):
-            if not getattr(self, name) > 0:
-                raise ValueError(f"{name} must be a positive number of seconds, not {getattr(self, name)}")
+            if not 0 < getattr(self, name) <= 600:
+                raise ValueError(f"{name} must be a number of seconds above 0 and at most 600, "
+                                 f"not {getattr(self, name)}")
         if self.pre_roll < 0 or self.min_speech > self.max_utterance:
             raise ValueError("pre_roll must be >= 0 and min_speech at most max_utterance")
         return self
@@ -130,9 +131,12 @@ class Segmenter:
         self._seconds = vad.frame / SAMPLE_RATE
         self._now = 0  # samples of the stream before the next frame
         self.reset()
+        self._now = 0
 
     def reset(self) -> None:
-        """Forgets the utterance in progress (the robot started speaking)."""
+        """Forgets the utterance in progress (the robot started speaking, the stream broke off);
+        the clock counts what was waiting as passed."""
+        self._now = getattr(self, "_now", 0) + len(getattr(self, "_pending", ()))
         self._pending = np.zeros(0, np.float32)
         self._pre: Deque[np.ndarray] = collections.deque(maxlen=max(1, round(self.config.pre_roll / self._seconds)))
         self._frames: List[np.ndarray] = []
@@ -144,6 +148,11 @@ class Segmenter:
     def skip(self, samples: int) -> None:
         """Audio that passed unheard: the clock goes on."""
         self._now += int(samples)
+
+    @property
+    def clock(self) -> int:
+        """Samples of the stream so far, heard or skipped."""
+        return self._now + len(self._pending)
 
     def push(self, samples: np.ndarray) -> List[Utterance]:
         out = []
