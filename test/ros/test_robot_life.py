@@ -322,7 +322,7 @@ def test_a_clean_shutdown_does_not_look_like_a_forgotten_node(ros_env, ros_node,
     assert "forgotten" not in out + err
 
 
-def test_megabytes_on_the_instruction_topic_are_refused_unread_and_the_executive_goes_on(life):
+def test_megabytes_on_the_instruction_topic_are_refused_without_being_unpacked(life):
     ex = life["ex"]
     t0 = time.monotonic()
     result = ex.say("go to the kitchen " * 600_000, timeout=30)  # 10.8 MB
