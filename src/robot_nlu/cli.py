@@ -204,7 +204,7 @@ def cmd_parse(args) -> int:
 def _speech_grid(args) -> dict:
     from robot_nlu.evaluation import speech_grid
     from robot_nlu.paths import data_dir
-    gold = args.gold or [str(data_dir() / "gpsr_dev.jsonl"), str(data_dir() / "huric" / "rockin1_dev.jsonl")]
+    gold = args.gold or [str(data_dir() / "gpsr_dev.jsonl"), str(data_dir() / "fbm3_huric_rockin1.jsonl")]
     settings = [speech_grid.Recogniser.parse(a) for a in args.asr]
     result = speech_grid.run_grid(gold, {"gpsr": _default_model("gpsr"), "fbm3": _default_model("fbm3")}, settings,
                                   args.voices or (), args.conditions or speech_grid.CONDITIONS, args.limit,
