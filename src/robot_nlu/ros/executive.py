@@ -428,14 +428,20 @@ def main():
             "outcome": outcome.value, "instruction": preview(instruction, MAX_CHARS), "commands": list(commands),
             "done": list(done), "error": preview(error, MAX_CHARS), "dialogue": list(dialogue)})))
 
+    def refuse(instruction: str, reason: str):
+        """Input refused before any work: a not_understood result, except while a question is
+        asked (then it is no instruction's end), and the robot's word once a second at most."""
+        rospy.logwarn("gpsr_executive: refused %r: %s", preview(instruction), reason)
+        if not clarifying():
+            publish(Outcome.NOT_UNDERSTOOD, instruction, reason)
+        if throttle.allow("not_understood"):
+            say(voice.say("not_understood"))
+
     def hear(text):
         refused = check_text(text)
         if refused and not clarifying():
             # Refused before any work; an answer to a question is refused where it is read.
-            rospy.logwarn("gpsr_executive: refused %r: %s", preview(text), refused)
-            publish(Outcome.NOT_UNDERSTOOD, text, refused)
-            if throttle.allow("not_understood"):
-                say(voice.say("not_understood"))
+            refuse(text, refused)
             return
         dropped = inbox.put(text)
         if dropped is not None:
@@ -458,11 +464,7 @@ def main():
     def on_instruction(msg):
         big = too_big(msg)
         if big:  # not unpacked: a 100 MB message is never a 100 MB string here
-            rospy.logwarn("gpsr_executive: %s", big)
-            if not clarifying():  # as an answer it is one the person may give again
-                publish(Outcome.NOT_UNDERSTOOD, "", big)
-            if throttle.allow("not_understood"):
-                say(voice.say("not_understood"))
+            refuse("", big)
             return
         hear(msg.data)
 
@@ -470,12 +472,6 @@ def main():
         # The referee's "stop" also drops what was said meanwhile, so nothing runs twice.
         for text in inbox.clear(on_clear=cancel.request):
             publish(Outcome.PREEMPTED, text, "cancelled before it started")
-
-    def bad_audio(reason: str):
-        if not clarifying():  # while a question is asked it is no answer, not an instruction's end
-            publish(Outcome.NOT_UNDERSTOOD, "", reason)
-        if throttle.allow("not_understood"):
-            say(voice.say("not_understood"))
 
     sm = build_state_machine(stages, Dispatcher(rules), inbox, cancel, domain,
                              lambda outcome, ud: publish(outcome, ud.instruction, ud.error, ud.commands, ud.done,
@@ -487,7 +483,7 @@ def main():
         from robot_nlu.ros.audio import listen_for_speech
         words = rospy.get_param("~arena", "") or "default"
         listen_for_speech(hear, "default" if words == "none" else words, rospy.get_param("~asr_engine", "whisper"),
-                          on_error=bad_audio)
+                          on_error=lambda reason: refuse("", reason))
     rospy.Subscriber("~cancel", Empty, on_cancel)
     intro = IntrospectionServer(rospy.get_name(), sm, "/GPSR",
                                 accept_initial_states=rospy.get_param("~accept_container_init", False))

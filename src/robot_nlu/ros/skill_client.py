@@ -17,8 +17,9 @@ from robot_nlu.executive.dispatching import DispatchRules, Target
 from robot_nlu.msg import Command as CommandMsg
 from robot_nlu.msg import ExecuteAction, ExecuteGoal
 from robot_nlu.ros.convert import command_to_msg
-from robot_nlu.ros.waits import BoundedCalls, Cancelled, CallTimeout, service_up, wait_sliced
+from robot_nlu.ros.waits import BoundedCalls, Cancelled, CallTimeout, StillBusy, service_up, wait_sliced
 from robot_nlu.srv import Execute
+
 
 class SkillResult(NamedTuple):
     outcome: str   # 'succeeded' | 'failed' | 'preempted'
@@ -88,10 +89,10 @@ class Dispatcher:
             resp = self._calls.call(target.name, Execute, max(0.0, deadline - time.monotonic()), cancelled, command=msg)
         except Cancelled:
             return SkillResult("preempted", f"{action}: cancelled")
-        except CallTimeout as exc:
-            busy = "still busy" in str(exc)
-            return SkillResult("failed", f"{action}: {exc}" if busy else f"{action} timed out after {timeout:g} s",
-                               "skill_busy" if busy else "timed_out")
+        except StillBusy as exc:
+            return SkillResult("failed", f"{action}: {exc}", "skill_busy")
+        except CallTimeout:
+            return SkillResult("failed", f"{action} timed out after {timeout:g} s", "timed_out")
         return SkillResult("succeeded" if resp.success else "failed", resp.message)
 
     def _action(self, action: str, target: Target, msg, cancelled, timeout: float):

@@ -44,6 +44,10 @@ class CallTimeout(rospy.ROSException):
     """A service did not answer within its deadline."""
 
 
+class StillBusy(CallTimeout):
+    """A service whose given-up call still hangs: not called again meanwhile."""
+
+
 class _Call:
     """One service call in a worker thread, so that waiting for it can be given up: rospy's
     call cannot be interrupted. A persistent proxy of its own, so that giving it up closes the
@@ -92,7 +96,7 @@ class BoundedCalls:
         with self._lock:
             old = self._hanging.get(name)
             if old is not None and not old.finished(0):
-                raise CallTimeout(f"{name} is still busy with a call that was given up")
+                raise StillBusy(f"{name} is still busy with a call that was given up")
             self._hanging.pop(name, None)
         call = _Call(name, service_class, request)
         waited = wait_sliced(call.finished, timeout, cancelled)
