@@ -328,6 +328,8 @@ def test_megabytes_on_the_instruction_topic_are_refused_without_being_unpacked(l
     result = ex.say("go to the kitchen " * 600_000, timeout=30)  # 10.8 MB
     assert result["outcome"] == "not_understood" and "request too large" in result["error"], result["error"]
     assert time.monotonic() - t0 < 10 and len(json.dumps(result)) < 10_000
+    assert "Sorry, I did not understand that." in ex.says.get(timeout=5)
+    time.sleep(1.1)  # the robot says it once a second at most
     result = ex.say("find the coke " * 400, timeout=30)  # 5,600 characters: within the bytes, over the limit
     assert result["outcome"] == "not_understood" and "too long" in result["error"], result["error"]
     assert len(result["instruction"]) <= 4100 and result["instruction"].endswith("(5600 characters)")
