@@ -2,7 +2,7 @@
 import pytest
 import torch
 
-from robot_nlu.nlu.parser import Parser
+import robot_nlu
 from robot_nlu.paths import config_dir
 from robot_nlu.training.config import TrainConfig
 from robot_nlu.training.train import train
@@ -15,7 +15,7 @@ def _trained(tmp_path_factory, config: str):
     cfg = TrainConfig.load(config_dir() / "train" / f"{config}.yaml", domain="gpsr")
     cfg.training.threads = 1
     metrics = train(cfg, out, progress=False, command="test")
-    return out, metrics, Parser.load(out)
+    return out, metrics, robot_nlu.open(out)
 
 
 @pytest.fixture(scope="session")

@@ -4,6 +4,7 @@ import re
 
 import pytest
 
+import robot_nlu
 from robot_nlu.data.arena import load_arena
 from robot_nlu.data.domain import load_domain
 from robot_nlu.data.generator.competition import CompetitionSampler, load_competition
@@ -313,9 +314,8 @@ def test_bench_competition_refuses_a_model_of_another_domain(tmp_path, capsys):
 def test_the_shipped_gpsr_model_keeps_the_official_commands_information(competition):
     # Issue #18's targets, on other commands than the bench's (seed 2027).
     from robot_nlu.evaluation.harness import parse_each
-    from robot_nlu.nlu.parser import Parser
     from robot_nlu.paths import models_dir
-    parser = Parser.load(models_dir() / "gpsr")
+    parser = robot_nlu.open(models_dir() / "gpsr")
     sampled = _sample(competition, 300, seed=77)
     result = score_competition(sampled, *parse_each(parser, [c.instruction.text for c in sampled]), GPSR)
     assert result.recall >= 0.995 and result.complete >= 0.98

@@ -6,7 +6,8 @@ import pytest
 from robot_nlu.data.arena import load_arena
 from robot_nlu.data.domain import load_domain
 from robot_nlu.data.records import Command, Slot
-from robot_nlu.nlu.grounding import Grounder, arena_for
+from robot_nlu.nlu.grounding import Grounder
+from robot_nlu.nlu.opening import arena_for
 
 DATA = __import__("pathlib").Path(__file__).parent / "data"
 

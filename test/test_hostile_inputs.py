@@ -13,11 +13,11 @@ import zipfile
 import numpy as np
 import pytest
 
+import robot_nlu
 from robot_nlu import cli
 from robot_nlu.nlu.bundle import MANIFEST, MAX_BYTES, WEIGHTS, BundleError, load_weights, sha256, train_config
 from robot_nlu.nlu.limits import MAX_CHARS, MAX_TOKENS, check_text, preview
 from robot_nlu.nlu.lines import MAX_LINE_BYTES, input_lines, parse_line
-from robot_nlu.nlu.parser import Parser
 from robot_nlu.paths import models_dir
 
 
@@ -61,7 +61,7 @@ def test_a_graph_whose_tensor_is_external_data_is_refused_before_onnx_runtime_re
     (folder / "transformer.onnx").write_bytes(model.SerializeToString())
     _relist(folder, "transformer.onnx")
     with pytest.raises(BundleError, match=r"transformer.onnx: refused: .*external file \('secret.bin'\)"):
-        Parser.load(folder)
+        robot_nlu.open(folder)
     assert "external file" in _cli_error(folder, tmp_path, capsys)
 
 
@@ -74,7 +74,7 @@ def test_a_graph_with_an_operator_outside_the_standard_domains_is_refused(tmp_pa
     (folder / "transformer.onnx").write_bytes(model.SerializeToString())
     _relist(folder, "transformer.onnx")
     with pytest.raises(BundleError, match=r"transformer.onnx: refused: operator set 'com.evil'"):
-        Parser.load(folder)
+        robot_nlu.open(folder)
 
 
 def test_a_manifest_that_is_a_symlink_is_not_followed(tmp_path, capsys):
@@ -83,7 +83,7 @@ def test_a_manifest_that_is_a_symlink_is_not_followed(tmp_path, capsys):
     (folder / MANIFEST).unlink()
     (folder / MANIFEST).symlink_to(tmp_path / "elsewhere.json")
     with pytest.raises(BundleError, match=r"manifest.json: not a plain file \(a symbolic link\)"):
-        Parser.load(folder)
+        robot_nlu.open(folder)
     assert "symbolic link" in _cli_error(folder, tmp_path, capsys)
 
 
@@ -118,7 +118,7 @@ def test_a_zip_bomb_as_weights_is_refused_before_it_is_inflated(tmp_path, capsys
     assert (folder / WEIGHTS).stat().st_size < MAX_BYTES[WEIGHTS]  # small on disk: only its members tell
     _relist(folder, WEIGHTS)
     with pytest.raises(BundleError, match=r"weights.npz: not a bundle's weights \(its arrays declare 1073741\d+ bytes"):
-        Parser.load(folder)
+        robot_nlu.open(folder)
     assert "declare" in _cli_error(folder, tmp_path, capsys)
 
 
@@ -141,7 +141,7 @@ def test_a_pretrained_table_with_a_hostile_npy_header_is_refused(case, make, mes
     (folder / "pretrained.npy").write_bytes(make())
     _relist(folder, "pretrained.npy")
     with pytest.raises(BundleError, match=message):
-        Parser.load(folder)
+        robot_nlu.open(folder)
 
 
 def test_a_file_over_its_cap_is_refused_before_it_is_read(tmp_path):
@@ -150,7 +150,7 @@ def test_a_file_over_its_cap_is_refused_before_it_is_read(tmp_path):
     manifest["padding"] = "x" * (MAX_BYTES[MANIFEST] + 1)
     (folder / MANIFEST).write_text(json.dumps(manifest))
     with pytest.raises(BundleError, match=r"manifest.json: \d+ bytes, more than the 1 MiB"):
-        Parser.load(folder)
+        robot_nlu.open(folder)
 
 
 @pytest.mark.parametrize("key, value", [("hidden", 10 ** 9), ("layers", 10 ** 6), ("hidden", -1),
@@ -162,7 +162,7 @@ def test_absurd_sizes_in_the_config_are_refused_before_anything_is_allocated(key
     (folder / "config.json").write_text(json.dumps(config))
     _relist(folder, "config.json")
     with pytest.raises(BundleError, match=rf"cannot build the models from this bundle \(its encoder: {key} "):
-        Parser.load(folder)
+        robot_nlu.open(folder)
 
 
 def test_encoder_sizes_that_do_not_fit_the_weights_are_refused_before_anything_is_allocated(tmp_path):
@@ -172,7 +172,7 @@ def test_encoder_sizes_that_do_not_fit_the_weights_are_refused_before_anything_i
     (folder / "config.json").write_text(json.dumps(config))
     _relist(folder, "config.json")
     with pytest.raises(BundleError, match=r"weight_hh_l0 does not fit 2 lstm layers of 4000 units"):
-        Parser.load(folder)
+        robot_nlu.open(folder)
 
 
 def _precompiled_charsmap_tokenizer(folder):
@@ -190,13 +190,13 @@ def test_a_malformed_tokenizer_is_one_bundle_error_line(content, tmp_path, capsy
     (folder / "tokenizer.json").write_text(text)
     _relist(folder, "tokenizer.json")
     with pytest.raises(BundleError, match=r"tokenizer.json(: no| is no) WordPiece tokenizer"):
-        Parser.load(folder)
+        robot_nlu.open(folder)
     assert "tokenizer.json" in _cli_error(folder, tmp_path, capsys)
 
 
 @pytest.mark.parametrize("arena", ["../../etc/passwd", "/etc/arena.yaml", "sub/dir"])
 def test_a_training_config_naming_a_path_outside_the_bundle_is_not_followed(arena, tmp_path):
-    from robot_nlu.nlu.grounding import arena_for
+    from robot_nlu.nlu.opening import arena_for
     folder = _copy("gpsr-lstm", tmp_path)
     config = json.loads((folder / "config.json").read_text())
     config["train_config"]["arena"] = arena
@@ -248,14 +248,14 @@ class PanickingTokenizer:
 
 @pytest.fixture(scope="module")
 def panicking_parser():
-    parser = Parser.load(models_dir() / "gpsr")
-    pieces = parser.joint.encoder.pieces
+    parser = robot_nlu.open(models_dir() / "gpsr")
+    pieces = parser.networks.joint.encoder.pieces
     pieces.tokenizer = PanickingTokenizer(pieces.tokenizer, rust_panic())
     return parser
 
 
 def test_a_tokenizer_panic_costs_only_its_own_line(panicking_parser, tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr(Parser, "load", classmethod(lambda cls, *a, **k: panicking_parser))
+    monkeypatch.setattr(robot_nlu, "open", lambda *a, **k: panicking_parser)
     src = tmp_path / "in.txt"
     src.write_text("find the kaboom\ngo to the kitchen\n")
     assert cli.main(["parse", "--model", str(models_dir() / "gpsr"), "--input", str(src), "--arena", "none"]) == 0
@@ -389,7 +389,7 @@ def test_file_names_cannot_forge_lines_in_the_fbm3_results(tmp_path):
     for name in names:
         _wav(audio / name, 1 if name == "bad rate.wav" else 16000, seconds=1)
     out = tmp_path / "results.txt"
-    parser = Parser.load(models_dir() / "fbm3")
+    parser = robot_nlu.open(models_dir() / "fbm3")
     assert fbm3.run(parser, FixedASR(), audio, out, progress=False) == len(names)
     lines = out.read_text(encoding="utf-8").splitlines()
     assert len(lines) == len(names) and all(line.count("|") == 2 for line in lines)
@@ -404,7 +404,7 @@ def test_file_names_cannot_forge_lines_in_the_fbm3_results(tmp_path):
 
 def test_the_word_piece_and_lemma_caches_are_bounded():
     from robot_nlu.nlu import grounding, subwords
-    pieces = Parser.load(models_dir() / "gpsr").joint.encoder.pieces
+    pieces = robot_nlu.open(models_dir() / "gpsr").networks.joint.encoder.pieces
     for i in range(subwords.KEPT_WORDS + 500):
         pieces.word(f"zq{i}x")
     assert pieces.word.cache_info().currsize == subwords.KEPT_WORDS

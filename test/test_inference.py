@@ -4,14 +4,16 @@ import numpy as np
 import pytest
 import torch
 
+import robot_nlu
 from robot_nlu.nlu import onnx_recurrent
 from robot_nlu.nlu.decoding import best_paths
 from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary
 from robot_nlu.nlu.features import Featurizer
 from robot_nlu.nlu.inference import (InferenceDetector, InferenceEncoder, InferenceTagger, joint_from_module,
                                      network_state)
-from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, JointModel, Tagger, frozen_table
-from robot_nlu.nlu.parser import SPLIT_TAGS, JointParser, Parser
+from robot_nlu.nlu.models import ActionDetector, Batch, Encoder, EncoderConfig, JointModel, Tagger, frozen_table
+from robot_nlu.nlu.networks import SPLIT_TAGS, JointNetworks
+from robot_nlu.nlu.stages import LocalStages, parse_through, phrases_request
 
 WORDS = "go to the kitchen find a coke and bring it to mary <referred-later>".split()
 PHRASES = [["go", "to", "the", "kitchen"], ["find", "a", "zzyzx"], ["bring", "it", "to", "mary", "now", "please"], ["go"]]
@@ -47,7 +49,7 @@ def test_detector_scores_and_tag_emissions_equal_torchs(variant, backend):
         for p in m.parameters():
             if p.requires_grad:
                 p.data.normal_(0, 0.5)
-    batch, f = feat.batch(PHRASES), feat.features(PHRASES)
+    batch, f = Batch.of(feat, PHRASES), feat.features(PHRASES)
 
     def fast(module):
         state = network_state(module)
@@ -74,7 +76,7 @@ def test_a_crf_taggers_paths_equal_torchs():
     state = network_state(tagger)
     fast = InferenceTagger(InferenceEncoder(tagger.encoder.cfg, state, vectors, feat.unknown_word, backend="numpy"),
                            state, tagger.tags, crf=True)
-    assert fast.decode(feat.features(PHRASES), True) == tagger.decode(feat.batch(PHRASES), True)
+    assert fast.decode(feat.features(PHRASES), True) == tagger.decode(Batch.of(feat, PHRASES), True)
 
 
 def test_unknown_words_are_not_kept_so_random_text_does_not_grow_the_server():
@@ -99,7 +101,7 @@ def test_the_joint_networks_heads_equal_torchs(backend):
     words = "go to the kitchen and find a zzyzx".split()
     spans = [(0, 4), (5, 8), (2, 3)]
     with torch.inference_mode():
-        out = model(feat.batch([words]))
+        out = model(Batch.of(feat, [words]))
         boundary, slots, actions = model.heads(out, [(0, a, b) for a, b in spans])
     fast = joint_from_module(model, vectors, feat.unknown_word, backend=backend)
     states = fast.encode(feat.features([words]))[0]
@@ -112,27 +114,22 @@ def test_the_joint_networks_heads_equal_torchs(backend):
 
 def test_a_joint_bundle_parses_through_the_same_stages(tiny_joint):
     folder, metrics, parser = tiny_joint
-    assert isinstance(parser, JointParser) and metrics.sets["test_iid"].action_accuracy > 0.5
+    assert isinstance(parser.networks, JointNetworks) and metrics.sets["test_iid"].action_accuracy > 0.5
     text = "go to the kitchen and find the milk then bring it to me"
-    again = Parser.load(folder)
+    again = robot_nlu.open(folder)
     assert [c.to_json() for c in again.parse(text)] == [c.to_json() for c in parser.parse(text)]
     # The executive's stages, one after the other, give what parse gives.
-    tokens = parser.tokens(text)
-    phrases = [tokens[a:b] for a, b in parser.split(tokens)]
-    decided_scores = parser.classify(phrases)
-    decided = parser.check_other(decided_scores.copy())
-    staged = parser.build_commands(phrases, [d.action for d in decided], [d.confidence for d in decided])
-    assert [c.to_json() for c in staged] == [c.to_json() for c in parser.parse(text)]
-    # Another request in between changes nothing: the stages find their split's states.
+    stages = LocalStages({"gpsr": parser}, "gpsr")
+    assert parse_through(stages, text) == parser.parse(text)
+    # Another request in between changes nothing: the answer is the request's.
+    _, offsets = stages.split(text)
+    scores = stages.classify(text, offsets)[1]
     parser.parse("bring me the coke from the kitchen and go to the bedroom")
-    np.testing.assert_array_equal(parser.classify(phrases), decided_scores)
-    # Phrases from elsewhere are read as the instruction their words make, whatever came before.
-    other = [["go", "to", "the", "bedroom"]]
-    alone = parser.classify(other)
-    parser.parse("bring me the coke from the kitchen and go to the bedroom")
-    np.testing.assert_array_equal(parser.classify(other), alone)
-    np.testing.assert_array_equal(parser.classify(other), Parser.load(folder).classify(other))
-    assert parser.split([]) == [(0, 0)]
+    np.testing.assert_array_equal(stages.classify(text, offsets)[1], scores)
+    # The older request of phrases alone: read as the instruction their words make.
+    alone = stages.classify(*phrases_request([["go", "to", "the", "bedroom"]]))[1]
+    np.testing.assert_array_equal(alone, stages.classify("go to the bedroom", [(0, 4)])[1])
+    np.testing.assert_array_equal(alone, LocalStages({"gpsr": again}, "gpsr").classify("go to the bedroom", [(0, 4)])[1])
 
 
 def test_kept_rows_are_copies_and_their_number_is_bounded(monkeypatch):
@@ -153,7 +150,7 @@ def test_the_shipped_minilm_bundles_parse_without_torch_or_transformers(name):
     pytest.importorskip("tokenizers")
     import subprocess
     import sys
-    code = ("import sys; from robot_nlu.nlu.parser import Parser; p = Parser.load(sys.argv[1]); "
+    code = ("import sys, robot_nlu; p = robot_nlu.open(sys.argv[1]); "
             "print(p.backend, len(p.parse('go to the kitchen and find the milk')), "
             "sorted(m for m in ('torch', 'transformers') if m in sys.modules))")
     from robot_nlu.paths import models_dir

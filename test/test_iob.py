@@ -4,7 +4,7 @@ from hypothesis import strategies as st
 from seqeval.metrics.sequence_labeling import get_entities
 
 from robot_nlu.data.iob import Run, runs
-from robot_nlu.nlu.parser import slots_from_tags, spans_from_tags
+from robot_nlu.nlu.networks import slots_from_tags, spans_from_tags
 
 TAGS = st.lists(st.sampled_from(["O", "B-a", "I-a", "B-b", "I-b"]), max_size=12)
 

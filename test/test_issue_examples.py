@@ -3,9 +3,9 @@ and a broader grammar (issue #17), and the official generator's commands that lo
 (issue #18): each must now parse right, as the evaluator scores it."""
 import pytest
 
+import robot_nlu
 from robot_nlu.data.records import Command, Instruction, Slot
 from robot_nlu.evaluation.metrics import score_instruction, scoring_for
-from robot_nlu.nlu.parser import Parser
 from robot_nlu.paths import models_dir
 
 
@@ -61,7 +61,7 @@ KNOWN_MISSES: dict = {}
 
 @pytest.fixture(scope="module", params=["gpsr", "fbm3", "gpsr-lstm", "fbm3-lstm"])
 def shipped(request):
-    return request.param, Parser.load(models_dir() / request.param)
+    return request.param, robot_nlu.open(models_dir() / request.param)
 
 
 @pytest.mark.golden
@@ -79,13 +79,13 @@ def test_the_issues_sentences_parse_right(shipped):
 
 @pytest.mark.golden
 def test_a_context_statement_gives_the_pronoun_its_referent():
-    parser = Parser.load(models_dir() / "gpsr")
+    parser = robot_nlu.open(models_dir() / "gpsr")
     take = [c for c in parser.parse("bjorn is at the sofa, bring him a soda") if c.action == "take"]
     assert take and take[0].referents().get("person") == "bjorn"
 
 
 @pytest.mark.golden
 def test_them_after_meeting_someone_is_that_person():
-    parser = Parser.load(models_dir() / "gpsr")
+    parser = robot_nlu.open(models_dir() / "gpsr")
     find = parser.parse("meet ana at the sofa then look for them in the garden")[-1]
     assert find.action == "find" and find.referents() == {"person": "ana"}

@@ -5,8 +5,10 @@ import json
 import numpy as np
 import pytest
 
+import robot_nlu
 from robot_nlu.nlu.bundle import MANIFEST, TRANSFORMER_FILES, BundleError, sha256
-from robot_nlu.nlu.parser import JointParser, Parser
+from robot_nlu.nlu.networks import JointNetworks
+from robot_nlu.nlu.stages import LocalStages, parse_through
 from robot_nlu.nlu.subwords import MAX_PIECES, WordPieces
 
 transformers = pytest.importorskip("transformers")
@@ -66,19 +68,16 @@ def test_the_exported_graph_reads_words_as_torch_does_on_other_shapes_than_it_wa
 
 def test_a_minilm_bundle_parses_through_the_same_stages(tiny_minilm):
     folder, metrics, parser = tiny_minilm
-    assert isinstance(parser, JointParser) and parser.backend == "onnx"
+    assert isinstance(parser.networks, JointNetworks) and parser.backend == "onnx"
     assert metrics.sets["test_real"].action_accuracy > 0.5
     listed = json.loads((folder / MANIFEST).read_text())["files"]
     assert set(TRANSFORMER_FILES) <= set(listed)
     assert all((folder / name).stat().st_size < 30 * 2**20 for name in listed)
     text = "go to the kitchen and find the milk then bring it to me"
-    again = Parser.load(folder)
+    again = robot_nlu.open(folder)
     assert [c.to_json() for c in again.parse(text)] == [c.to_json() for c in parser.parse(text)]
-    tokens = parser.tokens(text)
-    phrases = [tokens[a:b] for a, b in parser.split(tokens)]
-    decided = parser.check_other(parser.classify(phrases))
-    staged = parser.build_commands(phrases, [d.action for d in decided], [d.confidence for d in decided])
-    assert [c.to_json() for c in staged] == [c.to_json() for c in parser.parse(text)]
+    # The executive's four stages, one after the other, give what parse gives.
+    assert parse_through(LocalStages({"gpsr": parser}, "gpsr"), text) == parser.parse(text)
     # Words of no language it knows still come back as a command, never dropped.
     assert len(parser.parse("éèê 你好")) == 1
     assert parser.parse(" ".join(["qwzx"] * 150))
@@ -103,12 +102,12 @@ def test_a_minilm_bundle_without_its_graph_or_with_a_foreign_one_is_refused(tiny
     (out / "transformer.onnx").unlink()
     _relist(out, [n for n in json.loads((folder / MANIFEST).read_text())["files"] if n != "transformer.onnx"])
     with pytest.raises(BundleError, match="transformer.onnx is not listed"):
-        Parser.load(out)
+        robot_nlu.open(out)
     out = _copy(folder, tmp_path / "b")
     (out / "transformer.onnx").write_bytes(b"not a graph")
     _relist(out, json.loads((folder / MANIFEST).read_text())["files"])
     with pytest.raises(BundleError, match="transformer.onnx: not an ONNX graph"):
-        Parser.load(out)
+        robot_nlu.open(out)
 
 
 def test_the_minilm_encoder_runs_only_under_the_joint_heads(tmp_path):

@@ -13,10 +13,10 @@ import pytest
 import torch
 from sklearn.svm import SVC
 
+import robot_nlu
 from robot_nlu import cli
 from robot_nlu.nlu.bundle import (FILES, FORMAT, MANIFEST, TRANSFORMER_FILES, WEIGHTS, BundleError, check_bundle,
                                   load_weights, save_weights, sha256)
-from robot_nlu.nlu.parser import Parser
 from robot_nlu.nlu.rejection import METHODS, OtherRejector, RbfSvm
 from robot_nlu.paths import models_dir
 
@@ -225,7 +225,7 @@ def test_malicious_bundle_is_refused_and_runs_nothing(case, bundle, marker, tmp_
     plant, message = MALICIOUS[case]
     plant(bundle, marker)
     with pytest.raises(BundleError, match=message):
-        Parser.load(bundle)
+        robot_nlu.open(bundle)
     assert not marker.exists()
     # The command line says the same, as one line, with no traceback.
     src = tmp_path / "in.txt"
@@ -281,9 +281,9 @@ def test_the_shipped_separate_networks_were_converted_not_retrained():
 
 def test_a_format_2_bundle_still_parses_the_same(bundle):
     text = "go to the kitchen, find the apple and bring it to mary"
-    expected = [c.to_json() for c in Parser.load(models_dir() / "gpsr-separate").parse(text)]
+    expected = [c.to_json() for c in robot_nlu.open(models_dir() / "gpsr-separate").parse(text)]
     as_format_2(bundle)
-    assert [c.to_json() for c in Parser.load(bundle).parse(text)] == expected
+    assert [c.to_json() for c in robot_nlu.open(bundle).parse(text)] == expected
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])
@@ -341,4 +341,4 @@ def test_recurrent_weights_of_the_wrong_shape_are_a_bundle_error_on_every_backen
     _list_with_checksums(bundle, WEIGHTS)
     for backend in ("numpy", "auto"):
         with pytest.raises(BundleError, match="cannot build the models"):
-            Parser.load(bundle, backend=backend)
+            robot_nlu.open(bundle, backend=backend)

@@ -4,7 +4,7 @@ import wave
 import numpy as np
 import pytest
 
-from robot_nlu.nlu.parser import Parser
+import robot_nlu
 from robot_nlu.paths import models_dir
 from robot_nlu.speech import fbm3
 from robot_nlu.speech.asr import WhisperASR, synthesize, wav_bytes_to_array, word_error_rate
@@ -22,7 +22,7 @@ def test_synthesised_command_through_asr_and_parser(asr, tmp_path):
     heard = asr.transcribe(wav)
     assert word_error_rate(["go to the kitchen and bring me a coke"], [heard.text]) < 0.3, heard.text
     assert heard.audio_seconds > 1 and heard.real_time_factor > 0
-    commands = Parser.load(models_dir() / "gpsr").parse(heard.text)
+    commands = robot_nlu.open(models_dir() / "gpsr").parse(heard.text)
     assert [c.action for c in commands] == ["motion", "take"]
 
 
@@ -43,7 +43,7 @@ def test_fbm3_runner_writes_a_line_for_good_empty_and_corrupt_files(asr, tmp_pat
     (audio / "c_corrupt.wav").write_bytes(b"RIFF\x00\x00garbage")
     (audio / "d_empty.wav").write_bytes(b"")
     out = tmp_path / "results.txt"
-    n = fbm3.run(Parser.load(models_dir() / "fbm3"), asr, audio, out, progress=False)
+    n = fbm3.run(robot_nlu.open(models_dir() / "fbm3"), asr, audio, out, progress=False)
     lines = out.read_text().splitlines()
     assert n == 4 and len(lines) == 4
     rows = [line.split("|") for line in lines]

@@ -1,9 +1,10 @@
 """Splitting into commands and resolving references between them."""
 import pytest
 
+import robot_nlu
 from robot_nlu.data.domain import load_domain
 from robot_nlu.data.records import Command, Slot
-from robot_nlu.nlu.references import resolve
+from robot_nlu.data.references import resolve
 from robot_nlu.nlu.splitting import DependencySplitter
 
 
@@ -32,9 +33,8 @@ def test_dependency_splitter(dependency, text, expected):
 
 @pytest.mark.golden
 def test_shipped_learned_splitter_handles_commas_connectives_and_run_ons():
-    from robot_nlu.nlu.parser import Parser
     from robot_nlu.paths import models_dir
-    parser = Parser.load(models_dir() / "gpsr")
+    parser = robot_nlu.open(models_dir() / "gpsr")
     for text, n in [("go to the kitchen and find a coke", 2),
                     ("go to the kitchen then find the milk and bring it to me", 3),
                     ("go to the office find a pen and give it to anna", 3),

@@ -18,3 +18,13 @@ __version__ = "0.1.0"
 # ``nlu.runtime.onnxruntime`` then refuses to use it.
 ORT_TELEMETRY_ON = "onnxruntime" in sys.modules and os.environ.get("ORT_DISABLE_TELEMETRY") != "1"
 os.environ["ORT_DISABLE_TELEMETRY"] = "1"
+
+
+def open(path, arena=None, backend="auto", threads=1):  # noqa: A001 - robot_nlu.open(path), as the docs say
+    """The parser of the model bundle at ``path`` (``nlu.opening.open_bundle``)::
+
+        parser = robot_nlu.open("models/gpsr", arena="")   # grounded in the model's arena
+        parser.parse("go to the kitchen and find a coke")
+    """
+    from robot_nlu.nlu.opening import open_bundle
+    return open_bundle(path, arena=arena, backend=backend, threads=threads)

@@ -31,8 +31,6 @@ import reprlib
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
-
 import numpy as np
 
 from robot_nlu.data.domain import Domain
@@ -42,10 +40,9 @@ from robot_nlu.nlu.features import Featurizer
 from robot_nlu.nlu.files import UnsafeFile, npy_array, npz_arrays, read_regular
 from robot_nlu.nlu.inference import GATES, InferenceDetector, InferenceEncoder, InferenceJoint, InferenceTagger
 from robot_nlu.nlu.limits import STOPPING
+from robot_nlu.nlu.networks import SHARED, SPLIT_TAGS, JointNetworks, SeparateNetworks
+from robot_nlu.nlu.parser import Parser
 from robot_nlu.nlu.rejection import OtherRejector
-
-if TYPE_CHECKING:
-    from robot_nlu.nlu.parser import Parser
 
 FORMAT = 3
 READ_FORMATS = (2, 3)
@@ -225,9 +222,8 @@ def check_output_folder(folder: str | Path) -> None:
                          "train into an empty or new folder")
 
 
-def save(parser: "Parser", folder: str | Path, provenance: Provenance) -> dict:
+def save(parser: Parser, folder: str | Path, provenance: Provenance) -> dict:
     """Writes ``parser`` as a bundle that ``load`` reads back; returns the manifest."""
-    from robot_nlu.nlu.parser import SHARED
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
     # Retraining into an older bundle's folder: its rejector pickle (format 1) or torch weights
@@ -238,8 +234,9 @@ def save(parser: "Parser", folder: str | Path, provenance: Provenance) -> dict:
         (out / name).unlink(missing_ok=True)
     files = parser.pretrained.save(out)
     d = parser.domain
-    joint = getattr(parser, "joint", None)
-    if joint is not None:
+    nets = parser.networks
+    if isinstance(nets, JointNetworks):
+        joint = nets.joint
         networks = {"joint": joint.state}
         config = {"architecture": "joint", "models": {"encoder": joint.encoder.cfg.to_dict()}, "crf": False,
                   "approach": 1, "encoder": joint.encoder.family}
@@ -249,17 +246,17 @@ def save(parser: "Parser", folder: str | Path, provenance: Provenance) -> dict:
             (out / "tokenizer.json").write_text(joint.encoder.pieces.json, encoding="utf-8")
             files += list(TRANSFORMER_FILES)
     else:
-        any_tagger = next(iter(parser.taggers.values()))
-        networks = {"splitter": parser.splitter.state, "detector": parser.detector.state,
-                    **{tagger_key(k): t.state for k, t in parser.taggers.items()}}
+        any_tagger = next(iter(nets.taggers.values()))
+        networks = {"splitter": nets.splitter.state, "detector": nets.detector.state,
+                    **{tagger_key(k): t.state for k, t in nets.taggers.items()}}
         config = {"architecture": "separate",
-                  "models": {"splitter": parser.splitter.encoder.cfg.to_dict(),
-                             "detector": parser.detector.encoder.cfg.to_dict(),
+                  "models": {"splitter": nets.splitter.encoder.cfg.to_dict(),
+                             "detector": nets.detector.encoder.cfg.to_dict(),
                              "tagger": any_tagger.encoder.cfg.to_dict()},
-                  "crf": bool(any_tagger.crf), "approach": 1 if SHARED in parser.taggers else 2}
+                  "crf": bool(any_tagger.crf), "approach": 1 if SHARED in nets.taggers else 2}
         slot_tags = any_tagger.tags
     config = {"train_config": provenance.train_config, **config,
-              "detector_marks_referred": parser.marks_referred, "domain": d.to_dict()}
+              "detector_marks_referred": nets.marks_referred, "domain": d.to_dict()}
     _write_json(out / "config.json", config, indent=2)
     _write_json(out / "vocab.json", {"words": parser.featurizer.words.words, "chars": parser.featurizer.chars.words,
                                      "slot_tags": slot_tags, "labels": list(d.labels)})
@@ -272,7 +269,7 @@ def save(parser: "Parser", folder: str | Path, provenance: Provenance) -> dict:
     return write_manifest(out, files, {"domain": d.name, "command": provenance.command, "seed": provenance.seed})
 
 
-def load(folder: str | Path, backend: str = "auto", threads: int = 1) -> "Parser":
+def load(folder: str | Path, backend: str = "auto", threads: int = 1) -> Parser:
     """The Parser a bundle holds, once ``check_bundle`` found the folder whole; anything of the
     wrong shape inside is a BundleError naming the folder. ``backend``: how the networks run
     (``inference.BACKENDS``), on ``threads`` threads (one: the robot's other nodes keep theirs)."""
@@ -459,8 +456,7 @@ def _check_encoder(cfg: EncoderConfig, state: dict, where: str, prefix: str = "e
                 raise BundleError(f"{where}: {prefix}rnn.weight_ih_l{layer}{suffix} does not fit its layers)")
 
 
-def _build(folder: Path, contents: dict, backend: str, threads: int) -> "Parser":
-    from robot_nlu.nlu.parser import SPLIT_TAGS, JointParser, Parser
+def _build(folder: Path, contents: dict, backend: str, threads: int) -> Parser:
     config = _json(contents, folder, "config.json")
     vocab = _json(contents, folder, "vocab.json")
     domain = Domain.from_dict(config["domain"])
@@ -492,7 +488,7 @@ def _build(folder: Path, contents: dict, backend: str, threads: int) -> "Parser"
         joint = InferenceJoint(transformer(folder, contents, config, threads) if config.get("encoder") == "minilm"
                                else encoder("encoder", state), state, SPLIT_TAGS, vocab["slot_tags"])
         _check_joint_shapes(featurizer, joint, len(domain.labels))
-        return JointParser(domain, featurizer, pretrained, joint, rejector)
+        return Parser(domain, featurizer, pretrained, JointNetworks(featurizer, joint), rejector)
 
     splitter = InferenceTagger(encoder("splitter", network("splitter")), network("splitter"), SPLIT_TAGS)
     detector = InferenceDetector(encoder("detector", network("detector")), network("detector"))
@@ -502,8 +498,9 @@ def _build(folder: Path, contents: dict, backend: str, threads: int) -> "Parser"
     if not taggers:
         raise BundleError(f"{folder}: the weights hold no slot tagger")
     _check_shapes(featurizer, splitter, detector, taggers, len(domain.labels))
-    return Parser(domain, featurizer, pretrained, splitter, detector, taggers, rejector,
-                  marks_referred=bool(config.get("detector_marks_referred", False)))
+    networks = SeparateNetworks(featurizer, splitter, detector, taggers,
+                                marks_referred=bool(config.get("detector_marks_referred", False)))
+    return Parser(domain, featurizer, pretrained, networks, rejector)
 
 
 def transformer(folder: Path, contents: dict, config: dict, threads: int):

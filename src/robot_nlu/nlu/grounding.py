@@ -174,20 +174,3 @@ class Grounder:
     def ground(self, commands: Sequence[Command]) -> list[Command]:
         return [replace(c, slots=[self.ground_slot(s) for s in c.slots]) for c in commands]
 
-
-def arena_for(spec: Optional[str], model: str) -> tuple[Optional[Arena], str]:
-    """The arena to ground in and a note on where it came from: ``spec`` (a name, YAML file or
-    CompetitionTemplate folder; "none" for no grounding) or, when empty, the arena the bundle
-    was trained for, where that can still be read."""
-    from robot_nlu.data.arena import load_arena
-    from robot_nlu.data.yamlfile import ConfigError
-    from robot_nlu.nlu.bundle import BundleError, train_config
-    if spec and spec.strip().lower() == "none":
-        return None, "no grounding (arena: none)"
-    if spec:
-        return load_arena(spec), f"arena {spec}"
-    try:
-        trained = str(train_config(model).get("arena", "default"))
-        return load_arena(trained), f"arena {trained} (the model's)"
-    except (BundleError, ConfigError, OSError) as exc:
-        return None, f"no grounding: the model's arena cannot be read ({exc})"

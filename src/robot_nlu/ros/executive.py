@@ -7,16 +7,14 @@ from __future__ import annotations
 import json
 import threading
 import time
-from dataclasses import asdict
 
 import numpy as np
 import rospy
 from std_msgs.msg import Empty, String
 
 from robot_nlu.data.domain import Domain
-from robot_nlu.data.records import Command
 from robot_nlu.data.yamlfile import ConfigError
-from robot_nlu.executive.clarifying import Answer, Dialogue, Question, load_dialogue_rules, next_step
+from robot_nlu.executive.clarifying import Answer, Dialogue, load_dialogue_rules, next_step
 from robot_nlu.executive.dispatching import load_dispatch_rules
 from robot_nlu.executive.inbox import Inbox
 from robot_nlu.executive.outcomes import Outcome
@@ -28,6 +26,7 @@ from robot_nlu.ros.master_watch import watch_master
 from robot_nlu.ros.skill_client import Dispatcher
 from robot_nlu.ros.smach_compat import import_smach
 from robot_nlu.ros.speaker import Speaker
+from robot_nlu.nlu.stages import LocalStages, parse_through
 from robot_nlu.ros.stages import Cancelled
 
 smach = import_smach()
@@ -38,10 +37,12 @@ ASK = "ask"
 FINAL_STATES = DISPATCH_OUTCOMES + (Outcome.NOT_UNDERSTOOD,)
 
 
-USERDATA = (("instruction", ""), ("tokens", []), ("phrases", []), ("labels", []), ("scores", []),
+# Typed records between the states (Command, Question, token offsets); JSON only where a
+# result leaves the executive. ``phrases`` (each span's words) is there for smach_viewer.
+USERDATA = (("instruction", ""), ("tokens", []), ("spans", []), ("phrases", []), ("labels", []), ("scores", []),
             ("actions", []), ("confidences", []), ("rejected", []), ("commands", []), ("done", []),
-            ("error", ""), ("pending", []), ("question", {}), ("dialogue", []), ("failed_answers", 0), ("skipped", []),
-            ("confirmed", False))
+            ("error", ""), ("pending", []), ("question", None), ("dialogue", []), ("failed_answers", 0),
+            ("skipped", []), ("confirmed", False))
 
 
 class Cancel:
@@ -115,19 +116,20 @@ class _Stage(smach.State):
 
 class Split(_Stage):
     def __init__(self, stages, domain, cancel):
-        super().__init__(stages, domain, cancel, "split", ["instruction"], ["tokens", "phrases"])
+        super().__init__(stages, domain, cancel, "split", ["instruction"], ["tokens", "spans", "phrases"])
 
     def run(self, ud):
-        ud.tokens, ud.phrases = self.stages.split(ud.instruction, self.domain)
+        tokens, spans = self.stages.split(ud.instruction, self.domain)
+        ud.tokens, ud.spans, ud.phrases = tokens, spans, [tokens[a:b] for a, b in spans]
         return "split"
 
 
 class Classify(_Stage):
     def __init__(self, stages, domain, cancel):
-        super().__init__(stages, domain, cancel, "classified", ["phrases"], ["labels", "scores"])
+        super().__init__(stages, domain, cancel, "classified", ["instruction", "spans"], ["labels", "scores"])
 
     def run(self, ud):
-        labels, scores = self.stages.classify(ud.phrases, self.domain)
+        labels, scores = self.stages.classify(ud.instruction, ud.spans, self.domain)
         ud.labels, ud.scores = labels, np.asarray(scores, np.float32).tolist()
         return "classified"
 
@@ -144,13 +146,12 @@ class CheckOther(_Stage):
 
 class FillSlots(_Stage):
     def __init__(self, stages, domain, cancel):
-        super().__init__(stages, domain, cancel, "filled", ["phrases", "actions", "confidences"],
+        super().__init__(stages, domain, cancel, "filled", ["instruction", "spans", "actions", "confidences"],
                          ["commands", "pending"])
 
     def run(self, ud):
-        commands = self.stages.fill_slots(ud.phrases, ud.actions, ud.confidences, self.domain)
-        parsed = [c.to_json(digits=None) for c in commands]
-        ud.commands, ud.pending = parsed, list(parsed)  # pending: what Dispatch has still to do
+        commands = self.stages.fill_slots(ud.instruction, ud.spans, ud.actions, ud.confidences, self.domain)
+        ud.commands, ud.pending = commands, list(commands)  # pending: what Dispatch has still to do
         return "filled"
 
 
@@ -181,12 +182,12 @@ class Dispatch(smach.State):
             return Outcome.FAILED.value
 
     def _ask(self, ud, question, pending) -> str:
-        ud.question = asdict(question)
-        ud.pending = [c.to_json(digits=None) for c in pending]
+        ud.question = question
+        ud.pending = list(pending)
         return ASK
 
     def _run(self, ud, done):
-        commands = [Command.from_json(c) for c in ud.pending]
+        commands = list(ud.pending)
         skipped = list(ud.skipped)
         ud.skipped = skipped
         plan = self.dialogue.plan(commands) if self.dialogue and self.dialogue.confirm_plan and not ud.confirmed \
@@ -250,8 +251,7 @@ class Clarify(smach.State):
         return None
 
     def execute(self, ud):
-        question = Question(**{**ud.question, "options": tuple(ud.question.get("options", ()))})
-        pending = [Command.from_json(c) for c in ud.pending]
+        question, pending = ud.question, list(ud.pending)
         failed, rules = int(ud.failed_answers), self.dialogue.rules
         dialogue = list(ud.dialogue)
         ud.dialogue = dialogue
@@ -281,7 +281,7 @@ class Clarify(smach.State):
                 rospy.logwarn("Clarify: could not read the answer %r: %r", preview(answer), exc)
                 result = Answer()
         if result.ask is not None:
-            ud.question = asdict(result.ask)
+            ud.question = result.ask
             return "again"
         if result.pending is None:
             ud.failed_answers = failed + 1
@@ -293,7 +293,7 @@ class Clarify(smach.State):
         ud.skipped = list(ud.skipped) + [f'not done, as you said: "{p}"' for p in result.dropped]
         if question.kind == "plan":
             ud.confirmed = True
-        ud.pending = [c.to_json(digits=None) for c in result.pending]
+        ud.pending = list(result.pending)
         return "answered"
 
 
@@ -336,20 +336,10 @@ def build_state_machine(stages, dispatcher: Dispatcher, inbox: Inbox, cancel: Ca
 
 def _grounding_arena(model: str = ""):
     """The arena ``~arena`` names (default: the model's, or the default arena without one)."""
-    from robot_nlu.nlu.grounding import arena_for
+    from robot_nlu.nlu.opening import arena_for
     arena, note = arena_for(rospy.get_param("~arena", "") or ("" if model else "default"), model)
     rospy.loginfo("gpsr_executive: %s", note)
     return arena
-
-
-def _parse_with(stages, domain: str):
-    """The whole parse through the stages, for answers that are whole commands."""
-    def parse(text: str):
-        _, phrases = stages.split(text, domain)
-        _, scores = stages.classify(phrases, domain)
-        decided = stages.check_other(scores, domain)
-        return stages.fill_slots(phrases, decided.actions, decided.confidences, domain)
-    return parse
 
 
 def _dialogue(stages, domain: Domain, rules, grounder=None):
@@ -366,7 +356,7 @@ def _dialogue(stages, domain: Domain, rules, grounder=None):
     except ConfigError as exc:
         rospy.logfatal("gpsr_executive cannot start: %s", exc)
         raise SystemExit(1)
-    return Dialogue(wording, rules, domain, grounder, _parse_with(stages, domain.name),
+    return Dialogue(wording, rules, domain, grounder, lambda text: parse_through(stages, text, domain.name),
                     bool(rospy.get_param("~confirm", False)))
 
 
@@ -374,17 +364,15 @@ def _stages(mode: str, domain: str, cancel: Cancel):
     """The NLU stages, the domain they parse and the in-process parser's grounder (None
     remote): nlu_server's services or the library."""
     if mode == "in_process":
+        import robot_nlu
         from robot_nlu.nlu.bundle import BundleError
-        from robot_nlu.nlu.parser import Parser
         from robot_nlu.nlu.runtime import tune_for_parsing
         from robot_nlu.paths import model_folder
-        from robot_nlu.ros.stages import LocalStages
         threads = rospy.get_param("~threads", 1)
         tune_for_parsing(threads)
         model = model_folder(rospy.get_param("~model", ""), domain)
         try:
-            parser = Parser.load(model, threads=threads)
-            parser.ground_in(_grounding_arena(model))
+            parser = robot_nlu.open(model, arena=_grounding_arena(model), threads=threads)
         except (BundleError, ConfigError) as exc:
             rospy.logfatal("gpsr_executive cannot start: %s", exc)
             raise SystemExit(1)
@@ -425,7 +413,8 @@ def main():
     def publish(outcome: Outcome, instruction, error, commands=(), done=(), dialogue=()):
         # An accepted instruction is within MAX_CHARS, so it goes whole; anything else, a prefix.
         result_pub.publish(String(data=json.dumps({
-            "outcome": outcome.value, "instruction": preview(instruction, MAX_CHARS), "commands": list(commands),
+            "outcome": outcome.value, "instruction": preview(instruction, MAX_CHARS),
+            "commands": [c.to_json(digits=None) for c in commands],
             "done": list(done), "error": preview(error, MAX_CHARS), "dialogue": list(dialogue)})))
 
     def refuse(instruction: str, reason: str):

@@ -10,6 +10,7 @@ default (``accept_initial_states``) and then takes only the names of the contain
 from __future__ import annotations
 
 import base64
+import dataclasses
 import pickle
 import threading
 
@@ -44,8 +45,11 @@ def smach_msgs_classes() -> dict:
 
 def _bounded(value, depth: int = 0):
     """Userdata as introspection sends it every two seconds: texts cut to an instruction's
-    length, lists to MAX_ITEMS, so that nothing a person said is re-published whole."""
+    length, lists to MAX_ITEMS, so that nothing a person said is re-published whole; our
+    records (Command, Question) as plain dicts, which any viewer unpickles without our code."""
     from robot_nlu.nlu.limits import MAX_CHARS, preview
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        value = dataclasses.asdict(value)
     if isinstance(value, str):
         return preview(value, MAX_CHARS)
     if depth > 4:

@@ -6,16 +6,17 @@ import json
 import rospy
 from std_msgs.msg import String
 
+import robot_nlu
 from robot_nlu.data.yamlfile import ConfigError
 from robot_nlu.nlu.bundle import BundleError
-from robot_nlu.nlu.grounding import arena_for
-from robot_nlu.nlu.parser import Parser
+from robot_nlu.nlu.opening import arena_for
 from robot_nlu.nlu.runtime import limit_malloc_arenas, tune_for_parsing
-from robot_nlu.paths import model_folder
 from robot_nlu.nlu.limits import STOPPING, preview
+from robot_nlu.nlu.stages import LocalStages
+from robot_nlu.paths import model_folder
 from robot_nlu.ros.convert import bounded, bounded_message, parse_handler, safe_parse, too_big
 from robot_nlu.ros.master_watch import watch_master
-from robot_nlu.ros.stages import LocalStages, serve_stages
+from robot_nlu.ros.stages import serve_stages
 from robot_nlu.srv import Parse
 
 
@@ -29,11 +30,11 @@ def main():
     tune_for_parsing(threads)
     models = {domain: model, **extra}
     try:
-        parsers = {d: Parser.load(path, threads=threads) for d, path in models.items()}
         arena = rospy.get_param("~arena", "")  # the robot's semantic map; "none": no grounding
-        for d, p in parsers.items():
-            found, note = arena_for(arena, models[d])
-            p.ground_in(found)
+        parsers = {}
+        for d, path in models.items():
+            found, note = arena_for(arena, path)
+            parsers[d] = robot_nlu.open(path, arena=found, threads=threads)
             rospy.loginfo("robot_nlu: %s slots grounded: %s", d, note)
     except (BundleError, ConfigError) as exc:
         rospy.logfatal("robot_nlu cannot start: %s", exc)

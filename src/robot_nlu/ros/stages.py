@@ -1,98 +1,37 @@
-"""The parser's stages as the executive sees them: in-process (the library) or remote
-(nlu_server's stage services). Both are ``Stages``: they take and return the same plain
-values (phrases as token lists), so the state machine does not care where the NLU runs."""
+"""The parser's stages as the executive sees them: in-process (``nlu.stages.LocalStages``)
+or remote (nlu_server's stage services, ``RemoteStages``). Both take and return the same
+plain values (the instruction's text and its phrases as token offsets), so the state machine
+does not care where the NLU runs; ``serve_stages`` answers the services with the library's."""
 from __future__ import annotations
 
-import threading
-from dataclasses import dataclass
 from typing import Callable, List, Protocol, Sequence, Tuple
 
 import numpy as np
 import rospy
 
 from robot_nlu.data.records import Command
-from robot_nlu.nlu.limits import (STOPPING, check_confidences, check_phrases, check_scores, check_text, check_tokens,
-                                  preview)
-from robot_nlu.nlu.parser import Parser
+from robot_nlu.nlu.limits import STOPPING, check_phrases, check_scores, check_text, preview
+from robot_nlu.nlu.stages import Decisions, LocalStages, phrases_request
 from robot_nlu.ros.convert import bounded, command_to_msg, msg_to_command, too_big
 from robot_nlu.ros.waits import BoundedCalls, Cancelled, service_up, wait_sliced  # noqa: F401 - Cancelled for callers
 from robot_nlu.srv import CheckOther, Classify, FillSlots, Split
 
-
-@dataclass
-class Decisions:
-    actions: list[str]
-    confidences: list[float]
-    rejected: list[bool]
-
-
-Phrases = List[List[str]]
+Offsets = List[Tuple[int, int]]
 
 
 class Stages(Protocol):
-    def split(self, text: str, domain: str = "") -> Tuple[List[str], Phrases]:
-        """The instruction's tokens, and its phrases (one per command) as token lists."""
+    def split(self, text: str, domain: str = "") -> Tuple[List[str], Offsets]:
+        """The instruction's tokens, and its phrases (one per command) as token offsets."""
 
-    def classify(self, phrases: Phrases, domain: str = "") -> Tuple[List[str], np.ndarray]:
+    def classify(self, text: str, offsets: Offsets, domain: str = "") -> Tuple[List[str], np.ndarray]:
         """The labels, and one row of raw detector scores per phrase."""
 
-    def check_other(self, scores, domain: str = "") -> "Decisions":
+    def check_other(self, scores, domain: str = "") -> Decisions:
         """Each phrase's action, or the out-of-domain label, from its raw scores."""
 
-    def fill_slots(self, phrases: Phrases, actions: Sequence[str], confidences: Sequence[float],
+    def fill_slots(self, text: str, offsets: Offsets, actions: Sequence[str], confidences: Sequence[float],
                    domain: str = "") -> List[Command]:
         """The commands, slots tagged and references resolved."""
-
-
-class LocalStages:
-    def __init__(self, parsers: dict[str, Parser], default_domain: str):
-        self.parsers, self.default = parsers, default_domain
-        self.lock = threading.Lock()  # torch modules are shared between service threads
-
-    def parser(self, domain: str = "") -> Parser:
-        domain = (domain or self.default).strip().lower()
-        if domain not in self.parsers:
-            raise ValueError(f"unknown domain {domain!r} (this server has: {', '.join(sorted(self.parsers))})")
-        return self.parsers[domain]
-
-    def split(self, text: str, domain: str = "") -> tuple[list[str], Phrases]:
-        p = self.parser(domain)
-        with self.lock:
-            tokens = p.tokens(text)
-            return tokens, [tokens[a:b] for a, b in p.split(tokens)]
-
-    def classify(self, phrases: Phrases, domain: str = "") -> tuple[list[str], np.ndarray]:
-        p = self.parser(domain)
-        tokens = check_tokens(phrases)  # before the lock: a huge request must not stall others
-        with self.lock:
-            return list(p.domain.labels), p.classify(tokens)
-
-    def check_other(self, scores, domain: str = "") -> Decisions:
-        """``scores``: one row of raw detector scores per phrase (or the rows flattened)."""
-        p = self.parser(domain)
-        n = len(p.domain.labels)
-        flat = np.asarray(scores, np.float64).ravel()
-        check_scores(flat.tolist(), len(flat) // n if n else 0, n)
-        scores = flat.astype(np.float32).reshape(-1, n)
-        with self.lock:
-            d = p.check_other(scores)
-        return Decisions([x.action for x in d], [x.confidence for x in d], [x.rejected for x in d])
-
-    def fill_slots(self, phrases: Phrases, actions: Sequence[str], confidences: Sequence[float],
-                   domain: str = "") -> list[Command]:
-        tokens = check_tokens(phrases)
-        check_confidences(confidences)
-        if not (len(phrases) == len(actions) == len(confidences)):
-            raise ValueError(f"{len(phrases)} phrases, {len(actions)} actions and {len(confidences)} "
-                             "confidences: one of each per phrase")
-        p = self.parser(domain)
-        with self.lock:
-            return p.build_commands(tokens, actions, confidences)
-
-    def parse(self, text: str, domain: str = "") -> list[Command]:
-        p = self.parser(domain)
-        with self.lock:
-            return p.parse(text)
 
 
 class RemoteStages:
@@ -145,21 +84,38 @@ class RemoteStages:
 
     def split(self, text, domain=""):
         r = self._call("split", text=text, domain=domain)
-        return list(r.tokens), [p.split() for p in r.phrases]
+        return list(r.tokens), list(zip(map(int, r.starts), map(int, r.ends)))
 
-    def classify(self, phrases, domain=""):
-        r = self._call("classify", phrases=[" ".join(p) for p in phrases], domain=domain)
-        return list(r.labels), np.asarray(r.scores, np.float32).reshape(len(phrases), len(r.labels))
+    def classify(self, text, offsets, domain=""):
+        r = self._call("classify", text=text, domain=domain, **_offsets(offsets))
+        return list(r.labels), np.asarray(r.scores, np.float32).reshape(len(offsets), len(r.labels))
 
     def check_other(self, scores, domain=""):
         scores = np.asarray(scores, np.float32)
         r = self._call("check_other", scores=scores.ravel().tolist(), phrases=len(scores), domain=domain)
         return Decisions(list(r.actions), list(r.confidences), list(r.rejected))
 
-    def fill_slots(self, phrases, actions, confidences, domain=""):
-        r = self._call("fill_slots", phrases=[" ".join(p) for p in phrases], actions=list(actions),
-                       confidences=list(confidences), domain=domain)
+    def fill_slots(self, text, offsets, actions, confidences, domain=""):
+        r = self._call("fill_slots", text=text, actions=list(actions), confidences=list(confidences),
+                       domain=domain, **_offsets(offsets))
         return [msg_to_command(c) for c in r.commands]
+
+
+def _offsets(offsets: Offsets) -> dict:
+    return {"starts": [int(a) for a, _ in offsets], "ends": [int(b) for _, b in offsets]}
+
+
+def _request_spans(req) -> tuple[str, Offsets]:
+    """(text, offsets) a Classify or FillSlots request asks about: its text and spans, or in
+    the older form its phrases read as the whole instruction."""
+    if not req.text:
+        return phrases_request(check_phrases(req.phrases))
+    refused = check_text(req.text)
+    if refused:
+        raise ValueError(refused)
+    if len(req.starts) != len(req.ends):
+        raise ValueError(f"{len(req.starts)} starts and {len(req.ends)} ends: one of each per phrase")
+    return req.text, list(zip(map(int, req.starts), map(int, req.ends)))
 
 
 def serve_stages(stages: LocalStages):
@@ -187,11 +143,11 @@ def serve_stages(stages: LocalStages):
         refused = check_text(req.text)
         if refused:
             raise ValueError(refused)
-        tokens, phrases = stages.split(req.text, req.domain)
-        return {"tokens": tokens, "phrases": [" ".join(p) for p in phrases]}
+        tokens, offsets = stages.split(req.text, req.domain)
+        return {"tokens": tokens, "phrases": [" ".join(tokens[a:b]) for a, b in offsets], **_offsets(offsets)}
 
     def classify(req):
-        labels, scores = stages.classify(check_phrases(req.phrases), req.domain)
+        labels, scores = stages.classify(*_request_spans(req), req.domain)
         return {"labels": labels, "scores": scores.ravel().tolist()}
 
     def check_other(req):
@@ -201,11 +157,11 @@ def serve_stages(stages: LocalStages):
         return {"actions": d.actions, "confidences": d.confidences, "rejected": d.rejected}
 
     def fill_slots(req):
-        cmds = stages.fill_slots(check_phrases(req.phrases), list(req.actions), list(req.confidences), req.domain)
+        cmds = stages.fill_slots(*_request_spans(req), list(req.actions), list(req.confidences), req.domain)
         return {"commands": [command_to_msg(c) for c in cmds]}
 
     return [
-        rospy.Service("~split", bounded(Split), guarded(split, SplitResponse, {"tokens": [], "phrases": []})),
+        rospy.Service("~split", bounded(Split), guarded(split, SplitResponse, {"tokens": [], "phrases": [], "starts": [], "ends": []})),
         rospy.Service("~classify", bounded(Classify), guarded(classify, ClassifyResponse, {"labels": [], "scores": []})),
         rospy.Service("~check_other", bounded(CheckOther), guarded(check_other, CheckOtherResponse,
                                                           {"actions": [], "confidences": [], "rejected": []})),
