@@ -9,12 +9,13 @@ import rospy
 from roshelpers import Executive, send_container_init, stop
 from std_msgs.msg import Empty, String
 
-from robot_nlu.nlu.parser import Parser
+import robot_nlu
 from robot_nlu.paths import models_dir, package_root
 from robot_nlu.ros.executive import STATES
 from robot_nlu.ros.introspection import MD5
 from robot_nlu.ros.master import start_nlu_server
-from robot_nlu.ros.stages import LocalStages, RemoteStages
+from robot_nlu.nlu.stages import LocalStages
+from robot_nlu.ros.stages import RemoteStages
 
 SCRIPTS = package_root() / "scripts"
 MODEL = models_dir() / "gpsr"
@@ -118,17 +119,17 @@ def test_stages_local_and_remote_give_what_parser_parse_gives(loop):
     from robot_nlu.data.arena import load_arena
     from robot_nlu.nlu.runtime import tune_for_parsing
     tune_for_parsing(1)  # as nlu_server runs: the same kernels, so the same floating point
-    parser = Parser.load(MODEL).ground_in(load_arena("default"))  # nlu_server grounds in the model's arena
+    parser = robot_nlu.open(MODEL).ground_in(load_arena("default"))  # nlu_server grounds in the model's arena
     local = LocalStages({"gpsr": parser}, "gpsr")
     remote = RemoteStages("/nlu_exec", timeout=10)
     for text in ["go to the kitchen, find the milk and bring it to me", "meet sophia at the sofa and guide her",
                  "turn off the radio and follow me"]:
         results = []
         for stages in (local, remote):
-            _, phrases = stages.split(text)
-            _, scores = stages.classify(phrases)
+            _, offsets = stages.split(text)
+            _, scores = stages.classify(text, offsets)
             d = stages.check_other(scores)
-            results.append(([c.to_json() for c in stages.fill_slots(phrases, d.actions, d.confidences)],
+            results.append(([c.to_json() for c in stages.fill_slots(text, offsets, d.actions, d.confidences)],
                             np.round(scores, 3).tolist()))
         assert results[0] == results[1], text
         assert results[0][0] == [c.to_json() for c in parser.parse(text)], text

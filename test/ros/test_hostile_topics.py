@@ -84,7 +84,8 @@ def test_a_panic_in_native_code_is_an_error_answer_not_a_dead_handler():
 
 
 def test_stage_services_answer_a_panic_and_serve_the_next_request(ros_node, tiny):
-    from robot_nlu.ros.stages import LocalStages, serve_stages
+    from robot_nlu.nlu.stages import LocalStages
+    from robot_nlu.ros.stages import serve_stages
     _, _, parser = tiny
     panic = rust_panic()
 

@@ -79,6 +79,12 @@ def _stage_proxies():
     ("check_other", {"scores": [0.0] * 440, "phrases": 40}, "phrases must be"),
     ("fill_slots", {"phrases": ["find the milk"], "actions": ["find"], "confidences": [float("inf")]}, "finite"),
     ("fill_slots", {"phrases": ["find the milk"], "actions": ["find"], "confidences": [7.0]}, "between 0 and 1"),
+    ("classify", {"text": "find the milk", "starts": [0] * 40, "ends": [1] * 40}, "too many phrases"),
+    ("classify", {"text": "find the milk", "starts": [0, 1], "ends": [2]}, "one of each per phrase"),
+    ("classify", {"text": "find the milk", "starts": [2], "ends": [9]}, "is not a phrase"),
+    ("classify", {"text": "milk " * 160, "starts": [0], "ends": [1]}, "too long"),
+    ("fill_slots", {"text": "find the milk", "starts": [0, 1], "ends": [2, 3], "actions": ["find", "find"],
+                    "confidences": [1.0, 1.0]}, "overlaps"),
 ])
 def test_oversized_and_non_finite_stage_requests_are_refused_before_any_work(server, service, request_, message):
     proxy = _stage_proxies()[service]

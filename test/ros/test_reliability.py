@@ -169,3 +169,36 @@ def test_nodes_register_again_with_a_restarted_master(tiny, tmp_path):
             p.wait(10)
         m.terminate()
         m.wait(10)
+
+
+def test_stage_answers_are_the_requests_own_also_across_a_server_restart(tiny, ros_env, ros_node):
+    from robot_nlu.srv import Classify, FillSlots, Split
+    folder, _, parser = tiny
+    text = "go to the kitchen, find the milk and bring it to me"
+
+    def proxies():
+        rospy.wait_for_service("/nlu_restart/fill_slots", timeout=60)
+        return {name: rospy.ServiceProxy(f"/nlu_restart/{name}", srv)
+                for name, srv in (("split", Split), ("classify", Classify), ("fill_slots", FillSlots))}
+    proc = start_nlu_server(ros_env, folder, "__name:=nlu_restart")
+    try:
+        first = proxies()
+        split = first["split"](text=text, domain="")
+        spans = {"text": text, "starts": split.starts, "ends": split.ends, "domain": ""}
+        scores = first["classify"](**spans).scores
+        for other in TEXTS:               # other instructions between the stages change nothing
+            first["split"](text=other, domain="")
+        assert first["classify"](**spans).scores == scores
+    finally:
+        proc.terminate()
+        proc.wait(10)
+    proc = start_nlu_server(ros_env, folder, "__name:=nlu_restart")   # Split asked of the one before
+    try:
+        again = proxies()
+        assert again["classify"](**spans).scores == scores
+        actions = [c.action for c in parser.parse(text)]
+        filled = again["fill_slots"](actions=actions, confidences=[1.0] * len(actions), **spans)
+        assert filled.ok and _answer(filled) == _expected(parser, text)
+    finally:
+        proc.terminate()
+        proc.wait(10)

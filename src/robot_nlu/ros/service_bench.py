@@ -149,15 +149,25 @@ def hostile_requests(rng: random.Random, labels: int, text: Callable[[], str]) -
         return [text() for _ in range(rng.randint(0, 6))]
     n = rng.randint(0, 5) if rng.random() < 0.9 else rng.choice([40, 10_000])
     scores = [_hostile_number(rng) for _ in range(n * labels + rng.choice([0, 0, 0, 1, -1]) if n else 0)]
-    ph = phrases()
+    def offsets(k: int) -> list[int]:
+        return [rng.choice([0, 1, 2, 3, 5, 149, 150, 10_000, 2**32 - 1]) for _ in range(k)]
+
+    def phrases_or_spans() -> dict:
+        """The older form (phrases alone) or the text with its spans, a spans' count or bounds wrong."""
+        if rng.random() < 0.5:
+            return {"phrases": phrases()}
+        k = rng.randint(0, 6) if rng.random() < 0.95 else rng.choice([40, 10_000])
+        return {"text": text() or "go to the kitchen", "starts": offsets(k),
+                "ends": offsets(max(0, k + rng.choice([0, 0, 0, 1, -1])))}
+    asked = phrases_or_spans()
+    k = len(asked.get("phrases", asked.get("starts", [])))
     return {
         "parse": {"text": text(), "domain": rng.choice(["", "", "gpsr", "klingon", "\x00"])},
         "split": {"text": text(), "domain": ""},
-        "classify": {"phrases": ph, "domain": ""},
+        "classify": {**phrases_or_spans(), "domain": ""},
         "check_other": {"scores": scores, "phrases": max(0, n + rng.choice([0, 0, 1, -1])), "domain": ""},
-        "fill_slots": {"phrases": ph, "actions": [rng.choice(["motion", "find", "other", "MOTION", ""])
-                                                  for _ in ph],
-                       "confidences": [_hostile_number(rng) for _ in ph], "domain": ""},
+        "fill_slots": {**asked, "actions": [rng.choice(["motion", "find", "other", "MOTION", ""]) for _ in range(k)],
+                       "confidences": [_hostile_number(rng) for _ in range(k)], "domain": ""},
     }
 
 
