@@ -35,7 +35,7 @@ The rules, in the order they apply:
    every frame that holds a verb besides the mapping's ``glue`` words ("i lost my ring in the
    living room", "and clean the mirror") is an ``other`` phrase too; its noun groups (by HuRIC's
    POS tags; a place after a preposition) are its mention candidates (``context_mentions``).
-8. Referents of pronouns ("it", "them", "there", ...) are filled by ``nlu.references.resolve``,
+8. Referents of pronouns ("it", "them", "there", ...) are filled by ``data.references.resolve``,
    the parser's own resolution, over earlier slots and mentions.
 """
 from __future__ import annotations
@@ -49,8 +49,8 @@ from typing import Optional
 from robot_nlu.data import yamlfile
 from robot_nlu.data.domain import Domain, load_domain
 from robot_nlu.data.records import Command, Instruction, Slot
+from robot_nlu.data.references import resolve
 from robot_nlu.data.text import normalize, tokenize
-from robot_nlu.nlu.references import resolve
 from robot_nlu.paths import config_dir
 
 # Elements made only of these words name the robot itself.
