@@ -4,6 +4,7 @@ import pytest
 
 from robot_nlu.nlu.embeddings import UNK, Embeddings, Vocabulary, char_vocabulary, load_embeddings, load_glove
 from robot_nlu.nlu.features import Featurizer
+from robot_nlu.nlu.models import Batch
 from robot_nlu.training import word_vectors as et
 
 SENTENCES = [s.split() for s in [
@@ -28,7 +29,7 @@ def test_glove_loads_offline_with_cap_and_extra_words():
 def test_oov_words_keep_their_characters_and_a_flag():
     emb = load_glove(cap=1000)
     feat = Featurizer(Vocabulary.build(["go", "to", "the"]), emb.vocab, char_vocabulary())
-    b = feat.batch([["go", "to", "zorblax"], ["go", "to", "qwimby"]])
+    b = Batch.of(feat, [["go", "to", "zorblax"], ["go", "to", "qwimby"]])
     assert b.pre[0, 2] == 0 and b.pre[1, 2] == 0               # not in the table: flagged by id 0
     assert b.words[0, 2] == b.words[1, 2]                      # same <unk> learned id...
     assert not np.array_equal(b.chars[0, 2].numpy(), b.chars[1, 2].numpy())  # ...but distinct characters

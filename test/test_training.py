@@ -11,7 +11,7 @@ from robot_nlu.data.records import Command, Instruction, Slot
 from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary
 from robot_nlu.nlu.encoder_config import TransformerConfig
 from robot_nlu.nlu.features import Featurizer
-from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, Tagger
+from robot_nlu.nlu.models import ActionDetector, Batch, Encoder, EncoderConfig, Tagger
 from robot_nlu.nlu.parser import REFERRED_LATER, detector_phrases
 from robot_nlu.paths import config_dir, models_dir
 from robot_nlu.training.config import SETTINGS, DataConfig, EmbeddingsConfig, TrainConfig, TrainingConfig
@@ -103,7 +103,7 @@ def _encoder(feat):
 def test_detector_and_tagger_each_score_a_batch_against_its_gold():
     torch.manual_seed(0)
     feat = _featurizer()
-    batch = feat.batch([["go", "to", "the", "kitchen"], ["find", "the", "milk"]])
+    batch = Batch.of(feat, [["go", "to", "the", "kitchen"], ["find", "the", "milk"]])
     detector = ActionDetector(_encoder(feat), 3).eval()  # no dropout: the same scores twice
     labels = torch.tensor([0, 2])
     assert torch.allclose(detector.loss(batch, labels), torch.nn.functional.cross_entropy(detector(batch), labels))

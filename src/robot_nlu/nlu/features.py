@@ -72,9 +72,3 @@ class Featurizer:
             drop = (rng.random(words.shape) < word_dropout) & (words > 1)
             words[drop] = unk
         return Features(words, pre, chars, np.array(lengths, np.int64), sequences)
-
-    def batch(self, sequences: Sequence[Sequence[str]], word_dropout: float = 0.0,
-              rng: Optional[np.random.Generator] = None):
-        """The same as torch tensors (``models.Batch``), for training."""
-        from robot_nlu.nlu.models import Batch
-        return Batch.from_features(self.features(sequences, word_dropout, rng))

@@ -19,7 +19,7 @@ from torch.nn.utils.rnn import pack_padded_sequence, pad_packed_sequence
 
 from robot_nlu.nlu.decoding import best_paths, iob_transitions
 from robot_nlu.nlu.encoder_config import CELL_NAMES, EncoderConfig
-from robot_nlu.nlu.features import Features
+from robot_nlu.nlu.features import Features, Featurizer
 
 CELLS = dict(zip(CELL_NAMES, (nn.RNN, nn.LSTM, nn.GRU)))
 
@@ -39,6 +39,12 @@ class Batch:
         mask = torch.arange(f.words.shape[1])[None, :] < lengths[:, None]
         return cls(torch.from_numpy(f.words), torch.from_numpy(f.pre), torch.from_numpy(f.chars), lengths, mask,
                    f.tokens)
+
+    @classmethod
+    def of(cls, featurizer: Featurizer, sequences: Sequence[Sequence[str]], word_dropout: float = 0.0,
+           rng: Optional[np.random.Generator] = None) -> "Batch":
+        """``featurizer.features`` of ``sequences`` as tensors, for training."""
+        return cls.from_features(featurizer.features(sequences, word_dropout, rng))
 
 
 def frozen_table(vectors: Optional[np.ndarray]) -> Optional[nn.Embedding]:

@@ -20,7 +20,8 @@ from robot_nlu.data.domain import load_domain
 from robot_nlu.nlu.decoding import best_paths, iob_path, span_paths
 from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary, load_embeddings
 from robot_nlu.nlu.features import Featurizer
-from robot_nlu.nlu.models import ActionDetector, Encoder, EncoderConfig, JointModel, Tagger, frozen_table, param_group
+from robot_nlu.nlu.models import (ActionDetector, Batch, Encoder, EncoderConfig, JointModel, Tagger, frozen_table,
+                                  param_group)
 from robot_nlu.nlu.parser import REFERRED_LATER, SHARED, SPLIT_TAGS
 from robot_nlu.training.config import TrainConfig, TrainingConfig
 from robot_nlu.training.examples import (JointExample, PhraseExample, joint_examples, make_splits, phrase_examples,
@@ -98,7 +99,7 @@ def _gold_tensor(seqs):
 def _decode_all(model: Tagger, feat: Featurizer, seqs, size=256):
     out = []
     for i in range(0, len(seqs), size):
-        out += model.decode(feat.batch(seqs[i:i + size]))
+        out += model.decode(Batch.of(feat, seqs[i:i + size]))
     return out
 
 
@@ -109,7 +110,7 @@ def _share_right(predicted: Sequence, gold: Sequence) -> float:
 def _detector_scores(model: ActionDetector, feat: Featurizer, seqs, size=512) -> np.ndarray:
     """The detector's raw scores for each token sequence, one row per sequence."""
     with torch.inference_mode():
-        parts = [model(feat.batch(seqs[i:i + size])).numpy() for i in range(0, len(seqs), size)]
+        parts = [model(Batch.of(feat, seqs[i:i + size])).numpy() for i in range(0, len(seqs), size)]
     return np.concatenate(parts) if parts else np.zeros((0, 1))
 
 
@@ -158,7 +159,7 @@ class Trainer:
         return fit(name, model, train_ex, loss, score, tcfg, self.cfg.seed, self.progress)
 
     def _batch(self, seqs, training: bool):
-        return self.feat.batch(seqs, self.tcfg.word_dropout if training else 0.0, self.rng)
+        return Batch.of(self.feat, seqs, self.tcfg.word_dropout if training else 0.0, self.rng)
 
     # The loss functions ``fit`` calls: every model scores itself against its gold the same way.
     def _tag_loss(self, model: Tagger, chunk, training: bool):
@@ -228,7 +229,7 @@ class Trainer:
         with torch.inference_mode():
             for i in range(0, len(examples), size):
                 chunk = examples[i:i + size]
-                b = self.feat.batch([e.tokens for e in chunk])
+                b = Batch.of(self.feat, [e.tokens for e in chunk])
                 out = model(b)
                 spans = [(j, a, e_) for j, e in enumerate(chunk) for a, e_ in e.spans]
                 em_split, em_slots, actions = model.heads(out, spans)
