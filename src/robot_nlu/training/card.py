@@ -3,11 +3,9 @@ from __future__ import annotations
 
 import json
 from dataclasses import asdict
-from typing import TYPE_CHECKING
 
-if TYPE_CHECKING:  # train.py imports this module
-    from robot_nlu.training.config import TrainConfig
-    from robot_nlu.training.train import TrainMetrics
+from robot_nlu.training.config import TrainConfig
+from robot_nlu.training.scores import TrainMetrics
 
 ARCHITECTURE_WORDS = {"joint": "one encoder over the instruction, three heads",
                       "separate": "the paper's splitter, detector and tagger networks"}

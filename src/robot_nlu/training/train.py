@@ -3,47 +3,24 @@ measure, and save everything with its config, versions and metrics card."""
 from __future__ import annotations
 
 import time
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict
 from pathlib import Path
 from typing import Optional
 
 import numpy as np
 
 from robot_nlu.evaluation.harness import evaluate_parser
-from robot_nlu.evaluation.metrics import Metrics
 from robot_nlu.nlu.bundle import Provenance, check_output_folder, save
 from robot_nlu.nlu.inference import from_modules, joint_from_module
 from robot_nlu.nlu.parser import Parser
 from robot_nlu.nlu.rejection import METHODS, OtherRejector
 from robot_nlu.training.card import render_card
 from robot_nlu.training.config import TrainConfig
+from robot_nlu.training.scores import RejectionScore, TrainMetrics
 from robot_nlu.training.trainer import Trainer
 
 # metrics.json keeps this many failing instructions per set; the card and the CLI never list more.
 STORED_FAILURES = 20
-
-
-@dataclass(frozen=True)
-class RejectionScore:
-    accuracy: float
-    other_recall: Optional[float]    # None: no out-of-domain phrase to reject
-    inside_kept: Optional[float]     # None: no in-domain phrase to keep
-
-
-@dataclass(frozen=True)
-class TrainMetrics:
-    """What training measured: its cost, the data sizes, the other-check methods on generated
-    test phrases, and the end-to-end scores per gold set."""
-    train_seconds: float
-    embeddings_load_seconds: float
-    sizes: dict[str, int]
-    rejection: dict[str, RejectionScore]
-    sets: dict[str, Metrics]
-    rejection_method: str
-
-    def to_json(self, failures: Optional[int] = None) -> dict:
-        """As the bundle's metrics.json carries it."""
-        return {**asdict(replace(self, sets={})), "sets": {k: m.to_json(failures) for k, m in self.sets.items()}}
 
 
 def train(cfg: TrainConfig, out_dir: str | Path, splits: Optional[dict] = None, progress: bool = True,
