@@ -11,7 +11,8 @@ import pytest
 from robot_nlu import cli
 from robot_nlu.data.arena import load_arena
 from robot_nlu.data.yamlfile import ConfigError
-from robot_nlu.evaluation import bench
+from robot_nlu.evaluation.hostile import check_parse_output
+from robot_nlu.experiments.hostile import STRICT_ENV, UTF8_ENV, bench_hostile
 from robot_nlu.nlu.lines import parse_line
 from robot_nlu.paths import config_dir, models_dir
 from robot_nlu.training.config import TrainConfig
@@ -76,7 +77,7 @@ def test_a_line_the_parser_fails_on_keeps_its_line(monkeypatch, capsys):
     assert parse_line(Flaky(), "fine")[1] == {"text": "fine", "commands": []}
 
 
-@pytest.mark.parametrize("env", [bench.STRICT_ENV, bench.UTF8_ENV], ids=["strict", "c_utf8"])
+@pytest.mark.parametrize("env", [STRICT_ENV, UTF8_ENV], ids=["strict", "c_utf8"])
 def test_output_is_utf8_json_whatever_the_locale(env, tmp_path):
     data = b"go to the k\xc3\xbcche\n\xff\xfe\nbring me a \xe2\x98\x95 coke\n" * 2
     src = tmp_path / "in.txt"
@@ -86,7 +87,7 @@ def test_output_is_utf8_json_whatever_the_locale(env, tmp_path):
                              input=how["input"], capture_output=True, timeout=120,
                              env={**os.environ, **env})
         assert run.returncode == 0 and b"Traceback" not in run.stderr, run.stderr
-        check = bench.check_parse_output(data.split(b"\n")[:-1], run.stdout)
+        check = check_parse_output(data.split(b"\n")[:-1], run.stdout)
         assert check["one_line_per_input"] and check["invalid_utf8"] == check["text_mismatch"] == 0, check
         assert "k\u00fcche" in run.stdout.decode("utf-8") and "\u2615" in run.stdout.decode("utf-8")
 
@@ -216,7 +217,7 @@ def test_train_overrides_on_the_command_line_are_checked_too(capsys):
 
 def test_hostile_lines_through_parse_file_and_stdin():
     # The `bench hostile` run, smaller: the same checks on 400 lines of a fixed seed.
-    result = bench.bench_hostile(GPSR, count=400, seed=7)
+    result = bench_hostile(GPSR, count=400, seed=7)
     assert sum(result["kinds"].values()) == 400 and all(result["kinds"].values())
     for how in ("input_file", "stdin"):
         r = result[how]

@@ -11,11 +11,11 @@ import pytest
 
 from robot_nlu import cli
 from robot_nlu.data.domain import load_domain
-from robot_nlu.evaluation.devsets import default_sets
 from robot_nlu.nlu.bundle import FILES, FORMAT, TRANSFORMER_FILES, BundleError
 from robot_nlu.nlu.decoding import iob_transitions, viterbi, viterbi_one_run_per_slot
 from robot_nlu.nlu.parser import Parser, slots_from_tags
 from robot_nlu.paths import data_dir
+from robot_nlu.training.heldout import default_sets
 
 
 def test_tiny_model_learns_well_above_chance(tiny):

@@ -3,7 +3,7 @@ import json
 
 import pytest
 
-from robot_nlu.evaluation.report import Size, run_report
+from robot_nlu.experiments.report import Size, run_report
 
 # Smaller than the CLI's quick mode: this checks the report's shape, not the models' scores.
 TINY = Size(train=150, dev=40, test=60, hidden=16, epochs=1, repeats=1, w2v_generated=500, lr=0.01, w2v_epochs=1)

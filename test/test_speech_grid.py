@@ -2,7 +2,8 @@
 import numpy as np
 import pytest
 
-from robot_nlu.evaluation.speech_grid import SAMPLE_RATE, Recogniser, degrade, table
+from robot_nlu.experiments.speech_grid import Recogniser, degrade, table
+from robot_nlu.experiments.synthetic_speech import SAMPLE_RATE
 from robot_nlu.speech.prompts import command_prompt
 
 

@@ -114,10 +114,10 @@ def _score_table(sets: dict) -> str:
 
 def cmd_evaluate(args) -> int:
     from robot_nlu.data.records import read_jsonl
-    from robot_nlu.evaluation.devsets import default_sets
     from robot_nlu.evaluation.harness import evaluate_parser, evaluate_parser_by_label
     from robot_nlu.nlu.parser import Parser
     from robot_nlu.nlu.runtime import tune_for_parsing
+    from robot_nlu.training.heldout import default_sets
     tune_for_parsing(1)
     parser = Parser.load(args.model)
     if args.gold:
@@ -202,7 +202,7 @@ def cmd_parse(args) -> int:
 
 
 def _speech_grid(args) -> dict:
-    from robot_nlu.evaluation import speech_grid
+    from robot_nlu.experiments import speech_grid
     from robot_nlu.paths import data_dir
     gold = args.gold or [str(data_dir() / "gpsr_dev.jsonl"), str(data_dir() / "fbm3_huric_rockin1.jsonl")]
     settings = [speech_grid.Recogniser.parse(a) for a in args.asr]
@@ -220,43 +220,51 @@ def _speech_grid(args) -> dict:
 
 
 def cmd_bench(args) -> int:
-    from robot_nlu.evaluation import bench
+    from robot_nlu.experiments.runs import beside, print_json
     count = args.count or {"hostile": 10000, "hostile-ros": 2000, "competition": 1000}.get(args.what, 100000)
     seed = 0 if args.seed is None else args.seed
     if args.what == "dialogue":
         from robot_nlu.ros.dialogue_bench import bench_dialogue
         result = bench_dialogue(args.model or _default_model("gpsr"), (args.gold or [None])[0])
     elif args.what == "competition":
-        result = bench.bench_competition(args.model or _default_model("gpsr"), count, args.seed, args.arena)
+        from robot_nlu.experiments.competition import bench_competition
+        result = bench_competition(args.model or _default_model("gpsr"), count, args.seed, args.arena)
     elif args.what == "generator":
-        result = bench.bench_generator(count, args.domain)
+        from robot_nlu.experiments.generator import bench_generator
+        result = bench_generator(count, args.domain)
     elif args.what == "hostile":
-        result = bench.bench_hostile(args.model or _default_model(args.domain), count, seed)
+        from robot_nlu.experiments.hostile import bench_hostile
+        result = bench_hostile(args.model or _default_model(args.domain), count, seed)
     elif args.what == "latency":
-        result = bench.bench_latency(args.model or _default_model(args.domain), args.repeats, args.threads,
-                                     peers=args.peers, backend=args.backend)
+        from robot_nlu.experiments.latency import bench_latency, latency_card
+        result = bench_latency(args.model or _default_model(args.domain), args.repeats, args.threads,
+                               peers=args.peers, backend=args.backend)
         if args.card:
             from robot_nlu.nlu.bundle import write_card_section
-            write_card_section(result["model"], "Speed and size", bench.latency_card(result))
+            write_card_section(result["model"], "Speed and size", latency_card(result))
         if args.beside:
-            result = {"models": {result["model"]: result, **bench.beside("latency", args.beside, args.repeats, (
+            result = {"models": {result["model"]: result, **beside("latency", args.beside, args.repeats, (
                 "--threads", str(args.threads), "--backend", args.backend, *(["--card"] if args.card else [])))}}
     elif args.what == "draws":
         if not args.config:
             raise SystemExit("bench draws needs --config (a training config, e.g. config/train/gpsr.yaml)")
-        result = bench.bench_draws(args.config, args.seeds, keep=args.keep)
+        from robot_nlu.experiments.draws import bench_draws
+        result = bench_draws(args.config, args.seeds, keep=args.keep)
     elif args.what == "int8":
-        result = bench.bench_int8(args.repeats)
+        from robot_nlu.experiments.int8 import bench_int8
+        result = bench_int8(args.repeats)
     elif args.what == "split":
-        result = bench.bench_split(args.model or _default_model(args.domain), args.gold or [])
+        from robot_nlu.experiments.split import bench_split
+        result = bench_split(args.model or _default_model(args.domain), args.gold or [])
     elif args.what == "speech":
-        result = bench.bench_speech(args.gold or [], {"gpsr": _default_model("gpsr"), "fbm3": _default_model("fbm3")},
-                                    limit=args.limit, engine=args.engine)
+        from robot_nlu.experiments.speech import bench_speech
+        result = bench_speech(args.gold or [], {"gpsr": _default_model("gpsr"), "fbm3": _default_model("fbm3")},
+                              limit=args.limit, engine=args.engine)
     elif args.what == "speech-grid":
         result = _speech_grid(args)
     elif args.what == "vad":
         from robot_nlu.data.records import read_jsonl
-        from robot_nlu.evaluation.vad_bench import bench_vad
+        from robot_nlu.experiments.vad import bench_vad
         from robot_nlu.paths import data_dir
         gold = read_jsonl(args.gold[0] if args.gold else data_dir() / "gpsr_dev.jsonl")[: args.limit or 12]
         result = bench_vad([g.text for g in gold])
@@ -264,8 +272,8 @@ def cmd_bench(args) -> int:
         from robot_nlu.ros.service_bench import bench_hostile_services
         result = bench_hostile_services(args.model or _default_model(args.domain), count, seed)
     elif args.what == "parse-soak":
-        result = bench.bench_parse_soak(args.model or _default_model(args.domain), args.minutes * 60,
-                                        args.warmup, seed)
+        from robot_nlu.experiments.parse_soak import bench_parse_soak
+        result = bench_parse_soak(args.model or _default_model(args.domain), args.minutes * 60, args.warmup, seed)
         print(f"RSS growth after warm-up: {result['rss_growth_mb']:+.1f} MB "
               f"(max {result['rss_growth_max_mb']:+.1f} MB) over {result['parses']} distinct parses "
               f"in {args.minutes:g} min", file=sys.stderr)
@@ -276,8 +284,8 @@ def cmd_bench(args) -> int:
         from robot_nlu.ros.service_bench import bench_ros
         result = bench_ros(args.model or _default_model(args.domain), args.repeats)
         if args.beside:
-            result = {"models": {result["model"]: result, **bench.beside("ros", args.beside, args.repeats)}}
-    bench.print_json(result, args.json)
+            result = {"models": {result["model"]: result, **beside("ros", args.beside, args.repeats)}}
+    print_json(result, args.json)
     return 0
 
 
@@ -303,7 +311,7 @@ def cmd_embeddings(args) -> int:
     for kind, path in [("onehot", None), ("glove", None)] + [("file", p) for p in args.paths or []]:
         emb, seconds = et.timed_load(kind, path)
         rows[path or kind] = {"load_seconds": round(seconds, 3), **et.intrinsic(emb)}
-    from robot_nlu.evaluation.bench import print_json
+    from robot_nlu.experiments.runs import print_json
     print_json(rows, args.json)
     return 0
 
@@ -322,7 +330,7 @@ def cmd_fbm3(args) -> int:
 
 
 def cmd_report(args) -> int:
-    from robot_nlu.evaluation.report import rerun_peers, run_report
+    from robot_nlu.experiments.report import rerun_peers, run_report
     out = args.out or ("reports/quick" if not args.full else "reports")
     if args.peers_only:
         results = rerun_peers(out, tuple(args.domains), command="python -m robot_nlu " + " ".join(sys.argv[1:]))

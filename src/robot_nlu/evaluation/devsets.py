@@ -1,14 +1,9 @@
-"""The development sets ``evaluate`` scores a bundle on by default: real commands and
-generated commands from templates the bundle never saw, so that one run measures
-generalisation rather than memory."""
+"""The real development sets, never trained on: what training scores a bundle on by default,
+and what ``evaluate`` scores it on beside the bundle's held-out templates
+(training.heldout)."""
 from __future__ import annotations
 
-from pathlib import Path
-
-from robot_nlu.data.arena import load_arena
 from robot_nlu.data.domain import Domain
-from robot_nlu.data.generator.dataset import heldout_templates_traced
-from robot_nlu.data.generator.grammar import load_grammar
 from robot_nlu.data.huric import load_huric
 from robot_nlu.data.records import Instruction, read_jsonl
 from robot_nlu.paths import data_dir
@@ -24,26 +19,3 @@ def real_dev_sets(domain: Domain) -> dict[str, list[Instruction]]:
     if domain.name == "fbm3":
         return {"huric_rockin1": read_jsonl(data / "fbm3_huric_rockin1.jsonl")}
     return {}
-
-
-def heldout_templates(train_config: dict, domain: Domain) -> list[tuple[Instruction, list[str]]]:
-    """The held-out-template test split of a bundle's training config, generated again (with
-    today's grammar: if the grammar changed since training, so did the held-out templates),
-    each instruction with the template id of each of its commands."""
-    from robot_nlu.nlu.bundle import BundleError
-    from robot_nlu.training.config import TrainConfig
-    from robot_nlu.training.examples import dataset_config
-    try:
-        cfg = TrainConfig.from_dict(train_config)
-    except (KeyError, TypeError) as exc:
-        raise BundleError(f"the bundle's training config cannot be read back ({exc}); score it with --gold") from None
-    return heldout_templates_traced(load_grammar(domain), load_arena(cfg.arena), dataset_config(cfg))
-
-
-def default_sets(model: str | Path, domain: Domain) -> tuple[dict[str, list[Instruction]], dict[str, list]]:
-    """The sets ``evaluate`` scores by default, and for the generated one the template ids of
-    each instruction's commands (set name -> one list per instruction)."""
-    from robot_nlu.nlu.bundle import train_config
-    traced = heldout_templates(train_config(model), domain)
-    return ({**real_dev_sets(domain), "test_templates": [ins for ins, _ in traced]},
-            {"test_templates": [ids for _, ids in traced]})

@@ -1,7 +1,7 @@
-"""Which voice activity detector cuts a robot's stream best: each detector hears spoken
-commands with silence around them, clean and at 10 dB SNR of household noise and of babble,
-and a minute of each noise alone. Good is one utterance per command that covers it, and
-nothing in noise alone."""
+"""``bench vad``: which voice activity detector cuts a robot's stream best. Each detector hears
+spoken commands with silence around them, clean and at 10 dB SNR of household noise and of
+babble, and a minute of each noise alone. Good is one utterance per command that covers it,
+and nothing in noise alone."""
 from __future__ import annotations
 
 import tempfile
@@ -11,8 +11,8 @@ from typing import Sequence
 
 import numpy as np
 
-from robot_nlu.evaluation.speech_grid import (SAMPLE_RATE, _at_snr, _read, household_noise, make_babble, voiced,
-                                              voices)
+from robot_nlu.experiments.synthetic_speech import (SAMPLE_RATE, at_snr, household_noise, make_babble, read_wav,
+                                                    voiced, voices)
 from robot_nlu.speech.vad import Segmenter, make_vad
 
 CHUNK = 320  # 20 ms, as audio_capture sends it
@@ -39,7 +39,7 @@ def bench_vad(texts: Sequence[str], detectors: Sequence[str] = ("silero", "webrt
             for k, text in enumerate(texts):
                 path = tmp / f"{v}{k}.wav"
                 speak[v](text, path)
-                spoken.append(_read(path))
+                spoken.append(read_wav(path))
         noises = {"household": lambda n, k: household_noise(n, np.random.default_rng(k)),
                   "babble": lambda n, k: np.resize(babble[(k * 7919) % len(babble):], n)}
         for name in detectors:
@@ -48,7 +48,7 @@ def bench_vad(texts: Sequence[str], detectors: Sequence[str] = ("silero", "webrt
                 for k, said in enumerate(spoken):
                     audio = np.concatenate([pad, said, pad])
                     if condition != "clean":
-                        audio = audio + _at_snr(said, noises[condition](len(audio), k), 10.0)
+                        audio = audio + at_snr(said, noises[condition](len(audio), k), 10.0)
                     got, took = _stream(name, audio)
                     seconds, audio_seconds = seconds + took, audio_seconds + len(audio) / SAMPLE_RATE
                     span = voiced(said)
@@ -58,7 +58,7 @@ def bench_vad(texts: Sequence[str], detectors: Sequence[str] = ("silero", "webrt
                              "one_utterance_covering_it": round(right / len(spoken), 3),
                              "real_time_factor": round(seconds / audio_seconds, 4)})
             for condition, make in noises.items():
-                got, _ = _stream(name, _at_snr(spoken[0], make(60 * SAMPLE_RATE, 1), 10.0))
+                got, _ = _stream(name, at_snr(spoken[0], make(60 * SAMPLE_RATE, 1), 10.0))
                 rows.append({"detector": name, "condition": f"a minute of {condition} noise alone",
                              "utterances": len(got), "seconds_taken_for_speech": round(sum(u.end - u.start for u in got), 1)})
     return {"rows": rows}

@@ -14,8 +14,8 @@ import numpy as np
 
 from robot_nlu.data.iob import runs
 from robot_nlu.data.records import Command
+from robot_nlu.data.references import resolve
 from robot_nlu.nlu.parser import JointParser, Parser, slots_from_tags
-from robot_nlu.nlu.references import resolve
 
 
 class PeerParser:

@@ -224,10 +224,10 @@ def run_peers(ex: Experiments, size: Size, work: Path, command: str) -> dict:
     """Our default pipeline and the peers, all trained on the report's training split; the
     shipped model (trained on its own, larger split) is listed for reference."""
     from robot_nlu.data.domain import load_domain
-    from robot_nlu.evaluation.bench import INSTRUCTIONS
     from robot_nlu.evaluation.devsets import real_dev_sets
     from robot_nlu.evaluation.harness import evaluate_parser
-    from robot_nlu.evaluation.peers import CrfPeer, SpacyPeer, phrase_level
+    from robot_nlu.evaluation.timing import INSTRUCTIONS
+    from robot_nlu.experiments.peers import CrfPeer, SpacyPeer, phrase_level
     from robot_nlu.nlu.parser import Parser
     from robot_nlu.paths import config_dir, models_dir
     from robot_nlu.training.config import TrainConfig
