@@ -11,7 +11,7 @@ from robot_nlu.data.generator.dataset import generate
 from robot_nlu.data.generator.grammar import load_grammar
 from robot_nlu.data.generator.sampler import typo
 from robot_nlu.data.iob import runs
-from robot_nlu.nlu.grounding import arena_for
+from robot_nlu.nlu.opening import arena_for
 from robot_nlu.nlu.parser import Parser
 
 

@@ -33,7 +33,7 @@ def bench_parse_soak(model: str, seconds: float = 600, warmup: float = 60, seed:
     """Distinct parses in this process for ``warmup`` seconds, then for ``seconds`` more: the
     resident memory after the warm-up, every minute of the run, and its growth (within 5 MB
     when every cache is bounded)."""
-    from robot_nlu.nlu.grounding import arena_for
+    from robot_nlu.nlu.opening import arena_for
     from robot_nlu.nlu.parser import Parser
     from robot_nlu.nlu.runtime import tune_for_parsing
     tune_for_parsing(1)
