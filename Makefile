@@ -33,7 +33,7 @@ ROS_DEBS := python3-venv python3-rospy python3-rosmaster python3-roslaunch pytho
 ROS_ENV = source $(VENV)/bin/activate && set +u && source $(DEVEL)/setup.bash && set -u && \
   export ROS_HOSTNAME=localhost &&
 
-.PHONY: setup debs demo test test-unit test-rostest test-noetic bench clean
+.PHONY: setup debs demo test test-imports test-unit test-rostest test-noetic bench clean
 
 setup: debs $(VENV)/.installed $(DEVEL)/setup.bash
 
@@ -74,8 +74,14 @@ demo: setup
 	$(ROS_ENV) $(PY) -m robot_nlu demo
 
 test: setup
+	$(MAKE) --no-print-directory test-imports
 	$(ROS_ENV) $(PY) -m pytest test
 	$(MAKE) --no-print-directory test-rostest test-noetic
+
+# The import contracts (.importlinter). robot_nlu is taken from src/: where a catkin workspace
+# is sourced, the build's robot_nlu holds only the generated messages.
+test-imports: setup
+	PYTHONPATH=$(CURDIR)/src $(VENV)/bin/lint-imports --no-cache
 
 # The rostest files (test/rostest/*.test), as `catkin_make run_tests` runs them in a workspace.
 test-rostest: setup
@@ -106,6 +112,7 @@ bench: setup
 	$(ROS_ENV) $(PY) -m robot_nlu bench ros --model models/gpsr --beside models/gpsr-lstm
 
 test-unit: setup
+	$(MAKE) --no-print-directory test-imports
 	$(PY) -m pytest test --ignore=test/ros
 
 clean:
