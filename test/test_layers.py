@@ -11,17 +11,6 @@ grimp = pytest.importorskip("grimp")  # Python 3.11 and later: not in the Noetic
 
 PACKAGE = "robot_nlu"
 
-# The imports that close a cycle today, both of the parser's rewrite; delete an entry once its
-# import is gone.
-KNOWN_CYCLES = {
-    # Parser.load, kept while its callers move to robot_nlu.open: opening imports the parser.
-    ("robot_nlu.nlu.parser", "robot_nlu.nlu.opening"),
-    # robot_nlu.open: nlu.bundle and nlu.runtime import the package itself back (__version__,
-    # ORT_TELEMETRY_ON), which a module of their own below nlu/ would end.
-    ("robot_nlu", "robot_nlu.nlu.opening"),
-}
-
-
 @pytest.fixture
 def graph():
     # The package as it is in src/: where a catkin workspace is sourced, robot_nlu is first
@@ -45,9 +34,6 @@ def on_a_cycle(graph, names, as_packages: bool = False) -> set:
 
 
 def test_no_module_imports_itself_through_others(graph):
-    for importer, imported in KNOWN_CYCLES:
-        if graph.direct_import_exists(importer=importer, imported=imported):
-            graph.remove_import(importer=importer, imported=imported)
     modules = {m for m in graph.modules if m == PACKAGE or m.startswith(PACKAGE + ".")}
     assert on_a_cycle(graph, modules) == set()
 

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 import robot_nlu
-from robot_nlu.nlu.bundle import MANIFEST, TRANSFORMER_FILES, BundleError, sha256
+from robot_nlu.families.minilm import FILES as TRANSFORMER_FILES
+from robot_nlu.nlu.bundle import MANIFEST, BundleError, sha256
 from robot_nlu.nlu.networks import JointNetworks
 from robot_nlu.nlu.stages import LocalStages, parse_through
 from robot_nlu.nlu.subwords import MAX_PIECES, WordPieces
@@ -110,13 +111,10 @@ def test_a_minilm_bundle_without_its_graph_or_with_a_foreign_one_is_refused(tiny
         robot_nlu.open(out)
 
 
-def test_the_minilm_encoder_runs_only_under_the_joint_heads(tmp_path):
+def test_the_minilm_family_runs_under_the_joint_heads(tmp_path):
     from robot_nlu.data.yamlfile import ConfigError
     from robot_nlu.training.config import TrainConfig
     path = tmp_path / "c.yaml"
-    path.write_text("architecture: separate\nencoder: minilm\n")
-    with pytest.raises(ConfigError, match="architecture: joint"):
-        TrainConfig.load(path)
-    path.write_text("architecture: joint\nencoder: bert\n")
-    with pytest.raises(ConfigError, match="one of lstm, minilm"):
+    path.write_text("family: minilm\napproach: 2\n")
+    with pytest.raises(ConfigError, match="one slot head"):
         TrainConfig.load(path)

@@ -9,11 +9,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import robot_nlu
 from robot_nlu import cli
 from robot_nlu.data.domain import load_domain
-from robot_nlu.nlu.bundle import FILES, FORMAT, TRANSFORMER_FILES, BundleError
+from robot_nlu.nlu.bundle import FILES, FORMAT, BundleError
 from robot_nlu.nlu.decoding import iob_transitions, viterbi, viterbi_one_run_per_slot
-from robot_nlu.nlu.parser import Parser, slots_from_tags
+from robot_nlu.nlu.networks import slots_from_tags
+from robot_nlu.nlu.stages import LocalStages, phrases_request
+from robot_nlu.nlu.utterance import Utterance
 from robot_nlu.paths import data_dir
 from robot_nlu.training.heldout import default_sets
 
@@ -29,23 +32,34 @@ def test_tiny_model_learns_well_above_chance(tiny):
 def test_bundle_round_trips(tiny, tmp_path):
     folder, _, parser = tiny
     text = "go to the kitchen and bring me a coke"
-    again = Parser.load(folder)
+    again = robot_nlu.open(folder)
     assert [c.to_json() for c in again.parse(text)] == [c.to_json() for c in parser.parse(text)]
     card = (folder / "METRICS.md").read_text()
     assert "instruction EM" in card and "Trained by: `test`" in card
     manifest = json.loads((folder / "manifest.json").read_text())
     assert manifest["format"] == FORMAT and "torch" in manifest["versions"]
     # What training writes is what the loader accepts: no pickle, nothing unlisted.
-    # (a recurrent bundle: the transformer family's two files are not there)
-    assert sorted(p.name for p in folder.iterdir()) == sorted(
-        tuple(f for f in FILES if f not in TRANSFORMER_FILES) + ("manifest.json",))
+    # (a recurrent bundle: the files of every bundle, none of the minilm family's own)
+    assert sorted(p.name for p in folder.iterdir()) == sorted(FILES + ("manifest.json",))
+
+
+def tagged(parser, words, action) -> Utterance:
+    """One phrase read as the command ``action``: slots filled and references resolved."""
+    utt = Utterance.of(" ".join(words), words, [(0, len(words))])
+    utt.spans[0].action = action
+    return parser.run(utt, "fill_slots", "resolve")
+
+
+def phrase_scores(parser, phrases):
+    """Raw detector scores of ``phrases`` asked as one instruction, as an older Classify request."""
+    return LocalStages({"gpsr": parser}, "gpsr").classify(*phrases_request(phrases))[1]
 
 
 def test_approach_one_drops_slots_the_action_may_not_carry(tiny):
     _, _, parser = tiny
     phrase = "grasp the cup from the kitchen table".split()
-    (as_grasp,), _ = parser.fill_slots([phrase], ["grasp"])
-    (as_motion,), (mentions,) = parser.fill_slots([phrase], ["motion"])
+    as_grasp = tagged(parser, phrase, "grasp").spans[0].slots
+    as_motion, mentions = tagged(parser, phrase, "motion").spans[0].slots, tagged(parser, phrase, "motion").spans[0].mentions
     assert all(s.name in ("object", "source") for s in as_grasp)
     assert "object" not in {s.name for s in as_motion}
     assert {s.name for s in as_grasp} - {s.name for s in as_motion} <= {s.name for s in mentions} | {"source"}
@@ -59,13 +73,13 @@ def test_a_command_never_carries_the_same_slot_twice(tiny):
                                "find mary john and anna in the kitchen in the office",
                                "put the apple on the table on the shelf on the bed"] * 3
                for ph in [text.split()]]
-    plain = parser.taggers["*"].decode(parser.featurizer.features(phrases))
-    for commands in ([parser.build_commands([ph], [a], [1.0])[0] for ph in phrases]
+    plain = parser.networks.taggers["*"].decode(parser.featurizer.features(phrases))
+    for commands in ([tagged(parser, ph, a).commands[0] for ph in phrases]
                      for a in parser.domain.actions):
         for c in commands:
             names = [s.name for s in c.slots]
             assert len(names) == len(set(names)), c
-    begins = [[t for t in path if parser.taggers["*"].tags[t].startswith("B-")] for path in plain]
+    begins = [[t for t in path if parser.networks.taggers["*"].tags[t].startswith("B-")] for path in plain]
     assert any(len(b) != len(set(b)) for b in begins)  # the test would be idle otherwise
 
 
@@ -82,19 +96,19 @@ def test_a_phrase_of_words_the_model_never_saw_is_out_of_domain(tiny):
         toks = parser.tokens(text)
         assert not any(parser.featurizer.knows(w) for w in toks)
         for method in ("svm", "class"):
-            assert parser.rejector.reject(parser.classify([toks]), method).tolist() == [True]
+            assert parser.rejector.reject(phrase_scores(parser, [toks]), method).tolist() == [True]
 
 
 @pytest.mark.golden
 @pytest.mark.parametrize("method", ["svm", "class"])
 def test_shipped_model_rejects_out_of_domain_and_keeps_commands(method):
     from robot_nlu.paths import models_dir
-    parser = Parser.load(models_dir() / "gpsr")
+    parser = robot_nlu.open(models_dir() / "gpsr")
     # the last two: no word the model knows, no evidence for any action
     other = [p.split() for p in ["what is the capital of france", "turn on the lights", "sing a song for me",
                                  "i am hungry", "wash the dishes", "éèê 你好", "zxqv blorp"]]
     inside = [p.split() for p in ["go to the kitchen", "bring me a coke", "follow me", "find the milk"]]
-    rejected = parser.rejector.reject(parser.classify(other + inside), method)
+    rejected = parser.rejector.reject(phrase_scores(parser, other + inside), method)
     assert rejected.tolist() == [True] * len(other) + [False] * len(inside)
 
 
@@ -162,20 +176,20 @@ def test_evaluate_measures_generalisation_and_lists_every_failure(tiny, tmp_path
 def test_broken_bundles_are_refused_clearly(tiny, tmp_path):
     folder, _, _ = tiny
     with pytest.raises(BundleError, match="not a directory"):
-        Parser.load(tmp_path / "nothing")
+        robot_nlu.open(tmp_path / "nothing")
     copy = tmp_path / "copy"
     shutil.copytree(folder, copy)
     (copy / "weights.npz").write_bytes((copy / "weights.npz").read_bytes()[:100])
     with pytest.raises(BundleError, match="weights.npz: corrupt or truncated"):
-        Parser.load(copy)
+        robot_nlu.open(copy)
     (copy / "weights.npz").unlink()
     with pytest.raises(BundleError, match="weights.npz: missing"):
-        Parser.load(copy)
+        robot_nlu.open(copy)
     manifest = json.loads((folder / "manifest.json").read_text())
     manifest["format"] = 99
     (copy / "manifest.json").write_text(json.dumps(manifest))
     with pytest.raises(BundleError, match="format 99"):
-        Parser.load(copy)
+        robot_nlu.open(copy)
 
 
 def test_constrained_decoding_never_outputs_invalid_iob():

@@ -15,7 +15,8 @@ from sklearn.svm import SVC
 
 import robot_nlu
 from robot_nlu import cli
-from robot_nlu.nlu.bundle import (FILES, FORMAT, MANIFEST, TRANSFORMER_FILES, WEIGHTS, BundleError, check_bundle,
+from robot_nlu.families.minilm import FILES as TRANSFORMER_FILES
+from robot_nlu.nlu.bundle import (FILES, FORMAT, MANIFEST, WEIGHTS, BundleError, check_bundle,
                                   load_weights, save_weights, sha256)
 from robot_nlu.nlu.rejection import METHODS, OtherRejector, RbfSvm
 from robot_nlu.paths import models_dir
@@ -258,7 +259,7 @@ def test_shipped_bundles_hold_no_pickle_and_pass_the_check():
         manifest = check_bundle(folder)
         assert manifest["format"] == FORMAT == 3
         transformer = json.loads((folder / "config.json").read_text()).get("encoder") == "minilm"
-        files = set(FILES) - (set() if transformer else set(TRANSFORMER_FILES))
+        files = set(FILES) | (set(TRANSFORMER_FILES) if transformer else set())
         assert set(manifest["files"]) == files
         assert {p.name for p in folder.iterdir()} == files | {MANIFEST}
         assert ("converted" in manifest) == name.endswith("-separate")  # the others trained as format 3

@@ -8,11 +8,13 @@ import torch
 
 from robot_nlu.data.domain import load_domain
 from robot_nlu.data.records import Command, Instruction, Slot
+from robot_nlu.data.yamlfile import ConfigError
 from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary
 from robot_nlu.nlu.encoder_config import TransformerConfig
+from robot_nlu.nlu.family import family_of
 from robot_nlu.nlu.features import Featurizer
 from robot_nlu.nlu.models import ActionDetector, Batch, Encoder, EncoderConfig, Tagger
-from robot_nlu.nlu.parser import REFERRED_LATER, detector_phrases
+from robot_nlu.nlu.networks import REFERRED_LATER, detector_phrases
 from robot_nlu.paths import config_dir, models_dir
 from robot_nlu.training.config import SETTINGS, DataConfig, EmbeddingsConfig, TrainConfig, TrainingConfig
 from robot_nlu.training.examples import PhraseExample, SplitExample, phrase_examples, split_examples
@@ -144,22 +146,36 @@ def test_speed_measured_on_a_bundle_joins_its_card_and_the_bundle_stays_intact(t
 
 
 @pytest.mark.parametrize("domain", ["gpsr", "fbm3"])
-def test_a_shipped_bundles_train_config_reads_back_and_describes_its_networks(domain):
+def test_a_shipped_bundles_train_config_reads_back_and_names_its_family(domain):
+    # The shipped bundles were saved before families had names: their settings name them.
     lstm = json.loads((models_dir() / f"{domain}-lstm" / "config.json").read_text())
     cfg = TrainConfig.from_dict(lstm["train_config"])
-    assert cfg.domain == domain and lstm.get("encoder", "lstm") == cfg.encoder == "lstm"  # (saved before the key)
-    assert lstm["architecture"] == cfg.architecture == "joint"
+    assert cfg.domain == domain and cfg.family == family_of(lstm).name == "joint"
     assert {name: cfg.models[name] for name in lstm["models"]} == {
         name: EncoderConfig.from_dict(m) for name, m in lstm["models"].items()}
     # the default, the MiniLM family: the transformer's settings in the encoder's place
     minilm = json.loads((models_dir() / domain / "config.json").read_text())
     cfg = TrainConfig.from_dict(minilm["train_config"])
-    assert cfg.domain == domain and minilm["encoder"] == cfg.encoder == "minilm"
+    assert cfg.domain == domain and cfg.family == family_of(minilm).name == "minilm"
     assert TransformerConfig.from_dict(minilm["models"]["encoder"]) == cfg.transformer
 
 
-def test_a_config_stored_before_the_joint_architecture_reads_with_the_default_encoder():
+def test_a_config_stored_before_the_joint_heads_reads_as_the_separate_family():
     config = json.loads((models_dir() / "gpsr-separate" / "config.json").read_text())
     assert "encoder" not in config["train_config"]["models"]
     cfg = TrainConfig.from_dict(config["train_config"])
-    assert cfg.architecture == "separate" and cfg.models["encoder"] == TrainConfig().models["encoder"]
+    assert cfg.family == "separate" and cfg.models["encoder"] == TrainConfig().models["encoder"]
+
+
+def test_a_config_names_its_family_or_the_older_settings_that_meant_it(tmp_path):
+    path = tmp_path / "c.yaml"
+    for text, family in (("family: minilm\n", "minilm"), ("architecture: joint\nencoder: minilm\n", "minilm"),
+                         ("architecture: joint\n", "joint"), ("{}\n", "separate")):
+        path.write_text(text)
+        assert TrainConfig.load(path).family == family
+    for text, says in (("family: bert\n", "'family' must be an encoder family"),
+                       ("architecture: separate\nencoder: minilm\n", "names no encoder family"),
+                       ("family: joint\ncrf: true\n", "family joint: the joint heads have one slot head")):
+        path.write_text(text)
+        with pytest.raises(ConfigError, match=says):
+            TrainConfig.load(path)

@@ -1,4 +1,4 @@
-# FBM3, the LSTM family (joint architecture), shipped as models/fbm3-lstm (the default before the MiniLM family):
+# FBM3, the joint family (one recurrent encoder, three heads), shipped as models/fbm3-lstm:
 # `python -m robot_nlu train --config config/train/fbm3.yaml --out models/fbm3-lstm`
 domain: fbm3
 arena: default
@@ -9,7 +9,7 @@ embeddings: {kind: glove, cap: 50000}
 approach: 1
 crf: false
 rejection: auto
-architecture: joint
+family: joint
 models:
   encoder: {cell: lstm, layers: 2, hidden: 128, bidirectional: true}
 training: {epochs: 6, batch_size: 64, lr: 0.002, patience: 2, word_dropout: 0.15, min_count: 2, threads: 2,

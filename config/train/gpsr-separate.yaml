@@ -8,6 +8,7 @@ embeddings: {kind: glove, cap: 50000}
 approach: 1
 crf: false
 rejection: auto
+family: separate
 models:
   splitter: {cell: lstm, layers: 2, hidden: 128, bidirectional: true}
   detector: {cell: lstm, layers: 1, hidden: 128, bidirectional: true}

@@ -1,6 +1,6 @@
-# The joint architecture for tests: one encoder, three heads; seconds to train.
+# The joint family for tests: one encoder, three heads; seconds to train.
 seed: 3
-architecture: joint
+family: joint
 data: {train: 1000, dev: 120, test: 120, noise: 0.0, real: [huric], real_repeat: 1}
 embeddings: {kind: onehot, cap: 0}
 models:

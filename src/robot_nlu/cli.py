@@ -7,6 +7,7 @@ import sys
 import time
 from pathlib import Path
 
+import robot_nlu
 from robot_nlu.data.yamlfile import ConfigError
 from robot_nlu.nlu.limits import STOPPING
 
@@ -115,11 +116,10 @@ def _score_table(sets: dict) -> str:
 def cmd_evaluate(args) -> int:
     from robot_nlu.data.records import read_jsonl
     from robot_nlu.evaluation.harness import evaluate_parser, evaluate_parser_by_label
-    from robot_nlu.nlu.parser import Parser
     from robot_nlu.nlu.runtime import tune_for_parsing
     from robot_nlu.training.heldout import default_sets
     tune_for_parsing(1)
-    parser = Parser.load(args.model)
+    parser = robot_nlu.open(args.model)
     if args.gold:
         sets, traces = {Path(f).stem: read_jsonl(f) for f in args.gold}, {}
     else:
@@ -178,9 +178,7 @@ def _cfr(gold_commands: list) -> str:
 
 
 def cmd_parse(args) -> int:
-    from robot_nlu.nlu.grounding import arena_for
     from robot_nlu.nlu.lines import input_lines, json_line, parse_line
-    from robot_nlu.nlu.parser import Parser
     from robot_nlu.nlu.runtime import tune_for_parsing
     from robot_nlu.speech.fbm3 import cfr
     if sys.stdin is None and not args.input:
@@ -189,8 +187,7 @@ def cmd_parse(args) -> int:
     with source:
         tune_for_parsing(1)
         model = args.model or _default_model(args.domain)
-        parser = Parser.load(model)
-        parser.ground_in(arena_for(args.arena, model)[0])
+        parser = robot_nlu.open(model, arena=args.arena or "")
         # UTF-8 out whatever the locale: the text came in as UTF-8 (or U+FFFD where it was not).
         if hasattr(sys.stdout, "reconfigure"):
             sys.stdout.reconfigure(encoding="utf-8", errors="replace")
@@ -318,11 +315,10 @@ def cmd_embeddings(args) -> int:
 
 def cmd_fbm3(args) -> int:
     from robot_nlu.data.arena import load_arena
-    from robot_nlu.nlu.parser import Parser
     from robot_nlu.speech import fbm3
     from robot_nlu.speech.asr import make_asr
     from robot_nlu.speech.prompts import command_prompt
-    parser = Parser.load(args.model or _default_model("fbm3"))
+    parser = robot_nlu.open(args.model or _default_model("fbm3"))
     asr = make_asr(args.engine, prompt=command_prompt(load_arena(args.arena)))
     n = fbm3.run(parser, asr, args.audio, args.out, progress=not args.quiet)
     print(f"{n} files -> {args.out}", file=sys.stderr)

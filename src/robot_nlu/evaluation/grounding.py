@@ -7,12 +7,12 @@ from __future__ import annotations
 import random
 from collections import Counter
 
+import robot_nlu
 from robot_nlu.data.generator.dataset import generate
 from robot_nlu.data.generator.grammar import load_grammar
 from robot_nlu.data.generator.sampler import typo
 from robot_nlu.data.iob import runs
 from robot_nlu.nlu.opening import arena_for
-from robot_nlu.nlu.parser import Parser
 
 
 def _misspelt(words: list[str], rng: random.Random) -> list[str] | None:
@@ -24,7 +24,7 @@ def _misspelt(words: list[str], rng: random.Random) -> list[str] | None:
 
 
 def grounding_accuracy(model: str, count: int = 2000, seed: int = 7) -> dict:
-    parser = Parser.load(model)
+    parser = robot_nlu.open(model)
     arena, note = arena_for("", model)
     if arena is None:
         return {"error": note}

@@ -13,10 +13,9 @@ def parse_each(parser, texts: Sequence[str]) -> tuple[list, list]:
     preds, spans = [], []
     for text in texts:
         try:
-            toks = parser.tokens(text)
-            sp = parser.split(toks)
-            preds.append(parser.parse_spans(toks, sp))
-            spans.append(sp)
+            utt = parser.read(text)
+            preds.append(utt.commands)
+            spans.append(utt.offsets())
         except ValueError:
             preds.append([])
             spans.append([])
@@ -24,8 +23,7 @@ def parse_each(parser, texts: Sequence[str]) -> tuple[list, list]:
 
 
 def evaluate_parser(parser, gold: Sequence[Instruction], strict: bool = False) -> Metrics:
-    """``parser``: our Parser or anything with its ``tokens``, ``split``, ``parse_spans`` and
-    ``domain`` (the peers). An instruction it refuses counts as predicting nothing."""
+    """``parser``: our Parser or anything with its ``read`` and ``domain`` (the peers). An instruction it refuses counts as predicting nothing."""
     preds, spans = parse_each(parser, [ins.text for ins in gold])
     return evaluate(gold, preds, scoring_for(parser.domain, strict), spans)
 

@@ -11,15 +11,15 @@ def bench_competition(model: str, count: int = 1000, seed: Optional[int] = None,
     """``count`` commands of the official GPSR command types, parsed: how much of their
     vocabulary lands in slots, and instruction exact match against our annotation. The arena
     is the bundle's training arena unless named (a CompetitionTemplate folder works)."""
+    import robot_nlu
     from robot_nlu.data.arena import load_arena
     from robot_nlu.data.generator.competition import CompetitionSampler, default_path, load_competition
     from robot_nlu.evaluation.competition import BENCH_SEED, score_competition
     from robot_nlu.evaluation.harness import parse_each
     from robot_nlu.nlu.bundle import train_config
-    from robot_nlu.nlu.parser import Parser
     from robot_nlu.nlu.runtime import tune_for_parsing
     tune_for_parsing(1)
-    parser = Parser.load(model)
+    parser = robot_nlu.open(model)
     seed = BENCH_SEED if seed is None else seed
     if not default_path(parser.domain).is_file():
         raise ValueError(f"{model} is a {parser.domain.name} model; the official command types are GPSR's "

@@ -63,9 +63,9 @@ def bench_latency(model: str, repeats: int = 200, threads: int = 1, peers: bool 
     """In-process parse latency on ``backend`` (``inference.BACKENDS``), with the modules the
     parse imported and the process's RSS; with ``peers``, the spaCy and CRF peers (trained
     here on generated data) are timed in the same run and reported as ratios to ours."""
-    from robot_nlu.nlu.parser import Parser
+    import robot_nlu
     t0 = time.perf_counter()
-    parser = Parser.load(model, backend=backend, threads=threads)
+    parser = robot_nlu.open(model, backend=backend, threads=threads)
     load_s = time.perf_counter() - t0
     out = {"model": model, "threads": threads, "backend": parser.backend,
            "load_seconds": round(load_s, 3), "training_seconds": _card_training_seconds(model),

@@ -33,12 +33,10 @@ def bench_parse_soak(model: str, seconds: float = 600, warmup: float = 60, seed:
     """Distinct parses in this process for ``warmup`` seconds, then for ``seconds`` more: the
     resident memory after the warm-up, every minute of the run, and its growth (within 5 MB
     when every cache is bounded)."""
-    from robot_nlu.nlu.opening import arena_for
-    from robot_nlu.nlu.parser import Parser
+    import robot_nlu
     from robot_nlu.nlu.runtime import tune_for_parsing
     tune_for_parsing(1)
-    parser = Parser.load(model)
-    parser.ground_in(arena_for("", model)[0])
+    parser = robot_nlu.open(model, arena="")
     texts = soak_instructions(parser.domain, seed)
     parses = 0
 

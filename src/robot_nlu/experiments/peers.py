@@ -13,43 +13,66 @@ from typing import Sequence
 import numpy as np
 
 from robot_nlu.data.iob import runs
-from robot_nlu.data.records import Command
-from robot_nlu.data.references import resolve
-from robot_nlu.nlu.parser import JointParser, Parser, slots_from_tags
+from robot_nlu.nlu.components import FillSlots, Ground
+from robot_nlu.nlu.networks import JointNetworks
+from robot_nlu.nlu.parser import Parser
+from robot_nlu.nlu.utterance import Span, Utterance
+
+
+class _PeerDecides:
+    """The peer's action for each span, in place of our detector and other-check."""
+    name = "classify"
+
+    def __init__(self, peer: "PeerParser"):
+        self.peer = peer
+
+    def __call__(self, utt: Utterance) -> Utterance:
+        actions, confidences = self.peer.classify(utt.phrases()) if utt.spans else ([], [])
+        for span, action, confidence in zip(utt.spans, actions, confidences):
+            span.action, span.confidence = action, float(confidence)
+        return utt
+
+
+class _Decided:
+    """Our other-check left out: the peer's classifier has its own out-of-domain label."""
+    name = "check_other"
+
+    def __call__(self, utt: Utterance) -> Utterance:
+        return utt
+
+
+class _PeerTags(FillSlots):
+    """The peer's IOB tags for each span; the slots taken from them as ours are."""
+
+    def __init__(self, peer: "PeerParser"):
+        super().__init__(None, peer.domain)
+        self.peer = peer
+
+    def __call__(self, utt: Utterance) -> Utterance:
+        for span, tags in zip(utt.spans, self.peer.tag(utt.phrases()) if utt.spans else []):
+            span.tags = list(tags)
+        return super().__call__(utt)
 
 
 class PeerParser:
-    """Our splitter, the peer's action and slot models, our reference resolution."""
+    """Our splitter, the peer's action and slot models, our reference resolution: our parser
+    with the peer's components in place of classify, check_other and fill_slots."""
 
     name = "peer"
 
     def __init__(self, base: Parser):
         self.base = base
         self.domain = base.domain
+        self.pipeline = base.replaced(_PeerDecides(self), _Decided(), _PeerTags(self), Ground(None))
 
-    def tokens(self, text):
-        return self.base.tokens(text)
-
-    def split(self, tokens):
-        return self.base.split(tokens)
-
-    def parse_tokens(self, tokens) -> list[Command]:
-        return self.parse_spans(tokens, self.base.split(tokens))
-
-    def parse_spans(self, tokens, spans) -> list[Command]:
-        phrases = [list(tokens[a:b]) for a, b in spans]
-        actions, confidences = self.classify(phrases)
-        tags = self.tag(phrases)
-        commands, mentions = [], []
-        for phrase, action, conf, t in zip(phrases, actions, confidences, tags):
-            allowed = set(self.domain.allowed_slots.get(action, ()))
-            found = slots_from_tags(phrase, t)
-            commands.append(Command(action, [s for s in found if s.name in allowed], " ".join(phrase), conf))
-            mentions.append([s for s in found if s.name not in allowed])
-        return resolve(commands, self.domain, mentions)
+    def read(self, text) -> Utterance:
+        return self.pipeline.read(text)
 
     def parse(self, text):
-        return self.parse_tokens(self.tokens(text))
+        return self.pipeline.parse(text)
+
+    def parse_spans(self, tokens, spans):
+        return self.pipeline.parse_spans(tokens, spans)
 
 
 class CrfPeer(PeerParser):
@@ -147,15 +170,21 @@ def phrase_level(model: PeerParser | Parser, examples, tags) -> dict:
     Parser the action is the one after the `other` check."""
     from seqeval.metrics import f1_score
     phrases = [list(e.tokens) for e in examples]
-    if isinstance(model, JointParser):
+    if isinstance(model, Parser) and isinstance(model.networks, JointNetworks):
         # The joint model reads phrases within an instruction: each gold phrase is one here.
-        actions = [model.check_other(model.detector_scores([p]))[0].action for p in phrases]
-        pred = [model.phrase_tags([p], [a])[0] for p, a in zip(phrases, actions)]
+        utts = [model.run(Utterance.of(" ".join(p), p, [(0, len(p))]), "classify", "fill_slots") for p in phrases]
+        actions, pred = [u.spans[0].action for u in utts], [u.spans[0].tags for u in utts]
     elif isinstance(model, Parser):
         # Each phrase as the detector read it within its own instruction, not as one long list.
-        read = [list(e.detector_tokens) if model.marks_referred else list(e.tokens) for e in examples]
-        actions = [d.action for d in model.check_other(model.detector_scores(read))]
-        pred = model.phrase_tags(phrases, actions)
+        nets = model.networks
+        read = [list(e.detector_tokens) if nets.marks_referred else list(e.tokens) for e in examples]
+        decided = Utterance("", spans=[Span(0, 0, scores=row) for row in nets.detector(model.featurizer.features(read))])
+        actions = [s.action for s in model.run(decided, "check_other", "check_other").spans]
+        tokens, offsets = [], []
+        for p in phrases:
+            offsets.append((len(tokens), len(tokens) + len(p)))
+            tokens += p
+        pred = nets.slot_tags(Utterance.of(" ".join(tokens), tokens, offsets), actions)
     else:
         actions, _ = model.classify(phrases)
         pred = [list(t) for t in model.tag(phrases)]

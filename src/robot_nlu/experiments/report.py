@@ -216,19 +216,19 @@ def paper_best_config(ex: Experiments, size: Size):
     final = paper_figures()["final"]
     models = {**ex.cfg.models, "detector": EncoderConfig(**archs[final["detector"]], **glove_only),
               "tagger": EncoderConfig(**archs[final["tagger"]], **glove_only)}
-    return replace(ex.cfg, architecture="separate", approach=1, crf=False, models=models,
+    return replace(ex.cfg, family="separate", approach=1, crf=False, models=models,
                    embeddings=EmbeddingsConfig(kind="glove"))
 
 
 def run_peers(ex: Experiments, size: Size, work: Path, command: str) -> dict:
     """Our default pipeline and the peers, all trained on the report's training split; the
     shipped model (trained on its own, larger split) is listed for reference."""
+    import robot_nlu
     from robot_nlu.data.domain import load_domain
     from robot_nlu.evaluation.devsets import real_dev_sets
     from robot_nlu.evaluation.harness import evaluate_parser
     from robot_nlu.evaluation.timing import INSTRUCTIONS
     from robot_nlu.experiments.peers import CrfPeer, SpacyPeer, phrase_level
-    from robot_nlu.nlu.parser import Parser
     from robot_nlu.paths import config_dir, models_dir
     from robot_nlu.training.config import TrainConfig
     from robot_nlu.training.train import train
@@ -238,7 +238,7 @@ def run_peers(ex: Experiments, size: Size, work: Path, command: str) -> dict:
     def trained(name: str, cfg, folder: str):
         t0 = time.perf_counter()
         train(cfg, work / folder, splits=ex.splits, progress=False, command=command)
-        candidates.append((name, Parser.load(work / folder), time.perf_counter() - t0))
+        candidates.append((name, robot_nlu.open(work / folder), time.perf_counter() - t0))
 
     def config(name: str):
         return TrainConfig.load(config_dir() / "train" / f"{name}.yaml", data=ex.cfg.data, seed=ex.cfg.seed)
@@ -258,7 +258,7 @@ def run_peers(ex: Experiments, size: Size, work: Path, command: str) -> dict:
     for name in (ex.domain, f"{ex.domain}-lstm", f"{ex.domain}-minilm"):  # both families as shipped
         if (models_dir() / name).is_dir():
             candidates.append((f"robot_nlu, shipped models/{name} (trained on its own larger split, scored here)",
-                               Parser.load(models_dir() / name), None))
+                               robot_nlu.open(models_dir() / name), None))
     # The whole generated test, then the generalisation table's sets: real commands never
     # trained on, and the generated test's held-out thirds (templates, vocabulary).
     gold_sets = {"generated test": ex.splits["test"], **real_dev_sets(load_domain(ex.domain)),

@@ -15,10 +15,10 @@ def bench_speech(gold_files: list[str], models: dict[str, str], limit: int = 0, 
     import tempfile
     from dataclasses import replace
 
+    import robot_nlu
     from robot_nlu.data.arena import load_arena
     from robot_nlu.data.records import read_jsonl
     from robot_nlu.evaluation.harness import evaluate_parser
-    from robot_nlu.nlu.parser import Parser
     from robot_nlu.speech.asr import make_asr, synthesize, word_error_rate
     from robot_nlu.speech.prompts import command_prompt
     asr = make_asr(engine, prompt=command_prompt(load_arena("default")))
@@ -27,7 +27,7 @@ def bench_speech(gold_files: list[str], models: dict[str, str], limit: int = 0, 
         for gold_file in gold_files:
             gold = read_jsonl(gold_file)[: limit or None]
             domain = "fbm3" if gold and gold[0].commands and gold[0].commands[0].action.isupper() else "gpsr"
-            parser = Parser.load(models[domain])
+            parser = robot_nlu.open(models[domain])
             refs, hyps, rtf, heard = [], [], [], []
             for k, ins in enumerate(gold):
                 voice, speed, noise = voices[k % len(voices)]

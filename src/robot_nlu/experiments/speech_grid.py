@@ -81,10 +81,10 @@ def run_grid(gold_files: Sequence[str], models: Dict[str, str], settings: Sequen
              voice_names: Sequence[str] = (), conditions: Sequence[str] = CONDITIONS, limit: int = 0,
              progress: Callable[[str], None] = lambda _: None) -> dict:
     """One row per gold file x voice x condition x recogniser setting."""
+    import robot_nlu
     from robot_nlu.data.arena import load_arena
     from robot_nlu.data.records import read_jsonl
     from robot_nlu.evaluation.harness import evaluate_parser
-    from robot_nlu.nlu.parser import Parser
     from robot_nlu.speech.asr import word_error_rate
     from robot_nlu.speech.choosing import choose
     all_voices = voices()
@@ -98,8 +98,7 @@ def run_grid(gold_files: Sequence[str], models: Dict[str, str], settings: Sequen
         for gold_file in gold_files:
             gold = read_jsonl(gold_file)[: limit or None]
             domain = "fbm3" if gold and gold[0].commands and gold[0].commands[0].action.isupper() else "gpsr"
-            parser = Parser.load(models[domain])
-            parser.ground_in(arena)
+            parser = robot_nlu.open(models[domain], arena=arena)
             other = parser.domain.other_action
             for voice_name, say in chosen.items():
                 spoken = []

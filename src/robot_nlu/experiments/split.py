@@ -8,14 +8,14 @@ from pathlib import Path
 
 def bench_split(model: str, gold_files: list[str], generated: int = 600, seed: int = 99) -> dict:
     """Split accuracy and end-to-end scores of the learned and the dependency splitter."""
+    import robot_nlu
     from robot_nlu.data.arena import load_arena
     from robot_nlu.data.generator.dataset import generate
     from robot_nlu.data.generator.grammar import load_grammar
     from robot_nlu.data.records import read_jsonl
     from robot_nlu.evaluation.harness import evaluate_parser
-    from robot_nlu.nlu.parser import Parser
     from robot_nlu.nlu.splitting import DependencySplitter
-    parser = Parser.load(model)
+    parser = robot_nlu.open(model)
     sets = {"generated": generate(load_grammar(parser.domain), load_arena("default").split(0.2, 1)[1],
                                   generated, seed, prefix="bench")}
     for f in gold_files:

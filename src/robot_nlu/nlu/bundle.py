@@ -38,9 +38,9 @@ from robot_nlu.nlu.embeddings import Embeddings, Vocabulary
 from robot_nlu.nlu.encoder_config import EncoderConfig
 from robot_nlu.nlu.features import Featurizer
 from robot_nlu.nlu.files import UnsafeFile, npy_array, npz_arrays, read_regular
-from robot_nlu.nlu.inference import GATES, InferenceDetector, InferenceEncoder, InferenceJoint, InferenceTagger
+from robot_nlu.nlu.inference import GATES, InferenceEncoder
 from robot_nlu.nlu.limits import STOPPING
-from robot_nlu.nlu.networks import SHARED, SPLIT_TAGS, JointNetworks, SeparateNetworks
+from robot_nlu.nlu.family import BuildParts, families, family_named, family_of
 from robot_nlu.nlu.parser import Parser
 from robot_nlu.nlu.rejection import OtherRejector
 
@@ -51,11 +51,10 @@ WEIGHTS, FORMAT_2_WEIGHTS = "weights.npz", "weights.pt"
 # What the loader reads, then what it never reads but training writes for people.
 LOADED = ("config.json", "vocab.json", "pretrained.npy", "pretrained.json", WEIGHTS,
           "rejector.json", "rejector.npz")
-# A transformer bundle's encoder: its int8 ONNX graph (a graph of standard operators, no code)
-# and its WordPiece tokenizer (JSON). Read where config.json names the minilm encoder.
-TRANSFORMER_FILES = ("transformer.onnx", "tokenizer.json")
-FILES = LOADED + TRANSFORMER_FILES + ("curves.json", "metrics.json", "METRICS.md")
-FORMAT_2_FILES = tuple(FORMAT_2_WEIGHTS if f == WEIGHTS else f for f in FILES if f not in TRANSFORMER_FILES)
+# The files of every bundle; an encoder family may add its own (``Family.files``: the minilm
+# family's int8 ONNX graph and WordPiece tokenizer), listed by ``bundle_files``.
+FILES = LOADED + ("curves.json", "metrics.json", "METRICS.md")
+FORMAT_2_FILES = tuple(FORMAT_2_WEIGHTS if f == WEIGHTS else f for f in FILES)
 FORMAT_1_REJECTOR = "rejector.joblib"  # a pickle: never loaded, only recognised and refused
 _SHA256 = re.compile(r"^[0-9a-f]{64}$")
 
@@ -67,8 +66,7 @@ _MiB = 1 << 20
 MAX_BYTES = {MANIFEST: 1 * _MiB, "config.json": 1 * _MiB, "vocab.json": 16 * _MiB,
              "pretrained.npy": 128 * _MiB, "pretrained.json": 16 * _MiB, WEIGHTS: 128 * _MiB,
              FORMAT_2_WEIGHTS: 128 * _MiB, "rejector.json": 1 * _MiB, "rejector.npz": 16 * _MiB,
-             "transformer.onnx": 128 * _MiB, "tokenizer.json": 16 * _MiB, "curves.json": 16 * _MiB,
-             "metrics.json": 16 * _MiB, "METRICS.md": 4 * _MiB}
+             "curves.json": 16 * _MiB, "metrics.json": 16 * _MiB, "METRICS.md": 4 * _MiB}
 # Sizes a bundle's config may give a recurrent encoder: the shipped ones have 1-2 layers of
 # 96-128 units, and each must fit the weights it comes with (checked before building).
 MAX_LAYERS, MAX_UNITS = 8, 4096
@@ -83,6 +81,20 @@ class BundleError(ValueError):
         super().__init__(" ".join(str(message).split()))
 
 
+def family_files() -> dict[str, int]:
+    """The files the encoder families add to a bundle, and the most bytes each may have."""
+    return {name: cap for family in families().values() for name, cap in family.files.items()}
+
+
+def bundle_files() -> tuple:
+    """Every file a format-3 bundle may hold besides its manifest."""
+    return FILES + tuple(family_files())
+
+
+def _cap(name: str) -> int:
+    return MAX_BYTES.get(name) or family_files()[name]
+
+
 def sha256(path: Path) -> str:
     h = hashlib.sha256()
     with open(path, "rb") as fh:
@@ -95,14 +107,14 @@ def library_versions() -> dict:
     import sklearn
     import torch
 
-    from robot_nlu import __version__
+    from robot_nlu.version import __version__
     return {"robot_nlu": __version__, "python": platform.python_version(), "torch": torch.__version__,
             "numpy": np.__version__, "scikit-learn": sklearn.__version__}
 
 
 def manifest_files(folder: Path, files) -> dict:
     """The manifest's ``files``: each name and its sha256."""
-    unknown = sorted(set(files) - set(FILES))
+    unknown = sorted(set(files) - set(bundle_files()))
     if unknown:  # the loader would refuse the bundle, so refuse to write it
         raise ValueError(f"not files of a format-{FORMAT} bundle: {', '.join(unknown)}")
     return {name: sha256(folder / name) for name in sorted(files)}
@@ -160,7 +172,7 @@ def _verify(folder: Path, keep=()) -> tuple[dict, dict[str, bytes]]:
     listed, version = manifest["files"], manifest["format"]
     files, loaded = _files_of(version)
     for name in listed:
-        if name not in files:  # also any path: "../x", "sub/x" are not in FILES
+        if name not in files:  # also any path: "../x", "sub/x" are not a bundle's files
             raise BundleError(f"{folder / MANIFEST}: lists {name[:100]!r}, which is no file of a format-{version} "
                               f"bundle (those are {', '.join(files)})")
     for name in loaded:
@@ -174,7 +186,7 @@ def _verify(folder: Path, keep=()) -> tuple[dict, dict[str, bytes]]:
     for name, digest in listed.items():
         f = folder / name
         try:
-            data = read_regular(f, MAX_BYTES[name])
+            data = read_regular(f, _cap(name))
         except FileNotFoundError:
             raise BundleError(f"{f}: missing from the bundle") from None
         except UnsafeFile as exc:
@@ -192,7 +204,7 @@ def _files_of(version: int) -> tuple[tuple, tuple]:
     """(every file, the files the loader reads) of a bundle of that format."""
     if version == 2:
         return FORMAT_2_FILES, tuple(FORMAT_2_WEIGHTS if f == WEIGHTS else f for f in LOADED)
-    return FILES, LOADED
+    return bundle_files(), LOADED
 
 
 # ---- a Parser to and from a bundle -------------------------------------------------------
@@ -216,7 +228,7 @@ def check_output_folder(folder: str | Path) -> None:
     if folder.exists() and not folder.is_dir():
         raise ValueError(f"{folder}: not a directory, cannot hold a model bundle")
     strangers = sorted(p.name for p in folder.iterdir()) if folder.is_dir() else []
-    strangers = [n for n in strangers if n not in FILES + (MANIFEST, FORMAT_1_REJECTOR, FORMAT_2_WEIGHTS)]
+    strangers = [n for n in strangers if n not in bundle_files() + (MANIFEST, FORMAT_1_REJECTOR, FORMAT_2_WEIGHTS)]
     if strangers:
         raise ValueError(f"{folder}: holds {', '.join(strangers[:5])}, which no bundle holds; "
                          "train into an empty or new folder")
@@ -230,32 +242,16 @@ def save(parser: Parser, folder: str | Path, provenance: Provenance) -> dict:
     # (format 2) would be unlisted files, and the new bundle refused.
     (out / FORMAT_1_REJECTOR).unlink(missing_ok=True)
     (out / FORMAT_2_WEIGHTS).unlink(missing_ok=True)
-    for name in TRANSFORMER_FILES:  # an earlier transformer bundle's, written again below if this is one
+    for name in family_files():  # an earlier bundle's, of another family, written again below if this is one
         (out / name).unlink(missing_ok=True)
     files = parser.pretrained.save(out)
     d = parser.domain
     nets = parser.networks
-    if isinstance(nets, JointNetworks):
-        joint = nets.joint
-        networks = {"joint": joint.state}
-        config = {"architecture": "joint", "models": {"encoder": joint.encoder.cfg.to_dict()}, "crf": False,
-                  "approach": 1, "encoder": joint.encoder.family}
-        slot_tags = joint.slot_tags
-        if joint.encoder.family == "minilm":
-            (out / "transformer.onnx").write_bytes(joint.encoder.model_bytes())
-            (out / "tokenizer.json").write_text(joint.encoder.pieces.json, encoding="utf-8")
-            files += list(TRANSFORMER_FILES)
-    else:
-        any_tagger = next(iter(nets.taggers.values()))
-        networks = {"splitter": nets.splitter.state, "detector": nets.detector.state,
-                    **{tagger_key(k): t.state for k, t in nets.taggers.items()}}
-        config = {"architecture": "separate",
-                  "models": {"splitter": nets.splitter.encoder.cfg.to_dict(),
-                             "detector": nets.detector.encoder.cfg.to_dict(),
-                             "tagger": any_tagger.encoder.cfg.to_dict()},
-                  "crf": bool(any_tagger.crf), "approach": 1 if SHARED in nets.taggers else 2}
-        slot_tags = any_tagger.tags
-    config = {"train_config": provenance.train_config, **config,
+    family = family_named(nets.family)
+    networks, config, written = family.save(nets, out)
+    files += written
+    slot_tags = list(nets.slot_tag_names)
+    config = {"train_config": provenance.train_config, "family": family.name, **config,
               "detector_marks_referred": nets.marks_referred, "domain": d.to_dict()}
     _write_json(out / "config.json", config, indent=2)
     _write_json(out / "vocab.json", {"words": parser.featurizer.words.words, "chars": parser.featurizer.chars.words,
@@ -274,7 +270,7 @@ def load(folder: str | Path, backend: str = "auto", threads: int = 1) -> Parser:
     wrong shape inside is a BundleError naming the folder. ``backend``: how the networks run
     (``inference.BACKENDS``), on ``threads`` threads (one: the robot's other nodes keep theirs)."""
     folder = Path(folder)
-    manifest, contents = _verify(folder, keep=LOADED + TRANSFORMER_FILES + (FORMAT_2_WEIGHTS,))
+    manifest, contents = _verify(folder, keep=LOADED + tuple(family_files()) + (FORMAT_2_WEIGHTS,))
     try:
         return _build(folder, contents, backend, threads)
     except (BundleError, *STOPPING):
@@ -483,38 +479,13 @@ def _build(folder: Path, contents: dict, backend: str, threads: int) -> Parser:
     if rejector.n_actions != len(domain.actions):
         raise BundleError(f"{folder}/rejector.json: made for {rejector.n_actions} actions, the domain has "
                           f"{len(domain.actions)}")
-    if config.get("architecture", "separate") == "joint":
-        state = network("joint")
-        joint = InferenceJoint(transformer(folder, contents, config, threads) if config.get("encoder") == "minilm"
-                               else encoder("encoder", state), state, SPLIT_TAGS, vocab["slot_tags"])
-        _check_joint_shapes(featurizer, joint, len(domain.labels))
-        return Parser(domain, featurizer, pretrained, JointNetworks(featurizer, joint), rejector)
-
-    splitter = InferenceTagger(encoder("splitter", network("splitter")), network("splitter"), SPLIT_TAGS)
-    detector = InferenceDetector(encoder("detector", network("detector")), network("detector"))
-    taggers = {key[len("tagger["):-1]: InferenceTagger(encoder("tagger", state), state, vocab["slot_tags"],
-                                                       crf=config["crf"])
-               for key, state in weights.items() if key.startswith("tagger[") and key.endswith("]")}
-    if not taggers:
-        raise BundleError(f"{folder}: the weights hold no slot tagger")
-    _check_shapes(featurizer, splitter, detector, taggers, len(domain.labels))
-    networks = SeparateNetworks(featurizer, splitter, detector, taggers,
-                                marks_referred=bool(config.get("detector_marks_referred", False)))
-    return Parser(domain, featurizer, pretrained, networks, rejector)
-
-
-def transformer(folder: Path, contents: dict, config: dict, threads: int):
-    """The transformer encoder of a minilm bundle (``onnx_transformer.TransformerRuntime``);
-    ``contents``: the checked bytes of the files its manifest lists."""
-    from robot_nlu.nlu.encoder_config import TransformerConfig
-    from robot_nlu.nlu.onnx_transformer import TransformerRuntime
-    for name in TRANSFORMER_FILES:
-        if name not in contents:
-            raise BundleError(f"{folder / MANIFEST}: a minilm bundle, but {name} is not listed")
-    check_graph(contents["transformer.onnx"], folder / "transformer.onnx")
-    tokenizer = _check_tokenizer(contents["tokenizer.json"], folder / "tokenizer.json")
-    return TransformerRuntime(TransformerConfig.from_dict(config["models"]["encoder"]),
-                              contents["transformer.onnx"], tokenizer, threads)
+    parts = BuildParts(folder, contents, config, vocab, domain, featurizer, pretrained, weights, backend, threads,
+                       encoder, network)
+    try:
+        family = family_of(config)
+    except ValueError as exc:
+        raise BundleError(f"{folder}/config.json: {exc}") from None
+    return Parser(domain, featurizer, pretrained, family.build(parts), rejector)
 
 
 # The parts a BERT WordPiece tokenizer is made of (None: absent), the only ones handed to the
@@ -524,7 +495,7 @@ _TOKENIZER_PARTS = {"normalizer": (None, "BertNormalizer"), "pre_tokenizer": (No
                     "decoder": (None, "WordPiece")}
 
 
-def _check_tokenizer(data: bytes, path: Path) -> str:
+def check_tokenizer(data: bytes, path: Path) -> str:
     """The tokenizer's JSON text, once it is a WordPiece tokenizer of BERT's parts."""
     try:
         text = data.decode("utf-8")
@@ -592,24 +563,3 @@ def _graph_problem(proto, onnx) -> str:
             where = next((e.value for e in t.external_data if e.key == "location"), "")
             return f"tensor {t.name[:100]!r} keeps its data in an external file ({where[:100]!r})"
     return ""
-
-
-def _check_shapes(featurizer, splitter, detector, taggers, n_labels: int) -> None:
-    """Every network run once on one word: weights of the wrong shape fail here, at load
-    time, not on the first request. numpy's messages name no file, so the caller's does."""
-    one = featurizer.features([["the"]])
-    if splitter.emissions(one).shape[-1] != len(splitter.tags):
-        raise ValueError("the splitter's output does not fit its tags")
-    if detector(one).shape[-1] != n_labels:
-        raise ValueError(f"the detector's output does not fit the domain's {n_labels} labels")
-    for tagger in taggers.values():
-        if tagger.emissions(one).shape[-1] != len(tagger.tags):
-            raise ValueError("a slot tagger's output does not fit the slot tags")
-
-
-def _check_joint_shapes(featurizer, joint, n_labels: int) -> None:
-    """``_check_shapes`` for the joint network's encoder and three heads."""
-    one = joint.encode(featurizer.features([["the"]]))[0]
-    if joint.action_scores(one, [(0, 1)]).shape[-1] != n_labels or \
-            len(joint.slot_tags_of(one, [(0, 1)])[0]) != 1 or len(joint.boundaries(one, 1)) != 1:
-        raise ValueError("the joint network's heads do not fit the domain's labels and tags")

@@ -133,8 +133,6 @@ class InferenceEncoder:
     ``backend``: ``numpy`` runs the step loop here; ``onnx`` the same layers in ONNX Runtime
     (``onnx_recurrent``); ``auto`` ONNX Runtime where it is installed."""
 
-    family = "lstm"  # the encoder family (encoder_config.ENCODER_FAMILIES) a bundle records
-
     def __init__(self, cfg: EncoderConfig, state: dict, pretrained: Optional[np.ndarray], unknown_word: int,
                  prefix: str = "encoder.", backend: str = "auto", threads: int = 1):
         if backend not in BACKENDS:
@@ -325,12 +323,8 @@ class InferenceJoint:
 
 def joint_from_module(joint, pretrained: Optional[np.ndarray], unknown_word: int, backend: str = "auto",
                       threads: int = 1) -> InferenceJoint:
-    """The joint network to parse with, from a trained ``models.JointModel``."""
+    """The joint network to parse with, from a trained ``models.JointModel`` of a recurrent
+    encoder (a family with another encoder exports its own: ``Family.export``)."""
     state = network_state(joint)
-    if joint.encoder.family == "minilm":  # the transformer: its int8 graph; the heads' arrays
-        from robot_nlu.nlu.onnx_transformer import TransformerRuntime
-        encoder = TransformerRuntime(joint.encoder.cfg, joint.encoder.export_int8(), joint.encoder.pieces.json, threads)
-        state = {k: v for k, v in state.items() if not k.startswith("encoder.")}
-    else:
-        encoder = InferenceEncoder(joint.encoder.cfg, state, pretrained, unknown_word, backend=backend, threads=threads)
+    encoder = InferenceEncoder(joint.encoder.cfg, state, pretrained, unknown_word, backend=backend, threads=threads)
     return InferenceJoint(encoder, state, joint.split_tags, joint.slot_tags)

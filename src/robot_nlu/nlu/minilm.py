@@ -51,8 +51,6 @@ class Body(nn.Module):
 class TransformerEncoder(nn.Module):
     """Word states of a batch (``models.Batch`` with its tokens) from the pretrained transformer."""
 
-    family = "minilm"
-
     def __init__(self, cfg: TransformerConfig, folder: Path | None = None):
         super().__init__()
         from transformers import AutoModel

@@ -66,8 +66,6 @@ def inside(seq: torch.Tensor, starts: torch.Tensor, ends: torch.Tensor) -> torch
 
 
 class Encoder(nn.Module):
-    family = "lstm"  # the encoder family (encoder_config.ENCODER_FAMILIES)
-
     def __init__(self, cfg: EncoderConfig, n_words: int, n_chars: int, pretrained: Optional[nn.Embedding]):
         super().__init__()
         self.cfg = cfg

@@ -59,9 +59,10 @@ class SeparateNetworks:
     every action (approach 2) or one for all (approach 1, ``SHARED``)."""
 
     def __init__(self, featurizer: Featurizer, splitter: InferenceTagger, detector: InferenceDetector,
-                 taggers: dict[str, InferenceTagger], marks_referred: bool = True):
+                 taggers: dict[str, InferenceTagger], marks_referred: bool = True, family: str = ""):
         self.featurizer, self.splitter, self.detector, self.taggers = featurizer, splitter, detector, taggers
         self.marks_referred = marks_referred  # False: a bundle whose detector never saw REFERRED_LATER
+        self.family = family  # the encoder family that built them (nlu/family.py)
 
     @property
     def backend(self) -> str:
@@ -103,8 +104,8 @@ class JointNetworks:
 
     marks_referred = False
 
-    def __init__(self, featurizer: Featurizer, joint: InferenceJoint, cache_size: int = 16):
-        self.featurizer, self.joint, self.cache_size = featurizer, joint, cache_size
+    def __init__(self, featurizer: Featurizer, joint: InferenceJoint, cache_size: int = 16, family: str = ""):
+        self.featurizer, self.joint, self.cache_size, self.family = featurizer, joint, cache_size, family
         # rospy serves each connection in a thread of its own, hence the lock
         self._cache: "OrderedDict[tuple, np.ndarray]" = OrderedDict()
         self._lock = threading.Lock()

@@ -17,7 +17,6 @@ class TransformerRuntime:
     external weight files in, so a graph can name no file beside or outside its bundle."""
 
     backend = "onnx"
-    family = "minilm"
 
     def __init__(self, cfg: TransformerConfig, model: bytes, tokenizer_json: str, threads: int = 1):
         from robot_nlu.nlu.limits import STOPPING

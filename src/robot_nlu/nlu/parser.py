@@ -108,9 +108,3 @@ class Parser:
     def parse_spans(self, tokens: Sequence[str], spans: Sequence[Tuple[int, int]]) -> list[Command]:
         """The commands of phrases already cut (gold spans, or another splitter's)."""
         return self.run(Utterance.of(" ".join(tokens), tokens, spans), first="classify").commands
-
-    @staticmethod
-    def load(folder, backend: str = "auto", threads: int = 1) -> "Parser":
-        """Kept while callers move to ``robot_nlu.open``."""
-        from robot_nlu.nlu.opening import open_bundle
-        return open_bundle(folder, backend=backend, threads=threads)

@@ -9,7 +9,7 @@ def tune_for_parsing(threads: int = 1) -> None:
     (the robot's other nodes keep their cores), and torch's native CPU kernels instead of
     oneDNN's: for the few short phrases of one instruction the oneDNN convolution and RNN
     set-up cost more than the arithmetic (measured with `bench latency`). A parser's own
-    threads are ``Parser.load``'s."""
+    threads are ``robot_nlu.open``'s."""
     torch = sys.modules.get("torch")
     if torch is None:
         return
@@ -38,8 +38,8 @@ def onnxruntime():
     before robot_nlu (so without it), ImportError, rather than parsing with events sent out."""
     import onnxruntime as ort
 
-    import robot_nlu
-    if robot_nlu.ORT_TELEMETRY_ON:
+    from robot_nlu.process import ORT_TELEMETRY_ON
+    if ORT_TELEMETRY_ON:
         raise ImportError("onnxruntime was imported before robot_nlu, with its telemetry on; import "
                           "robot_nlu first, or set ORT_DISABLE_TELEMETRY=1")
     disable = getattr(ort, "disable_telemetry_events", None)  # Windows' ETW events

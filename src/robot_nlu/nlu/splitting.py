@@ -2,7 +2,7 @@
 
 Two splitters with one call, ``split(tokens) -> [(start, end), ...]``:
 
-- the learned one, ``Parser.learned_split``: the bundle's BiLSTM boundary tagger (B/I/O per
+- the learned one (``components.Split`` without a splitter): the bundle's BiLSTM boundary tagger (B/I/O per
   token) trained on the generator's phrase boundaries; it copes with missing punctuation and
   ASR-style run-ons. It is the default.
 - ``DependencySplitter`` (``Parser.use_splitter``): the paper's method (they used SyntaxNet), here on spaCy's

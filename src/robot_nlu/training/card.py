@@ -4,13 +4,10 @@ from __future__ import annotations
 import json
 from dataclasses import asdict
 
+from robot_nlu.nlu.family import family_named
 from robot_nlu.training.config import TrainConfig
 from robot_nlu.training.scores import TrainMetrics
 
-ARCHITECTURE_WORDS = {"joint": "one encoder over the instruction, three heads",
-                      "separate": "the paper's splitter, detector and tagger networks"}
-ENCODER_WORDS = {"lstm": "the paper's recurrent family over word vectors",
-                 "minilm": "all-MiniLM-L6-v2 fine-tuned, shipped as an int8 ONNX graph"}
 
 
 def _fmt(v):
@@ -35,8 +32,7 @@ def render_card(domain: str, cfg: TrainConfig, metrics: TrainMetrics, command: s
     lines = [f"# robot_nlu model card: {domain}", "",
              f"Trained by: `{command or '(library call)'}`", "",
              f"Training time: {metrics.train_seconds} s on this machine; seed {cfg.seed}; "
-             f"embeddings {embeddings}; architecture {cfg.architecture} ({ARCHITECTURE_WORDS[cfg.architecture]}); "
-             f"encoder {cfg.encoder} ({ENCODER_WORDS[cfg.encoder]}); "
+             f"embeddings {embeddings}; family {cfg.family} ({family_named(cfg.family).summary}); "
              f"approach {cfg.approach}; CRF {cfg.crf}; "
              f"rejection {cfg.rejection} -> {metrics.rejection_method}.", "",
              "Data sizes: " + ", ".join(f"{k} {v}" for k, v in metrics.sizes.items()), "",

@@ -7,7 +7,8 @@ from pathlib import Path
 from typing import Optional
 
 from robot_nlu.data.yamlfile import Checker, load_mapping
-from robot_nlu.nlu.encoder_config import CELL_NAMES, ENCODER_FAMILIES, EncoderConfig, TransformerConfig
+from robot_nlu.nlu.encoder_config import CELL_NAMES, EncoderConfig, TransformerConfig
+from robot_nlu.nlu.family import families, family_named, family_of
 from robot_nlu.nlu.rejection import METHODS
 
 
@@ -59,9 +60,9 @@ def _default_models() -> dict[str, EncoderConfig]:
             "tagger": EncoderConfig(hidden=128), "encoder": EncoderConfig(hidden=128, layers=2)}
 
 
-# separate: the paper's three networks (splitter, detector, tagger), each its own encoder;
-# joint: one encoder ("encoder") over the whole instruction with three heads (models.JointModel).
-ARCHITECTURES = ("separate", "joint")
+# How a config written before encoder families had names said which one it meant: the
+# family whose ``named_by`` accepts these settings (nlu/family.py).
+OLDER_FAMILY_SETTINGS = ("architecture", "encoder")
 
 
 @dataclass
@@ -74,10 +75,10 @@ class TrainConfig:
     approach: int = 1            # 1: one tagger, disallowed slots dropped; 2: one tagger per action
     crf: bool = False
     rejection: str = "auto"      # svm (the paper's), svm_scores, class (explicit other label), or auto
-    architecture: str = "separate"
-    # lstm: the paper's family, ``models``; minilm: the pretrained transformer under the joint
-    # heads, ``transformer`` (joint architecture only)
-    encoder: str = "lstm"
+    # The encoder family (robot_nlu/families/): separate, the paper's networks, each with its
+    # encoder of ``models``; joint, one recurrent encoder (``models.encoder``) under three heads;
+    # minilm, the pretrained transformer (``transformer``) under those heads.
+    family: str = "separate"
     models: dict[str, EncoderConfig] = field(default_factory=_default_models)
     transformer: TransformerConfig = field(default_factory=TransformerConfig)
     training: TrainingConfig = field(default_factory=TrainingConfig)
@@ -85,9 +86,18 @@ class TrainConfig:
     @classmethod
     def load(cls, path: str | Path, **overrides) -> "TrainConfig":
         data, check = load_mapping(path, "a training config")
+        older = [k for k in OLDER_FAMILY_SETTINGS if k in data]
+        if older and "family" not in data:
+            try:
+                named = family_of({k: data[k] for k in older}).name
+            except ValueError:
+                check.fail(data, older[0], f"{', '.join(f'{k}: {data[k]}' for k in older)} names no encoder "
+                           f"family; set family: one of {', '.join(families())}")
+            data = {**{k: v for k, v in data.items() if k not in older}, "family": named}
         cfg = cls.from_dict(_merged(check, data, SETTINGS, asdict(cls())))
-        if cfg.encoder != "lstm" and cfg.architecture != "joint":
-            check.fail(data, "encoder", f"encoder {cfg.encoder} runs under the joint heads: set architecture: joint")
+        problem = family_named(cfg.family).check(cfg)
+        if problem:
+            check.fail(data, "family", f"family {cfg.family}: {problem}")
         for k, v in overrides.items():
             if v is not None:
                 setattr(cfg, k, v)
@@ -96,6 +106,8 @@ class TrainConfig:
     @classmethod
     def from_dict(cls, d: dict) -> "TrainConfig":
         """The inverse of ``asdict``: a config from its plain-dict form (config.json's train_config)."""
+        if "family" not in d:  # stored before families had names
+            d = {**{k: v for k, v in d.items() if k not in OLDER_FAMILY_SETTINGS}, "family": family_of(d).name}
         return cls(**{**d, "data": DataConfig(**d["data"]), "embeddings": EmbeddingsConfig(**d["embeddings"]),
                       # a config stored before the joint architecture has no "encoder": the default's
                       "models": {**_default_models(),
@@ -120,8 +132,8 @@ _ENCODER = {"cell": _one_of(*CELL_NAMES), "layers": _whole(1), "hidden": _whole(
             "word_dim": _whole(0), "char_dim": _whole(0), "char_filters": _whole(1), "dropout": _SHARE}
 SETTINGS = {
     "domain": _TEXT, "arena": _TEXT, "seed": _whole(0), "approach": _one_of(1, 2), "crf": _FLAG,
-    "rejection": _one_of(*METHODS, "auto"), "architecture": _one_of(*ARCHITECTURES),
-    "encoder": _one_of(*ENCODER_FAMILIES),
+    "rejection": _one_of(*METHODS, "auto"),
+    "family": (str, lambda v: v in families(), "an encoder family of robot_nlu/families/"),
     "transformer": {"lr": (float, lambda v: v > 0, "a number above 0"), "dropout": _SHARE, "per_channel": _FLAG},
     "data": {"train": _whole(1), "dev": _whole(1), "test": _whole(1),
              "noise": (float, lambda v: 0 <= v <= 1, "a number from 0 to 1"),

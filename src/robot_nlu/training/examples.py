@@ -12,7 +12,7 @@ from robot_nlu.data.generator.dataset import DatasetConfig, build_splits
 from robot_nlu.data.generator.grammar import load_grammar
 from robot_nlu.data.generator.sampler import SamplerConfig
 from robot_nlu.data.records import Instruction
-from robot_nlu.nlu.parser import detector_phrases
+from robot_nlu.nlu.networks import detector_phrases
 from robot_nlu.paths import data_dir
 from robot_nlu.training.config import TrainConfig
 

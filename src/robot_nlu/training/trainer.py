@@ -22,7 +22,8 @@ from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary, load_embedding
 from robot_nlu.nlu.features import Featurizer
 from robot_nlu.nlu.models import (ActionDetector, Batch, Encoder, EncoderConfig, JointModel, Tagger, frozen_table,
                                   param_group)
-from robot_nlu.nlu.parser import REFERRED_LATER, SHARED, SPLIT_TAGS
+from robot_nlu.nlu.family import family_named
+from robot_nlu.nlu.networks import REFERRED_LATER, SHARED, SPLIT_TAGS
 from robot_nlu.training.config import TrainConfig, TrainingConfig
 from robot_nlu.training.examples import (JointExample, PhraseExample, joint_examples, make_splits, phrase_examples,
                                          split_examples)
@@ -145,11 +146,11 @@ class Trainer:
                         for name, data in self.splits.items() if name in ("train", "dev", "test", "test_vocab")}
 
     def encoder(self, name: str, override: Optional[dict] = None):
-        """The encoder of the network ``name``: the config's recurrent one, or for the joint
-        model's ``encoder`` the pretrained transformer where the config asks for it."""
-        if name == "encoder" and self.cfg.encoder == "minilm":
-            from robot_nlu.nlu.minilm import TransformerEncoder
-            return TransformerEncoder(self.cfg.transformer)
+        """The encoder of the network ``name``, as the config's family makes it."""
+        return family_named(self.cfg.family).trainer_encoder(self, name, override)
+
+    def recurrent_encoder(self, name: str, override: Optional[dict] = None):
+        """The config's recurrent encoder of the network ``name`` (``models``)."""
         settings = {**asdict(self.cfg.models[name]), **(override or {})}
         return Encoder(EncoderConfig.from_dict(settings), len(self.words), len(self.feat.chars), self.table)
 

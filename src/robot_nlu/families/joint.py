@@ -1,0 +1,74 @@
+"""One recurrent encoder over the whole instruction (one-hot, word2vec or GloVe vectors) and
+three heads on its states: phrase boundaries, each phrase's action, its slots."""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+
+from robot_nlu.nlu.family import BuildParts, Family
+from robot_nlu.nlu.inference import InferenceJoint
+from robot_nlu.nlu.networks import SPLIT_TAGS, JointNetworks
+
+
+class Joint(Family):
+    name = "joint"
+    summary = "one recurrent encoder over the instruction, three heads"
+
+    def named_by(self, settings: dict) -> bool:
+        return settings.get("architecture") == "joint" and settings.get("encoder", "lstm") == "lstm"
+
+    def check(self, cfg) -> Optional[str]:
+        if cfg.approach != 1 or cfg.crf:
+            return "the joint heads have one slot head (approach 1) without a CRF"
+        return None
+
+    def encoder(self, parts: BuildParts, state: dict):
+        """The runtime encoder under the heads: the config's recurrent one."""
+        return parts.encoder("encoder", state)
+
+    def build(self, parts: BuildParts) -> JointNetworks:
+        state = parts.network("joint")
+        joint = InferenceJoint(self.encoder(parts, state), state, SPLIT_TAGS, parts.vocab["slot_tags"])
+        _check_joint_shapes(parts.featurizer, joint, len(parts.domain.labels))
+        return JointNetworks(parts.featurizer, joint, family=self.name)
+
+    def save(self, networks: JointNetworks, out: Path) -> tuple[dict, dict, list]:
+        joint = networks.joint
+        config = {"architecture": "joint", "models": {"encoder": joint.encoder.cfg.to_dict()}, "crf": False,
+                  "approach": 1, "encoder": "lstm"}
+        return {"joint": joint.state}, config, []
+
+    def export(self, model, trainer) -> InferenceJoint:
+        """What parsing runs of a trained ``models.JointModel``."""
+        from robot_nlu.nlu.inference import joint_from_module
+        return joint_from_module(model, trainer.emb.vectors, trainer.feat.unknown_word)
+
+    def calibration_scores(self, trainer, model, joint: InferenceJoint, examples) -> np.ndarray:
+        """Raw action scores of the examples' gold spans, as the rejector is fitted on them:
+        the recurrent networks ship as they were trained (float16 storage aside)."""
+        return trainer.joint_outputs(model, examples)[1]
+
+    def train(self, trainer, cfg):
+        from robot_nlu.nlu.rejection import OtherRejector
+        model, curve = trainer.train_joint()
+        n_act = len(trainer.domain.actions)
+        dev, test = trainer.joint_set("dev"), trainer.joint_set("test" if "test" in trainer.splits else "dev")
+        joint = self.export(model, trainer)
+        is_other = np.array([x == n_act for e in dev for x in e.labels])
+        rejector = OtherRejector(n_act, cfg.rejection).fit(self.calibration_scores(trainer, model, joint, dev),
+                                                           is_other, cfg.seed)
+        networks = JointNetworks(trainer.feat, joint, family=self.name)
+        return networks, rejector, {"joint": curve}, self.calibration_scores(trainer, model, joint, test)
+
+
+def _check_joint_shapes(featurizer, joint, n_labels: int) -> None:
+    """Every head run once on one word: weights of the wrong shape fail at load time."""
+    one = joint.encode(featurizer.features([["the"]]))[0]
+    if joint.action_scores(one, [(0, 1)]).shape[-1] != n_labels or \
+            len(joint.slot_tags_of(one, [(0, 1)])[0]) != 1 or len(joint.boundaries(one, 1)) != 1:
+        raise ValueError("the joint network's heads do not fit the domain's labels and tags")
+
+
+FAMILY = Joint()
