@@ -22,7 +22,7 @@ from robot_nlu.data.words import ARTICLES
 from robot_nlu.data.yamlfile import load_mapping
 from robot_nlu.executive.dispatching import DispatchRules
 from robot_nlu.nlu.grounding import core
-from robot_nlu.nlu.references import resolve, unresolved
+from robot_nlu.data.references import resolve, unresolved
 from robot_nlu.paths import config_dir
 
 YES = frozenset(("yes", "yeah", "yep", "yup", "sure", "correct", "right", "ok", "okay", "please", "do it",

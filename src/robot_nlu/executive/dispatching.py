@@ -13,7 +13,7 @@ from typing import Optional
 from robot_nlu.data.domain import Domain
 from robot_nlu.data.records import Command
 from robot_nlu.data.yamlfile import ConfigError, load_mapping
-from robot_nlu.nlu.references import unresolved
+from robot_nlu.data.references import unresolved
 from robot_nlu.paths import config_dir
 
 TARGET_TYPES = ("service", "action", "topic")

@@ -9,7 +9,9 @@ import threading
 import time
 from typing import Callable
 
-from robot_nlu.evaluation.bench import INSTRUCTIONS, _summary, hostile_lines
+from robot_nlu.evaluation.hostile import hostile_lines
+from robot_nlu.evaluation.timing import INSTRUCTIONS
+from robot_nlu.evaluation.timing import summary as _summary
 from robot_nlu.ros.master import private_node, start_nlu_server
 
 AFTER_CALLS = 10000  # bench ros reads nlu_server's RSS after start and after this many calls
