@@ -44,14 +44,13 @@ def test_a_stage_answers_the_same_whatever_was_asked_before(bundle):
 
 def test_the_encoder_cache_is_a_speed_up_only():
     cached, plain = stages_of("gpsr"), stages_of("gpsr")
-    networks = plain.parser().networks
-    assert isinstance(networks, JointNetworks)
-    networks.cache_size = 0
-    for text in ASKED:
+    assert isinstance(plain.parser().networks, JointNetworks)
+    plain.cache_size = 0
+    for text in ASKED + ASKED:
         a, b = answers(cached, text), answers(plain, text)
         np.testing.assert_array_equal(a[1], b[1])
         assert a[3] == b[3]
-    assert not networks._cache
+    assert len(cached._encoded) == len(ASKED) and not plain._encoded
 
 
 def test_a_server_restarted_between_stages_answers_as_before():

@@ -12,8 +12,6 @@ whatever was asked before.
 """
 from __future__ import annotations
 
-import threading
-from collections import OrderedDict
 from typing import List, Sequence
 
 import numpy as np
@@ -98,17 +96,12 @@ class SeparateNetworks:
 
 class JointNetworks:
     """One encoder pass over the utterance, three heads on its states. The states are kept on
-    the utterance for the components after the first, and (a speed-up only: the same tokens
-    give the same states) for the last ``cache_size`` token sequences, so that a stage service
-    asked Split then Classify on one instruction encodes it once. ``cache_size=0``: no cache."""
+    the utterance (``Utterance.encoded``) for the components after the first."""
 
     marks_referred = False
 
-    def __init__(self, featurizer: Featurizer, joint: InferenceJoint, cache_size: int = 16, family: str = ""):
-        self.featurizer, self.joint, self.cache_size, self.family = featurizer, joint, cache_size, family
-        # rospy serves each connection in a thread of its own, hence the lock
-        self._cache: "OrderedDict[tuple, np.ndarray]" = OrderedDict()
-        self._lock = threading.Lock()
+    def __init__(self, featurizer: Featurizer, joint: InferenceJoint, family: str = ""):
+        self.featurizer, self.joint, self.family = featurizer, joint, family
 
     @property
     def backend(self) -> str:
@@ -119,22 +112,9 @@ class JointNetworks:
         return self.joint.slot_tags
 
     def states(self, utt: Utterance) -> np.ndarray:
-        if self in utt.encoded:
-            return utt.encoded[self]
-        key = tuple(utt.tokens)
-        with self._lock:
-            states = self._cache.get(key)
-            if states is not None:
-                self._cache.move_to_end(key)
-        if states is None:
-            states = self.joint.encode(self.featurizer.features([list(utt.tokens)]))[0]
-            if self.cache_size > 0:
-                with self._lock:
-                    self._cache[key] = states
-                    while len(self._cache) > self.cache_size:
-                        self._cache.popitem(last=False)
-        utt.encoded[self] = states
-        return states
+        if self not in utt.encoded:
+            utt.encoded[self] = self.joint.encode(self.featurizer.features([list(utt.tokens)]))[0]
+        return utt.encoded[self]
 
     def boundaries(self, utt: Utterance) -> List[str]:
         return [SPLIT_TAGS[t] for t in self.joint.boundaries(self.states(utt), len(utt.tokens))]

@@ -9,6 +9,7 @@ their phrases are taken as the whole instruction, in order (``phrases_request``)
 from __future__ import annotations
 
 import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 from typing import List, Sequence, Tuple
 
@@ -20,8 +21,9 @@ from robot_nlu.nlu.parser import Parser
 from robot_nlu.nlu.utterance import Span, Utterance
 
 Offsets = List[Tuple[int, int]]
-# The pipeline's steps as the four stages run them (the executive's states of those names).
-STAGES = {"split": ("tokenize", "split"), "classify": ("classify", "classify"),
+# The pipeline's steps as the four stages run them (the executive's states of those names),
+# each after the request's instruction is tokenised.
+STAGES = {"split": ("split", "split"), "classify": ("classify", "classify"),
           "check_other": ("check_other", "check_other"), "fill_slots": ("fill_slots", "ground")}
 
 
@@ -59,10 +61,15 @@ def check_offsets(offsets: Sequence[Tuple[int, int]], n_tokens: int) -> Offsets:
 class LocalStages:
     """The stages of one parser per domain, in this process."""
 
-    def __init__(self, parsers: dict[str, Parser], default_domain: str):
+    def __init__(self, parsers: dict[str, Parser], default_domain: str, cache_size: int = 16):
         self.parsers, self.default = parsers, default_domain
         # one request at a time per process: the networks' buffers are shared between service threads
         self.lock = threading.Lock()
+        # What the networks computed over the last ``cache_size`` instructions (a joint encoder's
+        # states), by domain and tokens: a speed-up only, since the same tokens give the same
+        # states, so that Split, Classify and FillSlots of one instruction encode it once.
+        self.cache_size = cache_size
+        self._encoded: "OrderedDict[tuple, dict]" = OrderedDict()
 
     def parser(self, domain: str = "") -> Parser:
         domain = (domain or self.default).strip().lower()
@@ -70,8 +77,25 @@ class LocalStages:
             raise ValueError(f"unknown domain {domain!r} (this server has: {', '.join(sorted(self.parsers))})")
         return self.parsers[domain]
 
-    def _utterance(self, p: Parser, text: str, offsets: Sequence[Tuple[int, int]]) -> Utterance:
+    def _tokens(self, p: Parser, text: str) -> Utterance:
+        """The request's instruction tokenised, with what was computed over it recently."""
         utt = p.run(Utterance(text), "tokenize", "tokenize")
+        key = (p.domain.name, tuple(utt.tokens))
+        kept = self._encoded.get(key)
+        if kept is not None:
+            self._encoded.move_to_end(key)
+            utt.encoded = dict(kept)
+        return utt
+
+    def _keep(self, p: Parser, utt: Utterance) -> Utterance:
+        if self.cache_size > 0 and utt.encoded:
+            self._encoded[(p.domain.name, tuple(utt.tokens))] = dict(utt.encoded)
+            while len(self._encoded) > self.cache_size:
+                self._encoded.popitem(last=False)
+        return utt
+
+    def _utterance(self, p: Parser, text: str, offsets: Sequence[Tuple[int, int]]) -> Utterance:
+        utt = self._tokens(p, text)
         utt.spans = [Span(a, b) for a, b in check_offsets(offsets, len(utt.tokens))]
         return utt
 
@@ -79,14 +103,14 @@ class LocalStages:
         """The instruction's tokens, and its spans (one per command)."""
         p = self.parser(domain)
         with self.lock:
-            utt = p.run(Utterance(text), *STAGES["split"])
+            utt = self._keep(p, p.run(self._tokens(p, text), *STAGES["split"]))
         return utt.tokens, utt.offsets()
 
     def classify(self, text: str, offsets: Sequence[Tuple[int, int]], domain: str = "") -> tuple[list[str], np.ndarray]:
         """The labels, and one row of raw detector scores per span."""
         p = self.parser(domain)
         with self.lock:
-            utt = p.run(self._utterance(p, text, offsets), *STAGES["classify"])
+            utt = self._keep(p, p.run(self._utterance(p, text, offsets), *STAGES["classify"]))
         rows = [s.scores for s in utt.spans]
         return list(p.domain.labels), np.stack(rows) if rows else np.zeros((0, len(p.domain.labels)), np.float32)
 
@@ -115,7 +139,7 @@ class LocalStages:
             utt = self._utterance(p, text, offsets)
             for span, action, confidence in zip(utt.spans, actions, confidences):
                 span.action, span.confidence = str(action), float(confidence)
-            return p.run(utt, *STAGES["fill_slots"]).commands
+            return self._keep(p, p.run(utt, *STAGES["fill_slots"])).commands
 
     def parse(self, text: str, domain: str = "") -> list[Command]:
         p = self.parser(domain)
