@@ -2,6 +2,8 @@
 SLURP requests and held-out generated lines (test/data/golden/, written by the parse CLI).
 A change to the code that moves one byte of one parse shows here; a retrained bundle comes
 with its outputs recorded again (see test/data/golden/README.md)."""
+from __future__ import annotations
+
 from pathlib import Path
 
 import pytest
