@@ -15,11 +15,11 @@ import numpy as np
 from robot_nlu.data.domain import Domain
 from robot_nlu.data.iob import runs
 from robot_nlu.data.records import Command, Slot
+from robot_nlu.data.references import resolve
 from robot_nlu.data.text import tokenize
 from robot_nlu.nlu.features import Featurizer
 from robot_nlu.nlu.limits import MAX_CHARS, MAX_TOKENS
 from robot_nlu.nlu.networks import spans_from_tags
-from robot_nlu.data.references import resolve
 from robot_nlu.nlu.rejection import OtherRejector
 from robot_nlu.nlu.utterance import SlotRun, Span, Utterance
 
