@@ -6,11 +6,12 @@ from robot_nlu.data.domain import load_domain
 from robot_nlu.data.generator.dataset import DatasetConfig, build_splits, generate, statistics
 from robot_nlu.data.generator.grammar import load_grammar
 from robot_nlu.data.generator.sampler import Sampler, SamplerConfig
+from robot_nlu.data.generator.template import POSSESSIVE_PRONOUNS
 from robot_nlu.data.text import tokenize
 from robot_nlu.data.words import POINTING
 from robot_nlu.data.yamlfile import ConfigError
 
-POINTING_WORDS = frozenset().union(*POINTING.values())
+POINTING_WORDS = frozenset().union(*POINTING.values(), *POSSESSIVE_PRONOUNS.values())
 
 
 @pytest.fixture(scope="module", params=["gpsr", "fbm3"])
@@ -18,13 +19,6 @@ def sample(request):
     domain = load_domain(request.param)
     grammar = load_grammar(domain)
     return domain, grammar, generate(grammar, load_arena("default"), 1500, seed=5)
-
-
-def _connective_tokens(grammar):
-    words = set()
-    for phrase in grammar.connectives + grammar.prefixes + grammar.fillers:
-        words.update(tokenize(phrase))
-    return words
 
 
 def test_tags_line_up_with_tokens_and_are_valid_iob(sample):
@@ -73,7 +67,7 @@ def test_referents_point_at_an_earlier_phrase(sample):
 
 def test_phrases_concatenate_back_to_the_text_minus_connectives(sample):
     _, grammar, data = sample
-    glue = _connective_tokens(grammar)
+    glue = grammar.glue_words()
     for ins in data:
         inside = [i for a, b in ins.spans for i in range(a, b)]
         assert inside == sorted(inside)
@@ -256,3 +250,38 @@ def test_lead_rates_are_checked(tmp_path):
         with pytest.raises(ConfigError) as err:
             load_grammar(load_domain("gpsr"), bad)
         assert problem in err.value.problem and err.value.line == line
+
+
+def test_a_chain_is_said_whole_its_joining_words_in_no_command(tmp_path):
+    grammar = tmp_path / "g.yaml"
+    actions = load_domain("gpsr").actions
+    grammar.write_text("domain: gpsr\nlexicon:\n  go: [go]\ncommands:\n"
+                       + "".join(f"  {a}:\n    - {a}\n" for a in actions) + "other: [dance]\nchains:\n"
+                       + "  - - motion: go to the {destination $room}\n    - (to|so you can)\n"
+                       + "    - take: get {person me} a {object $object}\n"
+                       + "  - - other: i lost my {object $object}\n    - find: look for {object @object}\n")
+    loaded = load_grammar(load_domain("gpsr"), grammar)
+    assert {"to", "so", "you", "can"} <= loaded.glue_words()
+    sampler = Sampler(loaded, load_arena("default"), seed=1,
+                      config=SamplerConfig(min_commands=2, max_commands=2, command_weights=(1.0,),
+                                           chain_rate=1.0, other_rate=0.0))
+    seen = set()
+    for _ in range(60):
+        ins = sampler.instruction()
+        actions_said = [c.action for c in ins.commands]
+        if actions_said == ["motion", "take"]:
+            (a, _), (c, _) = ins.spans
+            between = ins.tokens[ins.spans[0][1]:c]
+            assert between in (["to"], ["so", "you", "can"]) and ins.commands[1].slot_values()["person"] == "me"
+            seen.add("purpose")
+        else:
+            assert actions_said == ["other", "find"]
+            find = ins.commands[1]
+            assert find.slots[0].value == "it" or find.slots[0].value == "them"
+            assert find.referents()["object"] == " ".join(ins.tokens[ins.mentions[0][0]:ins.mentions[0][1]])
+            seen.add("statement")
+    assert seen == {"purpose", "statement"}
+    grammar.write_text(grammar.read_text() + "  - - find: look for {object @object}\n    - other: dance\n")
+    with pytest.raises(ConfigError) as err:
+        load_grammar(load_domain("gpsr"), grammar)
+    assert "earlier command of the chain" in err.value.problem

@@ -44,8 +44,9 @@ lexicon:
   find_v: [find, find, find, find, locate, look for, search for, spot, seek, search, detect,
            identify, recognize, look around for, hunt for, track down, try to find,
            search around for, hunt down, go find, look out for, go look for, scout for]
-  grasp_v: [grasp, pick up, take, grab, get, fetch, collect, pick, lift, take hold of, seize,
-            retrieve, snag, grab hold of, pick out, get hold of]
+  # Fetch / get / retrieve without a recipient is taking (annotation.md, item 9).
+  grasp_v: [grasp, pick up, take, grab, collect, pick, lift, take hold of, seize,
+            snag, grab hold of, pick out, get hold of]
   place_v: [put, place, leave, set, drop, put down, set down, deposit, lay, position, stick,
             pop, drop off, put back, stash]
   # Verbs before a recipient: "bring me X", "grab her a coke".
@@ -169,6 +170,65 @@ lexicon:
   prop: [name, gesture, pose, age, height, shirt colour, shirt color, favourite drink,
          favorite drink, hair colour, jacket colour]
   state: [$gesture, $pose]
+  # ---- people's own words (docs/annotation.md, "People's own words") ---------------------
+  # A quantity is part of the object, like an adjective ("two clean glasses").
+  qty: [two, three, four, five, a few, a couple of, several, both, all the, two of the, three of the]
+  qty_num: [two, three, four, five]
+  plural_any: [$plural_thing, $category, $adj $plural_thing, $adj $category]
+  object_qty: [$qty $plural_any, $qty_num $plural_any, $qty_num $adj $plural_thing]
+  # A relative position is a superlative ("the left most cup").
+  pos_superl: [left most, leftmost, right most, rightmost, nearest, closest, furthest, farthest,
+               front most, back most]
+  superl_any: [$superl, $superl, $superl, $pos_superl]
+  # Asking for a property of a selected thing: "name of the biggest ..." is what is told.
+  prop_obj: [name, colour, color, brand, size, weight, shape, type]
+  # Another object as the relation's landmark keeps the phrase in the object, whatever its
+  # preposition ("the plate under the napkin"); only an arena place makes it the command's place.
+  on_rel: [on, in, under, inside, on top of, underneath, at, beneath, behind, next to]
+  side_rel: [on the right side of, on the left side of, at the back of, in front of,
+             on the far side of, right next to, just behind, to the left of, to the right of]
+  object_rel_any:
+    - $thing $side_rel the ($obj_name|$placement|$any_place)
+    - $obj_name $side_rel the ($obj_name|$placement|$any_place)
+    - $obj_name (that's|that is|which is|lying|sitting) $on_rel the $obj_name
+    - $adj $obj_name (on|under|in|behind|beside) the $obj_name
+    - $thing (left|right) of the $obj_name
+    - $category_singular (that is|that's|) $on_rel the $obj_name
+  # What the robot says as a clause ("tell nina what time it is").
+  clause_q: [what time it is, what day it is, what day of the week it is, what the date is,
+             "what today's date is", what date it is, what the weather is like, what the weather is,
+             what the temperature is, how warm it is, what your name is, who you are,
+             what your team is called, where your team is from, what the time is, what day today is]
+  # A message passed on ("let the cook know that the guests have arrived").
+  message:
+    - the guests have arrived
+    - dinner is ready
+    - (lunch|breakfast|dinner) is (served|ready|on the table)
+    - the (pizza|food|taxi|package|delivery|mail) (is here|has arrived|is waiting outside)
+    - $person_name is (here|waiting|on the way|at the door|running late)
+    - (i'll|i will|we'll) be (late|back soon|home in ten minutes|there in a minute)
+    - the (meeting|movie|game|party) (starts|is starting|begins) (soon|in five minutes|now|at noon)
+    - (we are|we're) out of $obj_name
+    - the $obj_name is (on|in) the $placement
+    - (it's|it is) time to (go|eat|leave|wake up|get ready)
+    - "(i'd|i would) like to see (them|him|her|you) (now|later|in the $room)"
+    - (someone|somebody) is at the door
+    - the $room is (ready|clean|free now)
+  # A person described, a place inside the description ("person in the kitchen raising their left arm").
+  person_fronted:
+    - $person_word (in|at|near|by|next to) the $where ($gesture|$pose|wearing $clothes|with the $colour $garment|$hand_up)
+    - $person_desc (in|at|near|by) the $where
+    - $person_desc (sitting on|standing next to|leaning on) the $furniture
+    - $person_word (in|at|by) the $room (with|wearing) (the|a) $colour $garment
+    - $person_word who is $gesture (in|at) the $where
+    - $person_desc
+  tell_person: [$person_any, $pron_me, $person_name, the $person_word]
+  # Saying what one wants but not with a command verb; a statement before the command.
+  has_question: [has a question, has got a question, "has a question for you", "has some questions",
+                 has got a few questions, wants to ask you something, needs your help with a question,
+                 "has a quick question", wants to know something]
+  go_answer: [go answer, go and answer, please answer, "can you answer", could you answer,
+              answer, "would you answer", "can you go and answer", "would you mind answering"]
 
 commands:
   motion:
@@ -229,6 +289,14 @@ commands:
     - $ask $meet_v {person @person} $at_loc the {destination $where}
     - $ask $meet_v {person @person} {destination @place}
     - $ask (say hello|say hi|wave) to {person @person} (again|too|as well|)
+    # going to a named person is meeting them (not motion)
+    - $ask $go_to {person $person_name} (at|in|by|near|on|next to) the {destination $where}
+    - $ask $go_to {person $person_name} (please|now|real quick|)
+    - $ask (go|walk|head|come) (over|up|) to {person $person_name} (who is|who's|) (at|in|by|near) the {destination $where}
+    - $ask (go see|go and see|visit|pay a visit to|drop by) {person $person_name} (in|at) the {destination $room_any}
+    - $ask $hes (go|head) (over|) to {person @person} (at|in) the {destination $where}
+    # a fronted description taken up again by a pronoun, which is in no slot
+    - the {person $person_fronted} (,|) $hes $ask (greet|meet|say hello to|introduce yourself to|welcome) (them|him|her)
   grasp:
     - $ask $grasp_v $det {object $object_any}
     - $ask $grasp_v $det {object $object_any} $from_loc the {source $placement}
@@ -250,7 +318,7 @@ commands:
     - $ask $grasp_v $owner {object $object_any}
     - $ask $grasp_v $owner {object $object_any} $from_loc the {source $furniture}
     - $ask $grasp_v $det {object $object_any} $from_loc the {source $furniture} (in|of) the $room
-    - $ask (take|get|lift) $owner {object $object_any} (off|out of|from) the {source $furniture}
+    - $ask (take|grab|lift) $owner {object $object_any} (off|out of|from) the {source $furniture}
     # fronted places
     - $from_loc the {source $furniture}, $ask $grasp_v $det {object $object_any}
     - (on|in|at) the {source $furniture}, $ask $grasp_v the {object $object_rel}
@@ -260,6 +328,12 @@ commands:
     - $ask $grasp_v the {object $object_any} from the $furniture, $correction (from|) the {source $furniture}
     - $ask $hes $grasp_v $det {object $object_any} $hes $from_loc the {source $furniture}
     - $ask $grasp_v {object @object} (from|) {source @place}
+    # quantities, relations to other objects, relative superlatives
+    - $ask $grasp_v {object $object_qty} $from_loc the {source $furniture}
+    - $ask $grasp_v {object $object_qty} (please|now|for me|)
+    - $ask $grasp_v the {object $object_rel_any}
+    - $ask $hes $grasp_v the {object $object_rel_any} (please|now|)
+    - $ask $grasp_v the {object $pos_superl ($obj_name|$thing|$category_singular)} $on_at the {source $furniture}
   place:
     - $ask $place_v $det {object $object_any} $on_loc the {destination $placement}
     - $ask $place_v {object @object} $on_loc the {destination $placement}
@@ -289,6 +363,11 @@ commands:
     - (on|in) the {destination $furniture}, $ask $place_v $det {object $object_any}
     - $ask $place_v $det {object $object_any} $on_loc the {destination $furniture} (in|of) the $room
     - $ask $place_v {object @object} {destination @place}
+    - $ask $place_v {object $object_qty} $on_loc the {destination $furniture}
+    - $ask $place_v the {object $object_rel_any} $on_loc the {destination $furniture}
+    # furniture in a room: the furniture is the place, the room is context
+    - $ask $place_v {object (it|them)} (on|in|onto|into|inside) the {destination $furniture} (in|of) the $room
+    - $ask (leave|put|set|stick) $det {object $object_any} (on|in|by) the {destination $furniture} (over|) (in|of) the $room
   take:
     - $ask $bring_v {person $pron_me} $det {object $object_any}
     - $ask $bring_v {person $pron_me} $det {object $object_any} $from_loc the {source $placement}
@@ -358,6 +437,28 @@ commands:
     - $ask $bring_v {person $pron_me} $hes $det {object $object_any} $hes $from_loc the {source $furniture}
     - $ask $deliver_v $det {object $object_any} to $person_name, $correction to {person $person_name}
     - $ask $carry_v {object @object} to the $where, $correction to the {destination $where}
+    # fetch / get / move X (from L) with no recipient: the robot is to bring it
+    - $ask (fetch|get|retrieve|go get|go fetch|go and get|bring) $det {object $object_any} (please|now|for a sec|)
+    - $ask (fetch|get|retrieve|go get|go fetch) $owner {object $object_any} (please|now|)
+    - $ask (fetch|get|retrieve|go get|grab and bring) $det {object $object_any} (from|out of|off) the {source $furniture}
+    - $ask (get|fetch) $owner {object $object_any} (out of|from|off) the {source $furniture} (please|)
+    - $ask (move|shift|relocate) $det {object $object_any} from the {source $furniture} (to|onto|into) the {destination $furniture}
+    - $ask (move|carry|get) $owner {object $object_any} (over|) to the {destination $where}
+    # quantities, superlatives and relations kept in the object
+    - $ask $bring_v {person $pron_me} {object $object_qty} $from_loc the {source $furniture}
+    - $ask $bring_v {person $pron_me} {object $object_qty} (please|now|)
+    - $ask (fetch|get|grab|snag) {object $object_qty} for {person $person_any}
+    - $ask $deliver_v {object $object_qty} to {person $person_any} $at_loc the {destination $where}
+    - $ask (fetch|get|retrieve) {object $object_qty} (from|out of) the {source $furniture}
+    - $ask $bring_v {person $pron_me} the {object $object_rel_any}
+    - $ask $bring_v {person $pron_me} the {object $obj_name} (that's|that is|which is) (in|on|at|inside) the {source $furniture}
+    - $ask $bring_v {person $pron_me} the {object $pos_superl ($obj_name|$thing)} $on_at the {source $furniture}
+    # furniture in a room: the room is in no slot
+    - $ask $carry_v {object @object} (over|) to the {destination $furniture} (in|of) the $room
+    # a fronted description of the recipient, taken up by a pronoun in no slot
+    - the {person $person_fronted} (,|) $hes $ask (give|hand|bring|pass|take) (them|him|her) $det {object $object_any}
+    - the {person $person_fronted} (,|) $hes $ask $deliver_v $det {object $object_any} to (them|him|her)
+    - $hes (that|the) {person $person_fronted} (over there|) (,|) $ask (bring|get|fetch) (them|him|her) (a|an|some|the) {object $object_any} (please|)
   tell:
     - $ask $tell_v {person $pron_me} {what_to_tell $tellable}
     - $ask $tell_to_v {what_to_tell $tellable} to {person $person_any}
@@ -421,6 +522,33 @@ commands:
     # without its "tell me": the house's things, not world knowledge (that is `other`)
     - $qask {what_to_tell how many} {object $plural_thing} (are|are there|can i find|will i find|are left|are lying|are standing) (in|on|at|inside|under|around) the {destination $where}
     - $qask {what_to_tell how many} {object ($category|$plural_thing)} (are|are there|do we have) (in|on|at|inside) the {destination $where} (right now|now|at the moment|today|)
+    # quantities in questions: with the noun, or in what_to_tell before the superlative
+    - $qask (which|what) {object $qty_num ($plural_thing|$category)} (on|in|at|inside) the {destination $furniture} are the {what_to_tell $superl_any}
+    - $qask (which|what) {object $qty_num ($plural_thing|$category)} are the {what_to_tell $superl_any} (on|in|at) the {destination $furniture}
+    - $ask $tell_v {person $pron_me} the {what_to_tell $qty_num $superl_any} {object ($plural_thing|$category|things|objects|items)} $on_at the {destination $furniture}
+    - $qask (what|which) are the {what_to_tell $qty_num $superl_any} {object ($plural_thing|$category)} $on_at the {destination $furniture}
+    - $ask (let {person $pron_me} know|say) (what|which) are the {what_to_tell $qty_num $superl} {object ($plural_thing|$category)} $on_at the {destination $furniture}
+    # clausal answers: the whole embedded clause is told
+    - $ask $tell_v {person $tell_person} {what_to_tell $clause_q} (please|now|)
+    - $ask (let|have) {person $tell_person} (know|hear) {what_to_tell $clause_q}
+    - $ask (go|) (tell|remind) {person $person_any} (in|at) the {destination $where} {what_to_tell $clause_q}
+    - $ask (can you|could you|) (tell|remind|inform) {person $tell_person} (that|) {what_to_tell $message}
+    - $ask let {person $person_any} know (that|) {what_to_tell $message}
+    - $ask let the {person $person_word} (in|at) the {destination $where} know (that|) {what_to_tell $message}
+    - $ask (tell|inform|warn|notify) {person $person_name} (in|at) the {destination $where} that {what_to_tell $message}
+    - $ask (say|mention|announce) to {person $person_any} that {what_to_tell $message}
+    # a direct question about what the robot knows asks for its noun, a robot command
+    - $qask $hes (what|what's) the {what_to_tell (time|date|day|weather|temperature|weather like)} (now|right now|today|please|at the moment|)
+    - $qask $hes what {what_to_tell (time|day|day of the week|date)} is it (now|right now|today|please|)
+    - $qask $hes (what's|what is) {what_to_tell (today's date|your name|your team's name|the name of your team)} (please|again|)
+    - $qask (do you know|any idea|can you tell me) what {what_to_tell (time|day)} it is (now|)
+    # superlatives and relative positions asked: the superlative is told, not the question word
+    - $qask (which|what) {object ($thing|$category_singular|$obj_name)} $on_at the {destination $furniture} is the {what_to_tell $superl_any}
+    - $qask (which|what) {object ($thing|$category_singular|$obj_name)} is the {what_to_tell $superl_any} (on|in|at) the {destination $furniture}
+    - $qask (which|what) is the {what_to_tell $pos_superl} {object ($thing|$category_singular|$obj_name)} $on_at the {destination $furniture}
+    - $qask (what's|what is|tell me) the {what_to_tell $prop_obj of the $superl_any} {object ($thing|$category_singular)} $on_at the {destination $furniture}
+    - $ask $tell_v {person $pron_me} the {what_to_tell $prop_obj of the $superl_any} {object ($thing|$category_singular|$obj_name)} $on_at the {destination $furniture}
+    - $ask (let {person $pron_me} know|$tell_v {person $pron_me}) (which|what) {object ($thing|$category_singular)} is the {what_to_tell $superl_any} $on_at the {destination $furniture}
   answer:
     - $ask $answer_v $question_word
     - $ask $answer_v $question_word (of|from|to) {person $person_any}
@@ -450,6 +578,12 @@ commands:
     - $ask (take|handle|deal with) $question_word (of|from) {person $person_any}
     - $ask $answer_v $question_word (of|from) $person_name, $correction (of|from) {person $person_name}
     - $ask $answer_v $hes $question_word (of|from) {person @person} {destination @place}
+    # a possessive pronoun is the person as said, its referent the person named before
+    - $ask (go|go and|) $answer_v ({person @person=his}|{person @person=her}|{person @person=their}) (question|questions|quiz|riddle) (please|now|)
+    - $ask (go|go and|) $answer_v {person @person} (please|now|)
+    - $ask (help|assist) {person @person} with (the|their|a|that) (question|quiz|riddle)
+    # a fronted description taken up again by a pronoun, which is in no slot
+    - the {person $person_fronted} (,|) $hes $ask (answer|respond to|reply to) (their|his|her) (question|questions|quiz)
   find:
     - $ask $find_v $det {object $object_any}
     - $ask $find_v $det {object $object_any} $at_loc the {destination $where}
@@ -495,6 +629,15 @@ commands:
     - $ask $search_v {destination @place} for $det {object $object_any}
     - $ask $find_v {person @person} $at_loc the {destination $where}
     - $ask $look_v for {object @object} (in|around) the {destination $where}
+    # going to a described person: the robot picks them out first
+    - $ask $go_to {person $person_np}
+    - $ask $go_to the {person $person_desc} (in|at|by|near) the {destination $where}
+    - $ask $hes (go|walk|head) (over|up|) to {person (whoever is $gesture|someone who is $gesture|the $person_word who is $gesture|the $person_word who's $gesture)}
+    # quantities and relations kept in the object
+    - $ask $find_v {object $object_qty} $at_loc the {destination $where}
+    - $ask $find_v the {object $object_rel_any}
+    - $ask $find_v the {object $obj_name} (that's|that is|which is) (in|on|at|under) the {destination $furniture}
+    - $ask $find_v {object (them|it)} (in|on|at|around) the {destination $furniture} (in|of) the $room
   guide:
     - $ask $guide_v {person $person_any} to the {destination $where}
     - $ask $guide_v {person $person_name} from the {source $where} to the {destination $where}
@@ -523,6 +666,13 @@ commands:
     - $ask $guide_v {person $person_any} $hes to the $hes {destination $where}
     - $ask $guide_v {person @person} (over|back|) {destination @place}
     - $ask (show|give) {person @person} the way to the {destination $where}
+    # going with someone to a place is guiding them there
+    - $ask (go|walk|come|head|drive|move) (along|together|) with {person $person_any} (to|over to|all the way to|into) the {destination $where}
+    - $ask (stay with|remain with|keep with|go with|walk with|keep close to) {person $person_any} until (you get to|you reach|you arrive at|they reach|they get to|you both reach) the {destination $where}
+    - $ask (escort|accompany|walk|guide) {person $person_any} until (you reach|you get to|you arrive at|they reach) the {destination $where}
+    - $ask (stay with|go with|walk with|escort|accompany) {person @person} until (you get to|you reach|they reach) the {destination $where}
+    - $ask (go|walk|come) with {person @person} to the {destination $where}
+    - $ask (walk|accompany|take) {person $person_any} (over|all the way|) to the {destination $furniture} (in|of) the $room
   follow:
     - $ask $follow_v {person $pron_me}
     - $ask $follow_v {person $person_any}
@@ -542,7 +692,7 @@ commands:
     - $ask $follow_v the {person $person_desc} from the {source $where} to the {destination $where}
     - $ask $follow_v {person $person_any} (all the way|) (to|into) the {destination $room_any}
     - $ask $follow_v {person $pron_me} (to|into) the {destination $where}
-    - $ask (come|walk|go) (with|behind|after) {person $pron_me} (to|into) the {destination $where}
+    - $ask (come|walk|go) (behind|after) {person $pron_me} (to|into) the {destination $where}
     - $ask (come along with|come along behind|tag along with|stay behind) {person $pron_me}
     - $ask $follow_v {person $person_any} (wherever|anywhere) (they go|she goes|he goes)
     - $ask $follow_v $person_name, $correction {person $person_name}
@@ -574,7 +724,7 @@ other:
   - (it is|it's) (cold|hot|dark|late|raining|sunny|too loud|noisy) (in here|outside|today|)
   - (my|the) (guests|friends|parents|kids|children|family) (are coming|will arrive|are here|are hungry) (soon|tonight|today|)
   - (there is|there's) (a party|a meeting|a game|a storm) (tonight|today|tomorrow|)
-  - (what time is it|how are you|who are you|what is your name|do you like music|are you a robot)
+  - (how are you|who are you|do you like music|are you a robot)
   - (how much|how far|how long|how old) (is the moon|is paris|does it take|is the sun|is the eiffel tower)
   - $ask (remind me|set an alarm|set a timer|schedule a meeting) (at|for|in) (seven|ten minutes|noon|tomorrow)
   - $ask (check|read) (my email|the news|the weather forecast|my messages|the calendar)
@@ -619,6 +769,90 @@ other:
   - "{person $person_name} (likes|loves|prefers|always drinks) {object $object}"
   - (i|we) (never use|don't need|don't like) the {object $object_any}
   - (um|uh|hmm|well|okay|so) (let me think|wait a second|hold on|one moment|just a sec)
+  # actions the robot does not have (however robot-like they sound)
+  - $ask (pour|fill) (me|us|) (some|a glass of|a cup of|a bowl of) (water|milk|juice|wine|coffee|tea|cereal)
+  - $ask (turn|switch) the (tv|television|radio|lights|fan|heater|dishwasher|washing machine) (on|off)
+  - $ask (open|close|shut) the (fridge|oven|microwave|dishwasher|cupboard|drawer|cabinet|wardrobe|freezer|lid|door|window) (please|for me|)
+  - $ask (dim|brighten|turn down|turn up) the (lights|music|volume|heating|thermostat)
+  - $ask (wipe|dust|scrub|polish|mop|wash) the {destination $furniture} (please|)
+  - $ask (make|change|strip) the bed (please|)
+  - $ask (chop|slice|cut|peel|boil|fry|bake|heat up|microwave|warm up) (the|some|my) (onions|vegetables|bread|potatoes|eggs|soup|leftovers|milk|water)
+  - $ask (empty|take out) the (trash|garbage|bins|dishwasher|recycling)
+  - $ask (plug in|unplug|charge) the (lamp|phone|laptop|tv|kettle)
+  # yes/no and general questions stay out of the domain
+  - (is it raining|will it rain|is it going to rain|is it sunny|is it cold|will it snow) (outside|today|tomorrow|tonight|)
+  - (what is|what's) the (weather|temperature) (in paris|in london|tomorrow|next week|in tokyo)
+  # statements before a command: what they name is what its pronoun takes up
+  - "{person $person_name} $has_question"
+  - "{person $person_name} (is|is still) (looking for|asking for|waiting for) (you|some help|the robot)"
+  - (i|we) (lost|misplaced|can't find|dropped|left behind|forgot) (my|our|the) {object $object_any} (somewhere|again|)
+
+# Commands said as one sentence whose later part does not stand alone (annotation.md,
+# "People's own words"): purpose clauses, counting, a statement and the command it explains,
+# a get that a later command delivers.
+chains:
+  # purpose clauses: going somewhere, then what to do there
+  - - motion: $ask $go_to the {destination $where}
+    - (to|in order to|and|so you can|so that you can)
+    - take: (get|fetch|grab|bring) {person $pron_me} $det {object $object_any}
+  - - motion: $ask $go_to the {destination $room_any}
+    - (to|in order to|and)
+    - take: (get|fetch|grab|bring) ($det {object $object_any}|{object $object_qty}) for {person $person_any}
+  - - motion: $ask $go_to the {destination $room_any}
+    - (to|and|so you can)
+    - find: ($find_v|look for) $det {object $object_any}
+  - - motion: $ask $go_to the {destination $where}
+    - (to|and|and then)
+    - grasp: (pick up|grab|grasp) the {object $object_any}
+  - - motion: $ask $go_to the {destination $room_any}
+    - (to|and|and then)
+    - meet: ($meet_v|talk to|check on) {person $person_name}
+  - - motion: $ask $go_to the {destination $room_any}
+    - (and|to|and then)
+    - tell: (see|check|find out|look) {what_to_tell (who|what)} is {destination @place}
+  - - motion: $ask $go_to the {destination $room_any}
+    - (and|to|and then)
+    - tell: (tell {person $pron_me}|let {person $pron_me} know) ({what_to_tell who} is|{what_to_tell how many people} are|{what_to_tell who} (is sitting|is waiting|lives)) {destination @place}
+  # counting: finding the things, then telling how many where it is said
+  - - find: $ask (count|count up|go count) (the|all the|) {object $plural_any} (in|on|at|inside) the {destination $where}
+    - (and|and then|then)
+    - tell: (tell|report to) {person $tell_person} {what_to_tell how many} (there are|you find|you found|you counted|there were|)
+  - - find: $ask (count|count up) (the|all the|how many) {object $plural_any} (in|on|at) the {destination $where}
+    - (and|and then|then)
+    - tell: (let {person $tell_person} know|tell {person $tell_person}|report back to {person $pron_me})
+  - - find: $ask (count|count up|go count) (the|all the|) {object $people_pl} (in|at) the {destination $room_any}
+    - (and|then|and then)
+    - tell: (tell {person $tell_person}|let {person $tell_person} know) {what_to_tell (how many|how many people)} (there are|you see|you counted|)
+  # a statement naming what the command after it takes up
+  - - other: "{person $person_name} $has_question"
+    - (,|so||and|, now)
+    - answer: $go_answer {person @person} (please|now|)
+  - - other: "{person $person_name} $has_question"
+    - (,|so|)
+    - answer: $go_answer ({person @person=his}|{person @person=her}|{person @person=their}) (question|questions|quiz)
+  - - other: (i|we) (lost|misplaced|can't find|cannot find|dropped|forgot where i put) (my|our|the) {object $object_any}
+    - (,||so|and)
+    - find: $ask ($look_v for|$find_v) {object @object} (in|around|inside) the {destination $where} (please|for me|)
+  - - other: (i|we) (lost|misplaced|can't find|left) (my|our|the) {object $object_any} (somewhere|)
+    - (,||so)
+    - take: $ask (bring|get|fetch|find and bring) {object @object} (to|for) {person $pron_me}
+  - - other: "{person $person_name} (is|seems|looks) (thirsty|hungry|bored|cold|tired)"
+    - (,||so|please)
+    - take: $ask $bring_v {person @person} $det {object $object_any}
+  - - other: "{person $person_name} is (at|in|by|near|waiting at|sitting on) the {destination $where}"
+    - (,||so|please)
+    - guide: $ask $guide_v {person @person} to the {destination $where}
+  # an action without a frame, then a command that keeps its own
+  - - other: $ask (open|unlock|close) the (fridge|oven|microwave|dishwasher|cupboard|drawer|cabinet|wardrobe|freezer|box|door)
+    - (and|and then|then)
+    - take: ($bring_v {person $pron_me}|(get|fetch) {person $pron_me}) $det {object $object_any}
+  # a get that a later command delivers is a grasp
+  - - grasp: $ask (get|fetch) $det {object $object_any} $from_loc the {source $furniture}
+    - (and|and then|then)
+    - take: $deliver_v {object @object} to {person $person_any}
+  - - grasp: $ask (get|fetch|grab) ($det {object $object_any}|{object $object_qty})
+    - (and|and then|then)
+    - place: $place_v {object @object} $on_loc the {destination $furniture}
 
 # How often an instruction of several commands begins with a motion, beside the uniform draw
 # (about 9 %): the official generator's chains and most referees' commands begin "go to the

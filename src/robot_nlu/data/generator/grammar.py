@@ -7,6 +7,7 @@ from pathlib import Path
 
 from robot_nlu.data.domain import Domain
 from robot_nlu.data.generator import template
+from robot_nlu.data.text import tokenize
 from robot_nlu.data.yamlfile import load_mapping
 from robot_nlu.paths import config_dir
 
@@ -41,9 +42,26 @@ class Grammar:
     # the kitchen, find the milk"), and a splitter that rarely sees that opening reads the two
     # as one command.
     leads: dict = field(default_factory=dict)
+    # Several commands said as one sentence whose parts do not stand alone ("go to the kitchen
+    # to get me a soda", "count the cups and tell me how many there are"): each chain is a
+    # tuple of Templates and joining words (template nodes without slots), said in order.
+    chains: tuple = ()
 
     def templates(self) -> list[Template]:
-        return [t for ts in self.commands.values() for t in ts] + list(self.other)
+        return ([t for ts in self.commands.values() for t in ts] + list(self.other)
+                + [p for c in self.chains for p in c if isinstance(p, Template)])
+
+    def glue_words(self) -> set:
+        """Every word said between commands: connectives, prefixes, fillers and chain joiners."""
+        words = set()
+        for phrase in self.connectives + self.prefixes + self.fillers:
+            words.update(tokenize(phrase))
+        for chain in self.chains:
+            for part in chain:
+                if not isinstance(part, Template):
+                    words.update(t for n in template.walk(part) if isinstance(n, template.Word)
+                                 for t in tokenize(n.text))
+        return words
 
 
 def _parsed(check, container, key, text):
@@ -174,4 +192,37 @@ def load_grammar(domain: Domain, path: str | Path | None = None) -> Grammar:
     if sum(leads.values()) > 1:
         check.fail(data, "leads", "the lead rates together must be at most 1")
     return Grammar(domain=domain, lexicon=lexicon, commands=commands, other=other,
-                   leads=dict(leads), **words)
+                   leads=dict(leads), chains=_chains(check, domain, data, make), **words)
+
+
+def _chains(check, domain: Domain, data: dict, make) -> tuple:
+    """The ``chains`` of a grammar file: lists whose items are ``{action: template}`` (a command)
+    or a string (joining words, no slots). A pronoun must point at an earlier part of its own
+    chain, since the chain is said whatever came before it."""
+    items = data.get("chains", [])
+    if not isinstance(items, list):
+        check.fail(data, "chains", "'chains' must be a list of lists")
+    kinds, out = domain.slot_kinds(), []
+    for i, chain in enumerate(items):
+        if not isinstance(chain, list) or sum(isinstance(p, dict) for p in chain) < 2:
+            check.fail(items, i, "a chain is a list of at least two {action: template} commands and joining strings")
+        parts, named = [], set()
+        for j, part in enumerate(chain):
+            if isinstance(part, str):
+                node = _parsed(check, chain, j, part)
+                if any(isinstance(n, (template.SlotNode, template.Pro)) for n in template.walk(node)):
+                    check.fail(chain, j, "joining words of a chain carry no slot and no pronoun")
+                parts.append(node)
+                continue
+            if not isinstance(part, dict) or len(part) != 1:
+                check.fail(chain, j, "a chain's command is one {action: template}")
+            (action, text), = part.items()
+            if action not in domain.actions and action != domain.other_action:
+                check.fail(chain, j, f"'{action}' is not an action of domain {domain.name}")
+            t = make(part, action, text, action, f"chain/{i}.{j}")
+            if not t.needs <= named:
+                check.fail(chain, j, "a chain's pronoun must point at an earlier command of the chain")
+            named |= {kinds[s] for s in t.slots if s in kinds}
+            parts.append(t)
+        out.append(tuple(parts))
+    return tuple(out)

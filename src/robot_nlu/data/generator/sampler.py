@@ -12,7 +12,7 @@ from typing import Callable, Optional, Sequence
 
 from robot_nlu.data.arena import Arena
 from robot_nlu.data.generator.grammar import Grammar, Template
-from robot_nlu.data.generator.template import Alt, Node, Pro, Ref, Seq, SlotNode, Word
+from robot_nlu.data.generator.template import POSSESSIVE_PRONOUNS, Alt, Node, Pro, Ref, Seq, SlotNode, Word
 from robot_nlu.data.iob import runs
 from robot_nlu.data.records import Command, Instruction, Slot
 from robot_nlu.data.text import tokenize
@@ -41,7 +41,7 @@ def typo(word: str, rng: random.Random) -> str:
 
 
 # Pointing words keep their spelling: a misspelt "there" would be taken for a new antecedent.
-_NO_TYPOS = frozenset().union(*POINTING.values(), SPEAKER)
+_NO_TYPOS = frozenset().union(*POINTING.values(), *POSSESSIVE_PRONOUNS.values(), SPEAKER)
 _ROWS = ("qwertyuiop", "asdfghjkl", "zxcvbnm")
 _KEYBOARD_NEIGHBOURS = {c: "".join(r[j] for j in (k - 1, k + 1) if 0 <= j < len(r))
                         for r in _ROWS for k, c in enumerate(r)}
@@ -70,6 +70,7 @@ class SamplerConfig:
     comma_rate: float = 0.3         # written-style commas between commands
     run_on_rate: float = 0.3        # ASR-style: no connective words nor commas at all
     agree_articles: bool = False    # "a"/"an" by the next word, as written commands have them
+    chain_rate: float = 0.1         # share of steps that say one of the grammar's chains
 
 
 class Sampler:
@@ -87,6 +88,8 @@ class Sampler:
         self.plain = {a: [t for t in ts if not t.needs] for a, ts in self.commands.items()}
         self.plain = {a: ts for a, ts in self.plain.items() if ts}
         self.other = [t for t in grammar.other if keep(t)] or list(grammar.other)
+        self.chains = [c for c in grammar.chains
+                       if all(keep(p) for p in c if isinstance(p, Template))]
         self.lists = {k: [tuple(v.split()) for v in vs] for k, vs in arena.lists().items() if vs}
         self._tokens_of: dict[str, list[str]] = {}
         self.slot_kinds = grammar.domain.slot_kinds()
@@ -215,7 +218,8 @@ class Sampler:
         run_on = rng.random() < cfg.run_on_rate
         if rng.random() < cfg.prefix_rate:
             self._say(build, rng.choice(self.grammar.prefixes))
-        for i in range(count):
+        i = 0
+        while i < count:
             if i and not run_on:
                 joint = rng.choice(self.grammar.connectives)
                 if rng.random() < cfg.filler_rate:
@@ -223,7 +227,15 @@ class Sampler:
                 if rng.random() < cfg.comma_rate and not joint.startswith(","):
                     joint = ", " + joint
                 self._say(build, joint)
-            self._add(build, self._choose(i == 0, build.antecedents, lead=i == 0 and count > 1))
+            # a chain's commands count towards the instruction's, so the count stays as drawn
+            fits = [c for c in self.chains if _size(c) <= count - i]
+            if fits and rng.random() < cfg.chain_rate:
+                chain = rng.choice(fits)
+                self._chain(build, chain)
+                i += _size(chain)
+            else:
+                self._add(build, self._choose(i == 0, build.antecedents, lead=i == 0 and count > 1))
+                i += 1
         return self._finish(build, ident), build.templates
 
     def compose(self, parts: Sequence, ident: str = "") -> tuple[Instruction, list]:
@@ -245,6 +257,16 @@ class Sampler:
         toks = tokenize(words)
         build.tokens += toks
         build.tags += ["O"] * len(toks)
+
+    def _chain(self, build: "_Build", chain: tuple) -> None:
+        """A chain's commands in order, its joining words belonging to none of them."""
+        for part in chain:
+            if isinstance(part, Template):
+                self._add(build, part)
+            else:
+                raw: list = []
+                self._expand(part, raw, None, _Expansion(build.antecedents))
+                self._say(build, " ".join(w for w, _ in raw))
 
     def _add(self, build: "_Build", template: Template) -> None:
         domain = self.grammar.domain
@@ -269,10 +291,11 @@ class Sampler:
                 build.mentions.append((start + a, start + b, name))
             # A later pronoun refers to the most recent mention, pronouns resolved through.
             kind = self.slot_kinds.get(name)
-            if kind and value not in PRONOUNS[kind] and value not in SPEAKER:
-                build.antecedents[kind] = value
-            elif kind and ref:
+            # (a possessive pronoun, "his", is no pronoun of words.PRONOUNS but has a referent)
+            if kind and ref:
                 build.antecedents[kind] = ref
+            elif kind and value not in PRONOUNS[kind] and value not in SPEAKER:
+                build.antecedents[kind] = value
         if template.action == domain.other_action:
             build.tags[start:] = ["O"] * (len(build.tokens) - start)
         elif template.wish:
@@ -301,6 +324,10 @@ class _Build:
     wishes: list = field(default_factory=list)
     vocab: list = field(default_factory=list)
     templates: list = field(default_factory=list)   # the template id of each command
+
+
+def _size(chain: tuple) -> int:
+    return sum(isinstance(p, Template) for p in chain)
 
 
 def _agreed(raw: list) -> list:

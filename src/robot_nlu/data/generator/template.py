@@ -7,7 +7,8 @@
     @object         a pronoun for an earlier command's object (@person, @place likewise);
                     a template holding one is only used when such an antecedent exists
     @person=them    the same, always said with that word (the official GPSR generator's
-                    "find them" is a person however the sampler would say it)
+                    "find them" is a person however the sampler would say it); a possessive
+                    pronoun ("answer {person @person=his} question") is the slot as said
 
 Each construct is one small frozen record: Word, Seq, Alt, Ref, SlotNode, Pro.
 """
@@ -19,6 +20,10 @@ from typing import Iterator, Tuple, Union
 
 from robot_nlu.data.domain import PRONOUN_KINDS
 from robot_nlu.data.words import PRONOUNS
+
+# Possessive pronouns that stand for a person's slot ("answer his question": person=his, its
+# referent the person named before); not pronouns the parser resolves on its own.
+POSSESSIVE_PRONOUNS = {"person": frozenset({"his", "her", "their"})}
 
 
 @dataclass(frozen=True, eq=False)  # compared by identity: the same word twice is two nodes
@@ -117,9 +122,10 @@ def _sequence(tokens, pos, text, closers):
             if kind not in PRONOUN_KINDS:
                 raise TemplateError(f"unknown pronoun kind '@{kind}' (use "
                                     f"{', '.join('@' + k for k in PRONOUN_KINDS)}): {text!r}")
-            if said and said not in PRONOUNS[kind]:
+            sayable = PRONOUNS[kind] | POSSESSIVE_PRONOUNS.get(kind, frozenset())
+            if said and said not in sayable:
                 raise TemplateError(f"'{said}' is not a pronoun of kind {kind} "
-                                    f"({', '.join(sorted(PRONOUNS[kind]))}): {text!r}")
+                                    f"({', '.join(sorted(sayable))}): {text!r}")
             items.append(Pro(kind, said))
             pos += 1
         else:
