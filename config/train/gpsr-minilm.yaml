@@ -4,7 +4,9 @@ domain: gpsr
 arena: default
 seed: 1
 data: {train: 14000, dev: 1500, test: 3000, noise: 0.02, typos: 0.01, real: [huric], real_repeat: 8,
-       real_dev: 0.15, competition: 0.2}
+       real_dev: 0.15, competition: 0.2,
+       slurp_repeat: 2, slurp_calibrate: [recommendation, takeaway, audio, alarm, music],
+       slurp_test: [lists, transport, social, cooking, news]}
 embeddings: {kind: onehot, cap: 0}   # the transformer reads pieces, not word vectors
 rejection: auto
 family: minilm

@@ -28,6 +28,10 @@ class Command:
     slots: list[Slot] = field(default_factory=list)
     phrase: str = ""
     confidence: float = 1.0
+    # Where the other-check was unsure (its score in the band of doubt): the in-domain action
+    # the phrase is closest to, the command's own when it was accepted; to be confirmed with the
+    # person before the robot acts or refuses. Empty where it was sure.
+    closest: str = ""
 
     def slot_values(self) -> dict[str, str]:
         return {s.name: s.value for s in self.slots}
@@ -39,17 +43,20 @@ class Command:
         """The JSON object of the parse output; ``digits=None`` keeps the confidence as it is
         (the executive's userdata, from which the skills get their commands)."""
         confidence = float(self.confidence)
-        return {"phrase": self.phrase, "action": self.action,
-                "confidence": confidence if digits is None else round(confidence, digits),
-                "slots": [{"name": s.name, "value": s.value, "referent": s.referent,
-                           "grounded": s.grounded, "grounded_score": round(float(s.grounded_score), 3)}
-                          for s in self.slots]}
+        out = {"phrase": self.phrase, "action": self.action,
+               "confidence": confidence if digits is None else round(confidence, digits),
+               "slots": [{"name": s.name, "value": s.value, "referent": s.referent,
+                          "grounded": s.grounded, "grounded_score": round(float(s.grounded_score), 3)}
+                         for s in self.slots]}
+        if self.closest:
+            out["closest"] = self.closest
+        return out
 
     @classmethod
     def from_json(cls, obj: dict) -> "Command":
         """The inverse of to_json (the executive's userdata and the parse CLI's output)."""
         return cls(action=obj["action"], phrase=obj.get("phrase", ""),
-                   confidence=float(obj.get("confidence", 1.0)),
+                   confidence=float(obj.get("confidence", 1.0)), closest=str(obj.get("closest", "")),
                    slots=[Slot(s["name"], s["value"], s.get("referent", ""), s.get("grounded", ""),
                                float(s.get("grounded_score", 0.0))) for s in obj.get("slots", [])])
 

@@ -63,5 +63,5 @@ def resolve(commands: Sequence[Command], domain: Domain,
                 latest[kind] = s.referent
             elif _bare(s.value) not in PRONOUNS[kind] and s.value not in SPEAKER:
                 latest[kind] = s.value
-        out.append(Command(cmd.action, slots, cmd.phrase, cmd.confidence))
+        out.append(Command(cmd.action, slots, cmd.phrase, cmd.confidence, cmd.closest))
     return out

@@ -103,11 +103,13 @@ class CheckOther:
         if not utt.spans:
             return utt
         scores = np.stack([s.scores for s in utt.spans])
-        rejected = self.rejector.reject(scores)
+        acceptance = self.rejector.acceptance(scores)
+        rejected, unsure = acceptance <= 0, self.rejector.unsure(acceptance)
         n = len(self.domain.actions)
-        for span, row, prob, rej in zip(utt.spans, scores, softmax(scores), rejected):
+        for span, row, prob, rej, doubt in zip(utt.spans, scores, softmax(scores), rejected, unsure):
             best = int(row[:n].argmax())
             span.rejected = bool(rej)
+            span.closest = self.domain.actions[best] if doubt else ""
             if rej:
                 span.action, span.confidence = self.domain.other_action, float(max(prob[n], 1 - prob[best]))
             else:
@@ -161,7 +163,8 @@ class Resolve:
         self.domain = domain
 
     def __call__(self, utt: Utterance) -> Utterance:
-        commands = [Command(s.action, list(s.slots), " ".join(utt.words(s)), float(s.confidence)) for s in utt.spans]
+        commands = [Command(s.action, list(s.slots), " ".join(utt.words(s)), float(s.confidence), s.closest)
+                    for s in utt.spans]
         utt.commands = resolve(commands, self.domain, [s.mentions for s in utt.spans])
         return utt
 

@@ -7,6 +7,15 @@
   in-domain phrase ("take the salt box") has a low top score but an even lower ``other``
   score, which the one-feature SVM cannot see.
 - ``class``: the detector's explicit ``other`` label wins when it has the top score.
+- ``margin``: the same two scores, best in-domain against ``other``, with the boundary moved
+  to where it errs least on the calibration phrases (each side weighted alike): trained with
+  real out-of-domain requests, the ``other`` score of a request of an unseen kind is often
+  second by a small margin, and a boundary drawn on held-out scenarios sees that.
+
+Each method gives an *acceptance*: positive where the phrase is in the repertoire, the further
+from zero the surer. Near zero is the band of doubt (``band``): drawn on the calibration
+phrases so that at most ``ASK_SHARE`` of the in-domain phrases it accepts, and of the
+out-of-domain ones it refuses, fall inside it. There the robot asks before it acts or refuses.
 
 ``auto`` picks, at training time, the method that rejects best on held-out generated phrases.
 
@@ -23,13 +32,18 @@ from pathlib import Path
 
 import numpy as np
 
-METHODS = ("svm", "svm_scores", "class")
+METHODS = ("svm", "svm_scores", "class", "margin")
 SVM_METHODS = ("svm", "svm_scores")
 JSON_FILE, ARRAYS_FILE = "rejector.json", "rejector.npz"
 # The most a rejector's files may hold (a fitted SVM keeps a few thousand support vectors of
 # one to three features: kilobytes), and the most actions it may be made for.
 MAX_JSON_BYTES, MAX_ARRAYS_BYTES = 1 << 20, 16 << 20
 MAX_ACTIONS = 1000
+# The most of its sure decisions a band of doubt may turn into questions, on each side: a robot
+# that asks one command in twenty is bearable, one that asks every other one is not.
+ASK_SHARE = 0.05
+# Where an SVM has seen no phrase (below every support vector's best score): a sure refusal.
+NO_EVIDENCE = -1e6
 
 
 def max_inside_score(scores: np.ndarray, n_actions: int) -> np.ndarray:
@@ -41,6 +55,34 @@ def score_features(scores: np.ndarray, n_actions: int) -> np.ndarray:
     top = inside[:, -1:]
     margin = top - (inside[:, -2:-1] if n_actions > 1 else 0.0)
     return np.hstack([top, scores[:, n_actions:n_actions + 1], margin])
+
+
+def class_margin(scores: np.ndarray, n_actions: int) -> np.ndarray:
+    """The best in-domain score less the ``other`` score, one per phrase."""
+    return scores[:, :n_actions].max(axis=1) - scores[:, n_actions]
+
+
+def balanced_threshold(values: np.ndarray, is_other: np.ndarray) -> float:
+    """The cut on ``values`` (in domain above it) with the least mean of the two error rates."""
+    inside, outside = np.sort(values[~is_other]), np.sort(values[is_other])
+    if not len(inside) or not len(outside):
+        return 0.0
+    cuts = np.unique(np.concatenate([values, [values.min() - 1.0]]))
+    false_rejection = np.searchsorted(inside, cuts, side="right") / len(inside)
+    false_acceptance = 1.0 - np.searchsorted(outside, cuts, side="right") / len(outside)
+    best = int(np.argmin(false_rejection + false_acceptance))
+    upper = cuts[best + 1] if best + 1 < len(cuts) else cuts[best] + 1.0
+    return float((cuts[best] + upper) / 2)
+
+
+def doubt_band(acceptance: np.ndarray, is_other: np.ndarray, share: float = ASK_SHARE) -> tuple[float, float]:
+    """(low, high) around zero: at most ``share`` of the accepted in-domain phrases lie in
+    [0, high), and of the refused out-of-domain ones in (low, 0)."""
+    accepted = np.sort(acceptance[~is_other & (acceptance > 0)])
+    refused = np.sort(acceptance[is_other & (acceptance <= 0) & (acceptance > NO_EVIDENCE)])
+    high = float(accepted[int(len(accepted) * share)]) if len(accepted) else 0.0
+    low = float(refused[-1 - int(len(refused) * share)]) if len(refused) else 0.0
+    return min(low, 0.0), max(high, 0.0)
 
 
 def _features(scores: np.ndarray, n_actions: int, method: str) -> np.ndarray:
@@ -79,6 +121,8 @@ class OtherRejector:
             raise ValueError(f"unknown rejection method {method!r} (known: {', '.join(METHODS)}, auto)")
         self.n_actions, self.method = n_actions, method
         self.svms: dict[str, RbfSvm] = {}
+        self.threshold = 0.0                    # the margin method's cut
+        self.band: tuple[float, float] = (0.0, 0.0)
 
     def fit(self, scores: np.ndarray, is_other: np.ndarray, seed: int = 0) -> "OtherRejector":
         order = np.random.default_rng(seed).permutation(len(scores))
@@ -90,6 +134,7 @@ class OtherRejector:
             self.method = max(METHODS, key=lambda m: (accuracy[m], -METHODS.index(m)))
             self.auto_accuracy = accuracy
             self._fit_svms(scores, is_other, seed)  # refit on all of it for use
+        self.band = doubt_band(self.acceptance(scores), is_other)
         return self
 
     def _fit_svms(self, scores: np.ndarray, is_other: np.ndarray, seed: int):
@@ -98,25 +143,39 @@ class OtherRejector:
             svm = SVC(kernel="rbf", C=1.0, gamma="scale", class_weight="balanced", random_state=seed)
             svm.fit(_features(scores, self.n_actions, method), is_other.astype(int))
             self.svms[method] = RbfSvm.from_sklearn(svm)
+        self.threshold = -balanced_threshold(class_margin(scores, self.n_actions), is_other)
 
-    def reject(self, scores: np.ndarray, method: str | None = None) -> np.ndarray:
-        """True where the phrase is out of the robot's repertoire."""
+    def acceptance(self, scores: np.ndarray, method: str | None = None) -> np.ndarray:
+        """How far in the repertoire each phrase is: positive in, zero or less out."""
         method = method or self.method
         if len(scores) == 0:
-            return np.zeros(0, bool)
+            return np.zeros(0)
         if method == "class":
-            return scores.argmax(axis=1) == self.n_actions
+            return class_margin(scores, self.n_actions)
+        if method == "margin":
+            return class_margin(scores, self.n_actions) + self.threshold
         if method not in self.svms:
             raise ValueError(f"the {method} rejector is not trained")
         svm, x = self.svms[method], _features(scores, self.n_actions, method)
+        sign = 1.0 if svm.classes[1] == 0 else -1.0  # positive decision means classes[1]
         # Below every support vector's best in-domain score the SVM has seen nothing, and an
         # RBF kernel there answers with its intercept alone: no evidence for an action.
-        return svm.predict(x).astype(bool) | (x[:, 0] < svm.support_vectors[:, 0].min())
+        return np.where(x[:, 0] < svm.support_vectors[:, 0].min(), NO_EVIDENCE, sign * svm.decision_function(x))
+
+    def reject(self, scores: np.ndarray, method: str | None = None) -> np.ndarray:
+        """True where the phrase is out of the robot's repertoire."""
+        return self.acceptance(scores, method) <= 0
+
+    def unsure(self, acceptance: np.ndarray) -> np.ndarray:
+        """True where an acceptance lies in the band of doubt."""
+        low, high = self.band
+        return (acceptance > low) & (acceptance < high)
 
     # ---- on disk: JSON and a pickle-free .npz ----------------------------------------------
     def save(self, folder: str | Path) -> list[str]:
         folder = Path(folder)
-        meta = {"method": self.method, "n_actions": self.n_actions,
+        meta = {"method": self.method, "n_actions": self.n_actions, "threshold": self.threshold,
+                "band": list(self.band),
                 "svms": {m: {"intercept": s.intercept, "gamma": s.gamma, "classes": list(s.classes)}
                          for m, s in self.svms.items()}}
         if hasattr(self, "auto_accuracy"):
@@ -156,6 +215,13 @@ class OtherRejector:
         if meta.get("method") not in METHODS:
             raise ValueError(f"{meta_path}: unknown rejection method {meta.get('method')!r}")
         rejector = cls(n_actions, meta["method"])
+        # Files written before the margin method and the band: neither moves a decision.
+        threshold, band = meta.get("threshold", 0.0), meta.get("band", [0.0, 0.0])
+        if not _finite(threshold) or not (isinstance(band, list) and len(band) == 2 and all(map(_finite, band))
+                                         and band[0] <= 0 <= band[1]):
+            raise ValueError(f"{meta_path}: 'threshold' must be a number and 'band' two numbers, "
+                             f"[low <= 0, high >= 0]")
+        rejector.threshold, rejector.band = float(threshold), (float(band[0]), float(band[1]))
         if "auto_accuracy" in meta:
             rejector.auto_accuracy = meta["auto_accuracy"]
         try:
@@ -173,6 +239,10 @@ class OtherRejector:
         if missing:
             raise ValueError(f"{meta_path}: no {', '.join(missing)} SVM")
         return rejector
+
+
+def _finite(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and bool(np.isfinite(v))
 
 
 def _svm_from_disk(method: str, spec: dict, arrays, n_actions: int) -> RbfSvm:

@@ -30,6 +30,7 @@ class Span:
     action: str = ""
     confidence: float = 0.0
     rejected: bool = False                # the other-check turned the best action into `other`
+    closest: str = ""                     # the best in-domain action, where the other-check was unsure
     tags: Optional[List[str]] = None      # one IOB slot tag per token of the span
     slots: List[Slot] = field(default_factory=list)      # the action's slots, as said
     mentions: List[Slot] = field(default_factory=list)   # other things named (for references)

@@ -26,6 +26,28 @@ def _real_data_line(cfg: TrainConfig, sizes: dict) -> str:
             "the other-check's calibration and the test_real scores.")
 
 
+def _slurp_line(cfg: TrainConfig, sizes: dict) -> str:
+    d = cfg.data
+    if not d.slurp_repeat:
+        return "Real requests to a voice assistant (SLURP): none."
+    return (f"Real requests to a voice assistant (SLURP, CC BY 4.0): {sizes.get('slurp_train', 0)} lines in "
+            f"training, each {d.slurp_repeat} times, of every scenario but these, left out of it: "
+            f"{', '.join(d.slurp_calibrate) or 'none'} (in dev: where the other-check and its band are "
+            f"calibrated), {', '.join(d.slurp_test) or 'none'} (test_slurp: scored only).")
+
+
+def _band_lines(metrics: TrainMetrics) -> list[str]:
+    b = metrics.band
+    if not b:
+        return []
+    return ["", "## Band of doubt", "",
+            f"Where the other-check's acceptance ({metrics.rejection_method}) lies between {b['low']:.3f} and "
+            f"{b['high']:.3f}, the command carries `closest` and the executive asks a yes/no question before it "
+            f"acts or refuses. On the generated test phrases: {_fmt(b['asked_inside'])} of the in-domain and "
+            f"{_fmt(b['asked_outside'])} of the out-of-domain phrases are asked about, and "
+            f"{_fmt(b['errors_asked'])} of the other-check's wrong decisions."]
+
+
 def render_card(domain: str, cfg: TrainConfig, metrics: TrainMetrics, command: str) -> str:
     # Unset settings left out, as the config file wrote them.
     embeddings = {k: v for k, v in asdict(cfg.embeddings).items() if v is not None}
@@ -36,7 +58,7 @@ def render_card(domain: str, cfg: TrainConfig, metrics: TrainMetrics, command: s
              f"approach {cfg.approach}; CRF {cfg.crf}; "
              f"rejection {cfg.rejection} -> {metrics.rejection_method}.", "",
              "Data sizes: " + ", ".join(f"{k} {v}" for k, v in metrics.sizes.items()), "",
-             _real_data_line(cfg, metrics.sizes), "",
+             _real_data_line(cfg, metrics.sizes), "", _slurp_line(cfg, metrics.sizes), "",
              "## Scores (evaluator of docs/annotation.md; sets never trained on)", "",
              "False rejection: gold in-domain commands the other-check called out of domain; false "
              "acceptance: gold out-of-domain commands given an action.", "",
@@ -49,5 +71,6 @@ def render_card(domain: str, cfg: TrainConfig, metrics: TrainMetrics, command: s
               "| method | accuracy | other recall | in-domain kept |", "|---|---|---|---|"]
     for method, r in metrics.rejection.items():
         lines.append(_row(method, _fmt(r.accuracy), _fmt(r.other_recall), _fmt(r.inside_kept)))
+    lines += _band_lines(metrics)
     lines += ["", "## Config", "", "```json", json.dumps(asdict(cfg), indent=2), "```", ""]
     return "\n".join(lines)

@@ -32,6 +32,14 @@ class DataConfig:
     # gpsr_competition.yaml), as many as this share of ``train`` (and of ``dev``) besides them,
     # and a test_competition split; 0 leaves them out (FBM3 has none).
     competition: float = 0.0
+    # Real requests to a home voice assistant (SLURP, data/slurp/), mostly out of domain, each
+    # line ``slurp_repeat`` times in training (0 leaves them out), but for whole scenarios left
+    # out of it: ``slurp_calibrate`` joins dev, where the other-check is calibrated and its
+    # band of doubt drawn, ``slurp_test`` is scored only (test_slurp). A rejection that holds on
+    # scenarios it never saw is what holds on a request nobody foresaw.
+    slurp_repeat: int = 0
+    slurp_calibrate: list = field(default_factory=list)
+    slurp_test: list = field(default_factory=list)
 
 
 @dataclass
@@ -127,6 +135,7 @@ def _one_of(*values):
 
 _SHARE = (float, lambda v: 0 <= v < 1, "a number from 0 up to (not including) 1")
 _TEXT = (str, lambda v: bool(v.strip()), "a non-empty string")
+_SCENARIOS = (list, lambda v: all(isinstance(x, str) and x.strip() for x in v), "a list of SLURP scenarios")
 _FLAG = (bool, lambda v: True, "true or false")
 _ENCODER = {"cell": _one_of(*CELL_NAMES), "layers": _whole(1), "hidden": _whole(1), "bidirectional": _FLAG,
             "word_dim": _whole(0), "char_dim": _whole(0), "char_filters": _whole(1), "dropout": _SHARE}
@@ -141,7 +150,8 @@ SETTINGS = {
              "real": (list, lambda v: all(isinstance(x, str) and x.strip() for x in v),
                       "a list of real-data files (or \"huric\")"),
              "real_repeat": _whole(1), "real_dev": _SHARE,
-             "competition": (float, lambda v: 0 <= v <= 1, "a share from 0 to 1")},
+             "competition": (float, lambda v: 0 <= v <= 1, "a share from 0 to 1"),
+             "slurp_repeat": _whole(0), "slurp_calibrate": _SCENARIOS, "slurp_test": _SCENARIOS},
     "embeddings": {"kind": _one_of("onehot", "glove", "file"), "cap": _whole(0), "path": _TEXT},
     "models": {name: _ENCODER for name in ("splitter", "detector", "tagger", "encoder")},
     "training": {"epochs": _whole(1), "batch_size": _whole(1), "lr": (float, lambda v: v > 0, "a number above 0"),

@@ -55,7 +55,33 @@ def make_splits(cfg: TrainConfig, domain: Domain, arena) -> dict:
     if d.competition:
         for name, part in competition_splits(cfg, domain, arena).items():
             splits[name] = splits.get(name, []) + part
+    if d.slurp_repeat:
+        for name, part in slurp_splits(cfg, domain).items():
+            splits[name] = splits.get(name, []) + part
     return splits
+
+
+def slurp_splits(cfg: TrainConfig, domain: Domain) -> dict:
+    """SLURP's lines by scenario: those of neither held-out list for train (each
+    ``slurp_repeat`` times), the calibration scenarios for dev, the test scenarios as
+    test_slurp; a scenario named twice, or one SLURP has not, is refused."""
+    from robot_nlu.data.slurp import by_scenarios, load_slurp, scenarios_of, trainable
+    d = cfg.data
+    lines = load_slurp(domain)
+    known = scenarios_of(lines)
+    for name in list(d.slurp_calibrate) + list(d.slurp_test):
+        if name not in known:
+            raise ValueError(f"data.slurp_calibrate/slurp_test: {name!r} is no SLURP scenario "
+                             f"(scenarios: {', '.join(known)})")
+    twice = set(d.slurp_calibrate) & set(d.slurp_test)
+    if twice:
+        raise ValueError(f"data.slurp_calibrate and data.slurp_test both name {', '.join(sorted(twice))}")
+    held = set(d.slurp_calibrate) | set(d.slurp_test)
+    train = [line for line in lines if line.scenario not in held]
+    return {"train": trainable(train) * d.slurp_repeat,
+            "dev": trainable(by_scenarios(lines, d.slurp_calibrate)),
+            "test_slurp": [line.instruction for line in by_scenarios(lines, d.slurp_test)],
+            "slurp_train": trainable(train)}  # distinct; only counted, for the model card
 
 
 def competition_splits(cfg: TrainConfig, domain: Domain, arena) -> dict:

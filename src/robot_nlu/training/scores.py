@@ -2,7 +2,7 @@
 other-check's methods on generated test phrases and the end-to-end scores per gold set."""
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict, dataclass, field, replace
 from typing import Optional
 
 from robot_nlu.evaluation.metrics import Metrics
@@ -25,6 +25,9 @@ class TrainMetrics:
     rejection: dict[str, RejectionScore]
     sets: dict[str, Metrics]
     rejection_method: str
+    # The other-check's band of doubt and what falls in it on the test phrases ({"low", "high",
+    # "asked_inside", "asked_outside", "errors_asked"}); empty for a bundle trained without it.
+    band: dict = field(default_factory=dict)
 
     def to_json(self, failures: Optional[int] = None) -> dict:
         """As the bundle's metrics.json carries it."""

@@ -36,15 +36,28 @@ def train(cfg: TrainConfig, out_dir: str | Path, splits: Optional[dict] = None, 
     test_ph = tr.phrases.get("test", tr.phrases["dev"])
     sets = {k: v for k, v in tr.splits.items() if k.startswith("test")}
     sets.update(evaluate_on or {})
+    truth = np.array([e.label == n_act for e in test_ph])
     metrics = TrainMetrics(
         train_seconds=round(train_seconds, 1), embeddings_load_seconds=round(tr.emb.load_seconds, 2),
         sizes={k: len(v) for k, v in tr.splits.items()},
-        rejection=rejection_scores(rejector, test_scores, np.array([e.label == n_act for e in test_ph])),
+        rejection=rejection_scores(rejector, test_scores, truth),
         sets={name: evaluate_parser(parser, gold) for name, gold in sets.items()},
-        rejection_method=rejector.method)
+        rejection_method=rejector.method, band=band_scores(rejector, test_scores, truth))
     save(parser, out_dir, Provenance(asdict(cfg), metrics.to_json(STORED_FAILURES), curves, command, cfg.seed,
                                      render_card(tr.domain.name, cfg, metrics, command)))
     return metrics
+
+
+def band_scores(rejector: OtherRejector, scores: np.ndarray, truth: np.ndarray) -> dict:
+    """The band of doubt, and the shares of in-domain and out-of-domain phrases that fall in it
+    (the robot asks about them), and of the other-check's wrong decisions."""
+    acceptance = rejector.acceptance(scores)
+    asked, wrong = rejector.unsure(acceptance), (acceptance <= 0) != truth
+
+    def share(mask):
+        return round(float(asked[mask].mean()), 4) if mask.any() else None
+    return {"low": rejector.band[0], "high": rejector.band[1], "asked_inside": share(~truth),
+            "asked_outside": share(truth), "errors_asked": share(wrong)}
 
 
 def rejection_scores(rejector: OtherRejector, scores: np.ndarray, truth: np.ndarray) -> dict[str, RejectionScore]:
