@@ -10,8 +10,9 @@
 #   ("take the phone on the couch"); after bring/carry a single place phrase is the goal
 #   ("bring the book near the lamp"); a description followed by a "to" goal stays in the theme.
 # - A beneficiary turns fetching into BRINGING: "get me X", "grab X for me", "bring it to me"
-#   (beneficiary "to me"); a bare "take / grab / get X" is TAKING, a bare "bring / fetch / carry
-#   X" is BRINGING. A wish for a thing ("i need the keys", "can i have a coke") is a BRINGING of
+#   (beneficiary "to me"); a bare "take / grab / pick up X" is TAKING, a bare "bring / fetch /
+#   get / carry X" is BRINGING (docs/annotation.md, "People's own words in FBM3"), but a get that
+#   a later command delivers is TAKING ("get the apples and put them in the bowl"). A wish for a thing ("i need the keys", "can i have a coke") is a BRINGING of
 #   that thing, with no beneficiary since none is said, unless a later command refers back to it
 #   ("i need my watch, bring it to me"): then the wish is context, OTHER (templates marked ~).
 # - Self-corrections: only the corrected part carries the slot ("go to the kitchen no the
@@ -63,7 +64,12 @@ lexicon:
   food: [cereal, chips, cookies, biscuits, crackers, sugar, rice, pasta, beans, jam, honey, nuts,
          candy, pills, tissues, wipes, batteries, grapes, cherries, bread, cheese, cake, popcorn,
          peanuts, olives, flour, salt]
-  np: [$det $obj]
+  # A quantity stays in the span ("two clean glasses").
+  np: [$det $obj, $det $obj, $det $obj, $det $obj, $det $obj, $det $obj, $qty_np]
+  qty_np: [$qty $plural, $qty $adj $plural]
+  qty: [two, three, four, five, a few, a couple of, both, several, all the, two of the]
+  plural: [$category, cups, glasses, bottles, plates, books, apples, cans, boxes, pillows,
+           bowls, spoons, forks, towels, mugs, napkins, oranges, bananas, batteries, magazines]
   # Descriptions that are part of the theme: relative clauses, "with" phrases, "that i left".
   desc_rel:
     - $np (that is|which is|"that's"|that are|which are|that was) $prep_at $loc_np
@@ -80,6 +86,7 @@ lexicon:
     - $np $near the $object $prep_on the ($placement|$any_place)
   desc: [$desc_rel, $desc_pp]
   near: [next to, near, beside, close to, behind, in front of, to the left of, to the right of,
+         on the right side of, on the left side of, at the back of, on the far side of,
          on the left of, at the right of, on top of, under, by]
   things: [$np and $np, $np and $np, $np and also $np, "both $obj and $np"]
 
@@ -133,11 +140,11 @@ lexicon:
           search everywhere, have a look, go look, go looking, keep an eye out, scout around,
           look all over, dig around]
   for_ing: [looking, searching, checking, hunting, having a look]
-  take_v: [take, take, take, grab, grab, get, get, pick up, pick up, collect, snag, retrieve,
+  take_v: [take, take, take, grab, grab, pick up, pick up, collect, snag, retrieve,
            grasp, lift, catch, pick, take hold of, seize, pick out, lift up, get hold of]
-  take_it: [take, take, grab, grab, get, collect, snag, retrieve, grasp, lift, catch, seize,
+  take_it: [take, take, grab, grab, collect, snag, retrieve, grasp, lift, catch, seize,
             take hold of, get hold of]
-  take_ing: [taking, grabbing, getting, picking up, collecting, retrieving, lifting, grasping]
+  take_ing: [taking, grabbing, picking up, collecting, retrieving, lifting, grasping]
   place_v: [put, put, put, place, place, set, leave, drop, lay, store, keep, hang, position,
             deposit, stick, stash, tuck, throw]
   place_down: [put down, set down, lay down, drop off, put away, place down]
@@ -158,6 +165,19 @@ lexicon:
          return, offer, serve, pass over, give back]
   # bring X for someone
   for_ben_v: [bring, bring, fetch, fetch, get, get, grab, carry, bring back, bring over]
+  # ---- people's own words ----------------------------------------------------------------
+  # A person described before the command that acts on them: the description is the slot.
+  person_fr:
+    - the (man|woman|guy|lady|person|girl|boy|kid|gentleman|visitor) (in|at|near|by|next to) $loc_np (with the glasses|wearing a $colour (shirt|jacket|hat|dress)|who is waving|with the $colour (hat|scarf|bag)|)
+    - the (man|woman|guy|lady|person|girl|boy) (wearing a $colour (shirt|jacket|sweater)|with the (glasses|beard|hat)|who is (waving|sitting|standing|clapping)) (in|at|by) $loc_np
+    - the (person|man|woman|kid) (sitting|standing|waiting) (on|at|by|next to) $loc_np
+  superl: [biggest, smallest, heaviest, lightest, tallest, largest, left most, right most, nearest, furthest]
+  clause_q: [what time it is, what day it is, what the date is, "what today's date is",
+             what the weather is like, what your name is, who you are, what day of the week it is]
+  message: [the guests have arrived, dinner is ready, the pizza is here, $nm is waiting,
+            "i'll be late", the taxi is here, lunch is on the table, "it's time to go",
+            the meeting starts soon, someone is at the door]
+  tell_ben: [$nm, $nm, me, him, her, the kids, my mother, the guests, the cook, my wife, the visitor]
   want: [i need, i want, "i'd like", i would like, i could use, "i'd love", i really need,
          "i'd really like", "i'd prefer", i want to have, i need to have]
 
@@ -192,6 +212,9 @@ commands:
     - $ask (come|get|go|head|hurry|run|walk|drive|move|navigate|make your way) back {goal $prep_to $loc_np} $end
     - $ask (turn around and|please) (go|head|come) back {goal (to|towards|into) $loc_np} $end
     - $ask ($go|come|come over|get) {goal (to|towards|near|next to|up to|over to) ($nm|$nm|my mother|my dad|the guest|the visitor|grandma|the kids)} $end
+    # going to a person is a motion, the person in the goal
+    - $ask $go (over|) {goal (to|up to|over to|towards) $nm (at|in|by|near|on|next to) $loc_np} $end
+    - $ask $go {goal (to|up to|over to) the (lady|man|person|guy|woman|kid) (who is|"who's"|that is) (clapping|waving|sitting|standing|calling you) ((in|at|by) $loc_np|)} $end
   SEARCHING:
     # find X
     - $ask $go_and $find_v $hes {theme $np} $end
@@ -255,6 +278,8 @@ commands:
     - $ask $take_v $np $corr {theme $np} $end
     - $ask $take_v {theme $np} $prep_from $loc_np $corr {source ($prep_from|) $loc_np} $end
     - $ask $take_v (the|a|my) $restart {theme $np} $end
+    - $ask $take_v {theme $np $near the $object} $end
+    - $ask $take_v {theme $np ("that's"|that is|which is) (under|on|in|behind|inside) the ($object|$any_object)} $end
   PLACING:
     - $ask $place_v $hes {theme $np} {goal $prep_on $loc_np} $end
     - $ask $place_v {theme $np} (back|) {goal $prep_on $loc_np} $end
@@ -276,6 +301,7 @@ commands:
     - $ask $place_v {theme ($np|@object)} $prep_on $loc_np $corr {goal ($prep_on|) $loc_np} $end
     - $ask $place_v $np $corr {theme $np} {goal $prep_on $loc_np} $end
     - $ask $place_v {theme $np} $prep_on the $restart {goal $prep_on $loc_np} $end
+    - $ask $place_v {theme ($np|@object)} {goal (on|in|onto|into) the ($placement|$any_place) (in|of) the $room} $end
   BRINGING:
     # bare: bring the towel, fetch the newspaper, carry the box
     - $ask $go_and $bring_bare $hes {theme $np} $end
@@ -331,6 +357,14 @@ commands:
     - $ask $to_v {theme ($np|@object)} to $ben $corr {beneficiary (to|) $ben} $end
     - $ask $bring_v {theme ($np|@object)} $prep_dir $loc_np $corr {goal ($prep_dir|) $loc_np} $end
     - $ask $ben_v {beneficiary $ben} (the|a|my) $restart {theme $np} $end
+    # fetch / get / move X (from L) with no one named: brought all the same
+    - $ask $go_and (get|fetch|go get|go fetch|retrieve) $hes {theme $np} $end
+    - $ask (get|fetch|go get|go and get) {theme ($np|$desc_rel)} {source (from|out of|off|off of|from inside) $loc_np} $end
+    - $ask (move|shift) {theme $np} {source from $loc_np} {goal (to|onto|into) $loc_np} $end
+    - $ask (get|fetch|grab) {beneficiary (me|us|$nm)} {theme $qty_np} ({source $prep_from $loc_np}|) $end
+    # a fronted description of the beneficiary; the pronoun that takes it up is in no slot
+    - "{beneficiary $person_fr} $hes (,|) $ask (give|hand|bring|pass|take) (him|her|them) {theme $np} $end"
+    - "{beneficiary $person_fr} (,|) $ask $to_v {theme $np} to (him|her|them) $end"
 
 other:
   # devices, housework, entertainment
@@ -386,6 +420,69 @@ other:
   - (good morning|good evening|howdy) (there|buddy|again|)
   - (thanks|thank you|cheers|many thanks) (a lot|so much|very much|for that|for your help)
   - (how are you|how old are you|where are you from|who built you|what are you|do you have a name|are you busy) (today|robot|)
+  # questions, clausal answers, superlatives asked, answering, greeting, going with, guiding
+  # and following: no FBM3 frame
+  - $ask (tell|remind) $tell_ben $clause_q
+  - $ask (let|have) $tell_ben know (that|) $message
+  - $ask (tell|inform|remind) $tell_ben that $message
+  - (which|what) $qty ($plural) (on|in|at) $loc_np (are|is) the $superl
+  - (which|what) ($category_singular|thing|object|item) (on|in|at) $loc_np is the $superl
+  - ("what's"|what is|tell me) the (name|colour|size|brand) of the $superl (thing|object|item|$category_singular) (in|on|at) $loc_np
+  - (which|what) is the $superl (cup|mug|thing|object|$category_singular) (on|in) $loc_np
+  - (who is|"who's") (in|at|by) $loc_np (right now|now|)
+  - (what time is it|what day is it|"what's the date"|"what's the weather"|"what's today's date") (now|today|please|)
+  - $ask (go|) (answer|respond to|reply to) ($any_name_possessive|his|her|their|the guest's|my mom's) (question|questions|quiz)
+  - $ask (go|) (answer|help) ($nm|him|her|them) (please|)
+  - $ask (greet|say hello to|welcome|introduce yourself to) ($nm|the guests|the visitor|him|her) ((in|at) $loc_np|)
+  - $ask (go|walk|come|stay) with ($nm|him|her|me|them) (to|until you reach|until you get to) $loc_np
+  - $ask (guide|escort|lead|accompany) ($nm|him|her|the guest|the visitor) (to|towards) $loc_np
+  - $ask (follow|go after|walk behind) ($nm|me|him|her|the (man|woman|person) (in|at) $loc_np) ((to|into) $loc_np|)
+  # actions without a frame
+  - $ask (pour|fill) (me|us|) (some|a glass of|a cup of) (water|milk|juice|wine|coffee|tea)
+  - $ask (boil|heat up|warm up|microwave|fry|chop|slice|peel) (the|some|my) (water|milk|soup|leftovers|onions|potatoes|eggs|bread)
+  - $ask (wipe|dust|scrub|polish) {ground the ($placement|$any_place)}
+  - $ask (make|change) the bed
+  - $ask (empty|take out) the (trash|garbage|bins|recycling|dishwasher)
+  - (is it|will it) (raining|going to rain|snow|cold) (outside|today|tomorrow|)
+  - "{beneficiary $nm} (has a question|has some questions|wants to ask you something|has a question for you)"
+
+# Commands said as one sentence whose later part does not stand alone.
+chains:
+  # purpose clauses: MOTION, then the purpose's frame
+  - - MOTION: $ask $go {goal $prep_to $loc_np}
+    - (to|in order to|and|so you can)
+    - BRINGING: (get|fetch|grab|bring) {beneficiary (me|us)} {theme $np}
+  - - MOTION: $ask $go {goal (to|into) $loc_np}
+    - (to|and|so you can)
+    - SEARCHING: ($find_v {theme $np}|$for_v {theme for $np})
+  - - MOTION: $ask $go {goal (to|into) $loc_np}
+    - (to|and)
+    - TAKING: (pick up|grab|take) {theme $np}
+  - - MOTION: $ask $go {goal (to|into|over to) $loc_np}
+    - (and|to)
+    - OTHER: (see|check|find out) (who|what) is there
+  # counting: SEARCHING, then the telling, which has no frame
+  - - SEARCHING: $ask (count|count up|go count) {theme (the|all the) $plural} {ground (in|on|at|inside) $loc_np}
+    - (and|and then|then)
+    - OTHER: (tell|report to) ($tell_ben) (how many there are|how many you find|the number|)
+  # a statement naming what the command after it takes up
+  - - OTHER: (i|we) (lost|misplaced|"can't find"|cannot find|dropped) {theme (my|the|our) $obj}
+    - (,||so|and)
+    - SEARCHING: $ask ($for_v {theme for @object}|$find_v {theme @object}) {ground $prep_at $loc_np} $end
+  - - OTHER: "{beneficiary ($nm|my mother|my son|the guest|grandma)} (is|feels|seems) (thirsty|hungry|cold|bored)"
+    - (,||so|please)
+    - BRINGING: $ask $ben_v {beneficiary @person} {theme $np} $end
+  # a get that a later command delivers is a TAKING
+  - - TAKING: $ask (get|fetch) {theme $np} ({source $prep_from $loc_np}|)
+    - (and|and then|then)
+    - PLACING: $place_v {theme @object} {goal $prep_on $loc_np}
+  - - TAKING: $ask (get|fetch) {theme $np} {source $prep_from $loc_np}
+    - (and|and then|then)
+    - BRINGING: $to_v {theme @object} {beneficiary to $ben}
+  # an action without a frame, then a command that keeps its own
+  - - OTHER: $ask (open|unlock) the (fridge|cupboard|drawer|oven|cabinet|box|door)
+    - (and|and then|then)
+    - BRINGING: $ben_v {beneficiary (me|us)} {theme $np}
 
 connectives: [and, and, and then, then, ",", ", then", ", and", after that, afterwards, next, "", "", "", also,
               and after that, ", and then", once done, when you are done, finally]
