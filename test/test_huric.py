@@ -157,6 +157,16 @@ def test_an_object_keeps_its_place_when_the_frame_names_the_source_or_it_is_a_re
     assert _summary(convert(rec, domain, mapping)) == [("grasp", {"object": "cup in front of the tv"})]
 
 
+def test_only_a_place_of_the_arena_after_the_object_is_the_commands_place(gpsr):
+    domain, mapping = gpsr
+    rec = _with_head(_record("take the knife on the cutting board",
+                             [("Taking", [1], {"Theme": [2, 3, 4, 5, 6, 7]})]), 0, "Theme", 3)
+    assert _summary(convert(rec, domain, mapping)) == [("grasp", {"object": "knife on the cutting board"})]
+    rec = _with_head(_record("take the knife on the tray on the table",
+                             [("Taking", [1], {"Theme": [2, 3, 4, 5, 6, 7, 8, 9]})]), 0, "Theme", 3)
+    assert _summary(convert(rec, domain, mapping)) == [("grasp", {"object": "knife on the tray", "source": "table"})]
+
+
 def test_the_place_of_an_object_ends_where_a_room_begins(gpsr):
     domain, mapping = gpsr
     rec = _with_head(_record("grab the cover on the bed in the bedroom",

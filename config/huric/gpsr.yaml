@@ -41,10 +41,11 @@ frames:
     # Path ("around the house") is dropped like Motion's: no via-point slot.
     elements: {Cotheme: person, Goal: destination, Source: source}
 
-# Where an object lies, said after it inside HuRIC's Theme ("take the knife on the cutting board",
-# "the coke that is in the kitchen"), is the command's own slot in GPSR, as the generator and
-# annotation.md say it (source: where the action starts): object=knife, source=cutting board.
-# Relations to another thing ("the beer pack near the door", "the cup in front of the tv") stay
+# Where an object lies, said after it inside HuRIC's Theme ("the coke that is in the kitchen"),
+# is the command's own slot in GPSR, as the generator and annotation.md (item 5 of "People's own
+# words") say it, where those words name a place of the arena: object=coke, source=kitchen; after
+# one of its objects the phrase is a relation ("take the knife on the cutting board", a cutting
+# board being a dish: object=knife on the cutting board). Relations to another thing ("the beer pack near the door", "the cup in front of the tv") stay
 # one span; so does a place after a relation ("the glass near the book on the table" -> object
 # "glass near the book", source "table", as the generator's related objects say it). A second
 # place ends the first: "the cover on the bed in the bedroom" -> source "bed".
@@ -57,6 +58,9 @@ object_place:
   relations: [in front of, on the left of, on the right of, at the left of, at the right of,
               on the side of, at the side of, at the end of, in the middle of, at the back of,
               on the back of, in the back of, at the front of, in the corner of]
+  # only where the words after the preposition name a place of this arena (a room, placement or
+  # location, or the head noun of one; not one of its objects) are they the command's place
+  arena: default
   into: {grasp: source, take: source, find: destination}
 
 # Elements of `other` frames that may name what a later pronoun points back at ("there are some

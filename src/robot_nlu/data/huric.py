@@ -28,8 +28,10 @@ The rules, in the order they apply:
    value (tagged O), never its last word. An ``object`` element whose head word names a person
    becomes ``person`` where the action allows it (mapping ``person``). Where the mapping has
    ``object_place``, an object element that goes on after its head word with where the object
-   lies ("the knife on the cutting board") is two slots, the object and its place ("source" of
-   grasp), unless the frame names that place itself: GPSR's convention, as the generator says it.
+   lies ("the coke on the kitchen table") is two slots, the object and its place ("source" of
+   grasp), unless the frame names that place itself, or (with the rule's ``arena``) the words
+   after the preposition name no place of the arena ("the knife on the cutting board", a dish,
+   stays one object): GPSR's convention (docs/annotation.md), as the generator says it.
 7. Unmapped frames are ``other`` phrases without slots; their elements listed under ``mentions``
    are kept as ``Instruction.mentions`` where a later pronoun resolves to them. Text outside
    every frame that holds a verb besides the mapping's ``glue`` words ("i lost my ring in the
@@ -79,12 +81,39 @@ class PersonRule:
 class PlaceRule:
     """An element of ``slot`` that says, after its head word, where the thing lies is two slots:
     the thing, and the place as ``into[action]``; ``between`` words ("that is") belong to neither.
-    A ``relations`` phrase ("in front of", "on the left of") describes the thing: no split there."""
+    A ``relations`` phrase ("in front of", "on the left of") describes the thing: no split there.
+    With an arena, only a phrase naming one of its places (a room, placement or location, by
+    its name or the head noun of one, and not one of its objects) is the place: "the knife on
+    the cutting board" stays one object, a cutting board being a dish (docs/annotation.md)."""
     slot: str
     prepositions: tuple[tuple[str, ...], ...]   # longest first
     between: tuple[tuple[str, ...], ...]
     relations: tuple[tuple[str, ...], ...]
     into: dict[str, str]                        # action -> slot of the place
+    places: frozenset = frozenset()             # token tuples of the arena's place names
+    heads: frozenset = frozenset()              # their head (last) words
+    things: frozenset = frozenset()             # token tuples of the arena's object names
+
+    def names_place(self, words: list[str]) -> bool:
+        if not self.places:
+            return True   # no arena: the preposition alone decides
+        while len(words) > 1 and words[0] in _DETERMINERS:
+            words = words[1:]
+        # the longest start of the phrase that names something decides ("table near the wine
+        # glass" is the table, "glass cabinet" a placement, "cutting board" a dish)
+        for k in range(len(words), 0, -1):
+            key = tuple(words[:k])
+            if key in self.places:
+                return True
+            if key in self.things:
+                return False
+            if words[k - 1] in self.heads:
+                return True
+        return False
+
+
+_DETERMINERS = frozenset({"the", "a", "an", "some", "my", "your", "his", "her", "their", "our",
+                          "its", "this", "that", "these", "those"})
 
 
 @dataclass(frozen=True)
@@ -186,8 +215,16 @@ def _place_rule(check, data: dict, domain: Domain) -> Optional[PlaceRule]:
     def phrases(key, required):
         return tuple(sorted({tuple(tokenize(s)) for s in check.strings(entry, key, required=required)},
                             key=len, reverse=True))
+    places = heads = things = frozenset()
+    if entry.get("arena"):
+        from robot_nlu.data.arena import load_arena
+        lists = load_arena(entry["arena"]).lists()
+        places = frozenset(tuple(tokenize(n)) for k in ("room", "placement", "location") for n in lists.get(k, ()))
+        heads = frozenset(p[-1] for p in places if p)
+        things = frozenset(tuple(tokenize(n)) for n in lists.get("object", ()))
     return PlaceRule(entry["slot"], phrases("prepositions", True), phrases("between", False),
-                     phrases("relations", False), {str(a): s for a, s in into.items()})
+                     phrases("relations", False), {str(a): s for a, s in into.items()},
+                     places, heads, things)
 
 
 # ---- token alignment --------------------------------------------------------------------
@@ -398,7 +435,8 @@ def _place_split(slot: str, a: int, b: int, head: int, tokens: list[str], action
         n = 0 if _phrase_at(tokens, q, rule.relations) else _phrase_at(tokens, q, rule.prepositions)
         if n and q + n < b:
             end = next((i for i in range(q + n + 1, b) if _phrase_at(tokens, i, rule.prepositions)), b)
-            return [(slot, a, p), (place, q + n, end)]
+            if rule.names_place(tokens[q + n:end]):
+                return [(slot, a, p), (place, q + n, end)]
     return [(slot, a, b)]
 
 
