@@ -213,7 +213,7 @@ commands:
     - $ask (turn around and|please) (go|head|come) back {goal (to|towards|into) $loc_np} $end
     - $ask ($go|come|come over|get) {goal (to|towards|near|next to|up to|over to) ($nm|$nm|my mother|my dad|the guest|the visitor|grandma|the kids)} $end
     # going to a person is a motion, the person in the goal
-    - $ask $go (over|) {goal (to|up to|over to|towards) $nm (at|in|by|near|on|next to) $loc_np} $end
+    - $ask $go {goal (to|up to|over to|towards) $nm (at|in|by|near|on|next to) $loc_np} $end
     - $ask $go {goal (to|up to|over to) the (lady|man|person|guy|woman|kid) (who is|"who's"|that is) (clapping|waving|sitting|standing|calling you) ((in|at|by) $loc_np|)} $end
   SEARCHING:
     # find X
@@ -423,7 +423,7 @@ other:
   # questions, clausal answers, superlatives asked, answering, greeting, going with, guiding
   # and following: no FBM3 frame
   - $ask (tell|remind) $tell_ben $clause_q
-  - $ask (let|have) $tell_ben know (that|) $message
+  - $ask let $tell_ben know (that|) $message
   - $ask (tell|inform|remind) $tell_ben that $message
   - (which|what) $qty ($plural) (on|in|at) $loc_np (are|is) the $superl
   - (which|what) ($category_singular|thing|object|item) (on|in|at) $loc_np is the $superl
@@ -443,7 +443,7 @@ other:
   - $ask (wipe|dust|scrub|polish) {ground the ($placement|$any_place)}
   - $ask (make|change) the bed
   - $ask (empty|take out) the (trash|garbage|bins|recycling|dishwasher)
-  - (is it|will it) (raining|going to rain|snow|cold) (outside|today|tomorrow|)
+  - (is it raining|will it rain|is it going to rain|will it snow|is it cold) (outside|today|tomorrow|)
   - "{beneficiary $nm} (has a question|has some questions|wants to ask you something|has a question for you)"
 
 # Commands said as one sentence whose later part does not stand alone.

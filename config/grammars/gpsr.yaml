@@ -334,6 +334,7 @@ commands:
     - $ask $grasp_v the {object $object_rel_any}
     - $ask $hes $grasp_v the {object $object_rel_any} (please|now|)
     - $ask $grasp_v the {object $pos_superl ($obj_name|$thing|$category_singular)} $on_at the {source $furniture}
+    - the {object ($object_rel_any|$obj_name (on|in|at) the $furniture|$adj $obj_name)} (,|) $hes $ask (pick up|grab|grasp|take) (it|that|that one)
   place:
     - $ask $place_v $det {object $object_any} $on_loc the {destination $placement}
     - $ask $place_v {object @object} $on_loc the {destination $placement}
@@ -459,6 +460,9 @@ commands:
     - the {person $person_fronted} (,|) $hes $ask (give|hand|bring|pass|take) (them|him|her) $det {object $object_any}
     - the {person $person_fronted} (,|) $hes $ask $deliver_v $det {object $object_any} to (them|him|her)
     - $hes (that|the) {person $person_fronted} (over there|) (,|) $ask (bring|get|fetch) (them|him|her) (a|an|some|the) {object $object_any} (please|)
+    # a fronted object, taken up by a pronoun in no slot
+    - the {object ($object_rel_any|$obj_name (on|in|at) the $furniture|$pos_superl $obj_name|$superl $thing)} (,|) $hes $ask (bring|give|hand|pass) (it|that|that one) to {person $person_any}
+    - the {object ($obj_name next to the $obj_name|$adj $obj_name (on|in) the $furniture)} (,|) $ask (bring|get|fetch) {person $pron_me} (it|that one)
   tell:
     - $ask $tell_v {person $pron_me} {what_to_tell $tellable}
     - $ask $tell_to_v {what_to_tell $tellable} to {person $person_any}
@@ -532,16 +536,16 @@ commands:
     - $ask $tell_v {person $tell_person} {what_to_tell $clause_q} (please|now|)
     - $ask (let|have) {person $tell_person} (know|hear) {what_to_tell $clause_q}
     - $ask (go|) (tell|remind) {person $person_any} (in|at) the {destination $where} {what_to_tell $clause_q}
-    - $ask (can you|could you|) (tell|remind|inform) {person $tell_person} (that|) {what_to_tell $message}
+    - $ask (tell|remind|inform) {person $tell_person} (that|) {what_to_tell $message}
     - $ask let {person $person_any} know (that|) {what_to_tell $message}
     - $ask let the {person $person_word} (in|at) the {destination $where} know (that|) {what_to_tell $message}
     - $ask (tell|inform|warn|notify) {person $person_name} (in|at) the {destination $where} that {what_to_tell $message}
     - $ask (say|mention|announce) to {person $person_any} that {what_to_tell $message}
     # a direct question about what the robot knows asks for its noun, a robot command
-    - $qask $hes (what|what's) the {what_to_tell (time|date|day|weather|temperature|weather like)} (now|right now|today|please|at the moment|)
+    - $qask $hes (what is|what's) the {what_to_tell (time|date|day|weather|temperature)} (now|right now|today|please|at the moment|)
     - $qask $hes what {what_to_tell (time|day|day of the week|date)} is it (now|right now|today|please|)
     - $qask $hes (what's|what is) {what_to_tell (today's date|your name|your team's name|the name of your team)} (please|again|)
-    - $qask (do you know|any idea|can you tell me) what {what_to_tell (time|day)} it is (now|)
+    - (do you know|any idea|can you tell me|robot do you know) what {what_to_tell (time|day)} it is (now|)
     # superlatives and relative positions asked: the superlative is told, not the question word
     - $qask (which|what) {object ($thing|$category_singular|$obj_name)} $on_at the {destination $furniture} is the {what_to_tell $superl_any}
     - $qask (which|what) {object ($thing|$category_singular|$obj_name)} is the {what_to_tell $superl_any} (on|in|at) the {destination $furniture}
