@@ -62,6 +62,30 @@ def test_an_unsure_command_is_confirmed_in_the_listeners_words():
     assert (q.kind, q.text) == ("confirm", "Do you want me to bring you your coke?")
 
 
+def test_a_command_near_the_other_checks_boundary_is_confirmed_before_it_runs():
+    near = Command("take", [Slot("object", "remote control")], "grab the remote control", 0.97, closest="take")
+    q = ask(near)
+    assert (q.kind, q.text) == ("confirm", "Do you want me to grab the remote control?")
+    assert apply_answer("yes", q, near, GPSR).closest == ""
+    assert ask(Command("take", [Slot("object", "coke"), Slot("person", "me")], "bring me a coke", 0.97)) is None
+
+
+def test_a_refusal_near_the_boundary_offers_its_closest_action_and_a_yes_makes_it_one():
+    heard = Command("other", [], "add cereal to my shopping list", 0.55, closest="place")
+    q = ask(heard)
+    assert (q.kind, q.text) == ("confirm", "Do you want me to add cereal to your shopping list?")
+    tagged = lambda c: Command(c.closest, [Slot("object", "cereal"), Slot("destination", "shopping list")],  # noqa: E731
+                               c.phrase, 1.0)
+    done = apply_answer("yes please", q, heard, GPSR, as_closest=tagged)
+    assert (done.action, done.slot_values(), done.closest) == (
+        "place", {"object": "cereal", "destination": "shopping list"}, "")
+    assert apply_answer("no", q, heard, GPSR, as_closest=tagged) == DROP
+    # a sure refusal asks nothing: it is said, with what was heard
+    sure = Command("other", [], "send this content via email", 0.99)
+    assert ask(sure) is None
+    assert DISPATCH.clarification(sure, GPSR) == 'Sorry, I cannot do that: I heard "send this content via email"'
+
+
 @pytest.mark.parametrize("answer, value", [
     ("the milk", "milk"), ("um, the milk please", "milk"), ("to the kitchen", "kitchen"),
     ("it is the apple", "apple"), ("no, the living room", "living room"), ("hmm", ""), ("what?", "")])
@@ -184,3 +208,22 @@ def test_fbm3_has_its_own_questions():
     # the benchmark has no map: a place it does not know is no question
     table = Command("BRINGING", [Slot("theme", "the mug"), Slot("goal", "to the table")], "bring the mug to the table")
     assert question_for(table, fbm3_rules, rules, fbm3, grounder) is None
+
+
+def test_through_the_stages_an_unsure_refusal_is_offered_and_a_yes_tags_it_for_its_closest_action():
+    import robot_nlu
+    from robot_nlu.nlu.stages import LocalStages, as_closest, parse_through
+    from robot_nlu.paths import models_dir
+    parser = robot_nlu.open(models_dir() / "gpsr-lstm")
+    stages = LocalStages({"gpsr": parser}, "gpsr")
+    parser.rejector.band = (-1e5, 1e5)  # every decision in doubt
+    heard = parse_through(stages, "open the window and bring me the newspaper")
+    assert all(c.closest for c in heard) and heard[-1].action == heard[-1].closest == "take"
+    dialogue = Dialogue(RULES, DISPATCH, GPSR, as_closest=lambda c: as_closest(stages, c))
+    refused = next(c for c in heard if c.action == "other")
+    q = dialogue.question(refused)
+    assert q.kind == "confirm" and q.text == "Do you want me to open the window?"
+    done = dialogue.answer(q, [refused], "yes").pending[0]
+    assert done.action == refused.closest and done.closest == "" and done.phrase == "open the window"
+    parser.rejector.band = (0.0, 0.0)  # sure again: nothing asked
+    assert all(c.closest == "" for c in parse_through(stages, "open the window and bring me the newspaper"))

@@ -223,6 +223,10 @@ def cmd_bench(args) -> int:
     if args.what == "dialogue":
         from robot_nlu.ros.dialogue_bench import bench_dialogue
         result = bench_dialogue(args.model or _default_model("gpsr"), (args.gold or [None])[0])
+    elif args.what == "refusal":
+        from robot_nlu.experiments.refusal import bench_refusal, refusal_markdown
+        result = bench_refusal(args.model or _default_model(args.domain), args.gold or [])
+        print(refusal_markdown(result))
     elif args.what == "competition":
         from robot_nlu.experiments.competition import bench_competition
         result = bench_competition(args.model or _default_model("gpsr"), count, args.seed, args.arena)
@@ -417,7 +421,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     b = sub.add_parser("bench", help="benchmarks that print numbers (also as JSON with --json)")
     b.add_argument("what", choices=("generator", "latency", "split", "speech", "speech-grid", "vad", "ros", "soak",
-                                    "parse-soak", "hostile", "hostile-ros", "competition", "dialogue", "int8", "draws"))
+                                    "parse-soak", "hostile", "hostile-ros", "competition", "dialogue", "int8", "draws",
+                                    "refusal"))
     b.add_argument("--limit", type=int, default=0, help="speech: at most this many sentences per gold file")
     b.add_argument("--engine", choices=("whisper", "pocketsphinx"), default="whisper", help="speech: recogniser")
     b.add_argument("--domain", default="gpsr")
@@ -439,7 +444,7 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--peers", action="store_true", help="latency: also time the spaCy and CRF peers (ratios)")
     b.add_argument("--backend", choices=("auto", "onnx", "numpy"), default="auto",
                    help="latency: how the networks run (auto: ONNX Runtime where installed, else numpy)")
-    b.add_argument("--gold", nargs="*", help="split: gold JSONL files to score on; dialogue: the exchanges "
+    b.add_argument("--gold", nargs="*", help="split, refusal: gold JSONL files to score on; dialogue: the exchanges "
                                              "(default data/dialogue/gpsr.jsonl)")
     b.add_argument("--config", help="draws: the training config to train once per seed")
     b.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3],

@@ -137,8 +137,14 @@ def slot_question(rules: DialogueRules, command: Command, slot: str, prefix: str
 def question_for(command: Command, dispatch: DispatchRules, rules: DialogueRules, domain: Domain,
                  grounder=None) -> Optional[Question]:
     """The question that would let ``command`` run, or None when it can run as it is (or no
-    answer could help: out of domain, no skill)."""
-    if command.action == domain.other_action or command.action not in dispatch.targets:
+    answer could help: out of domain, no skill). A command the other-check was unsure of is
+    confirmed first, one it refused as one it accepted, the refused one as its closest action."""
+    if command.action == domain.other_action:
+        if command.closest in dispatch.targets:
+            return Question("confirm", rules.confirm.format(phrase=_to_listener(command.phrase)),
+                            reason=f'not sure "{command.phrase}" is for me')
+        return None
+    if command.action not in dispatch.targets:
         return None
     reason = dispatch.clarification(command, domain) or ""
     have = {s.name for s in command.slots if s.value}
@@ -162,7 +168,7 @@ def question_for(command: Command, dispatch: DispatchRules, rules: DialogueRules
                     return Question("slot", text, s.name, options, f'"{value}" is not in the arena')
                 return Question("slot", slot_question(rules, command, s.name, rules.unknown.format(value=value)),
                                 s.name, reason=f'"{value}" is not in the arena')
-    if command.confidence < rules.unsure:
+    if command.confidence < rules.unsure or command.closest:
         return Question("confirm", rules.confirm.format(phrase=_to_listener(command.phrase)),
                         reason=f'unsure of "{command.phrase}"')
     return None
@@ -230,12 +236,18 @@ def fragment_value(answer: str, question: Question) -> str:
 
 
 def apply_answer(answer: str, question: Question, command: Command, domain: Domain,
-                 parse: Optional[Callable[[str], Sequence[Command]]] = None):
+                 parse: Optional[Callable[[str], Sequence[Command]]] = None,
+                 as_closest: Optional[Callable[[Command], Command]] = None):
     """``command`` completed by the answer, DROP (the person said no), or None (the answer did
-    not help). ``parse`` reads an answer that is a whole command ("bring me the milk")."""
+    not help). ``parse`` reads an answer that is a whole command ("bring me the milk");
+    ``as_closest`` tags a confirmed refused command's slots for its closest action."""
     if question.kind == "confirm":
         said = yes_or_no(answer)
-        return None if said is None else (replace(command, confidence=1.0) if said else DROP)
+        if not said:
+            return None if said is None else DROP
+        if command.action == domain.other_action and command.closest:
+            command = as_closest(command) if as_closest else replace(command, action=command.closest)
+        return replace(command, confidence=1.0, closest="")
     text = _trimmed(answer) or normalize(answer)
     if text in NO or text in CALL_OFF:
         return DROP
@@ -258,7 +270,7 @@ def apply_answer(answer: str, question: Question, command: Command, domain: Doma
     order = {name: i for i, name in enumerate(domain.allowed_slots.get(command.action, ()))}
     slots.sort(key=lambda s: order.get(s.name, len(order)))
     # A command the person completed themselves needs no more confirming.
-    return replace(command, slots=slots, confidence=1.0)
+    return replace(command, slots=slots, confidence=1.0, closest="")
 
 
 def with_answer(pending: Sequence[Command], index: int, completed: Command, domain: Domain,
@@ -296,6 +308,7 @@ class Dialogue:
     grounder: object = None       # nlu.grounding.Grounder, or None: places are not checked
     parse: Optional[Callable[[str], Sequence[Command]]] = None
     confirm_plan: bool = False
+    as_closest: Optional[Callable[[Command], Command]] = None  # nlu.stages.as_closest over the stages
 
     def question(self, command: Command) -> Optional[Question]:
         return question_for(command, self.dispatch, self.rules, self.domain, self.grounder)
@@ -315,7 +328,7 @@ class Dialogue:
         if question.options and said in NO:
             # Not what was offered: the open question instead.
             return Answer(ask=replace(question, options=(), text=slot_question(self.rules, pending[0], question.slot)))
-        result = apply_answer(text, question, pending[0], self.domain, self.parse)
+        result = apply_answer(text, question, pending[0], self.domain, self.parse, self.as_closest)
         if result is None:
             return Answer()
         if result == DROP:

@@ -41,7 +41,7 @@ class DispatchRules:
     def clarification(self, command: Command, domain: Domain) -> Optional[str]:
         """Why this command must not be executed as it is, or None when it can be."""
         if command.action == domain.other_action:
-            return f"I cannot do that: \"{command.phrase}\""
+            return f"Sorry, I cannot do that: I heard \"{command.phrase}\""
         target = self.targets.get(command.action)
         if target is None:
             return f"I have no skill for {command.action}: \"{command.phrase}\""

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import threading
 from collections import OrderedDict
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from typing import List, Sequence, Tuple
 
 import numpy as np
@@ -32,6 +32,7 @@ class Decisions:
     actions: list[str]
     confidences: list[float]
     rejected: list[bool]
+    closest: list[str] = field(default_factory=list)  # "" where the other-check was sure
 
 
 def phrases_request(phrases: Sequence[Sequence[str]]) -> tuple[str, Offsets]:
@@ -125,20 +126,22 @@ class LocalStages:
         with self.lock:
             utt = p.run(utt, *STAGES["check_other"])
         return Decisions([s.action for s in utt.spans], [s.confidence for s in utt.spans],
-                         [s.rejected for s in utt.spans])
+                         [s.rejected for s in utt.spans], [s.closest for s in utt.spans])
 
     def fill_slots(self, text: str, offsets: Sequence[Tuple[int, int]], actions: Sequence[str],
-                   confidences: Sequence[float], domain: str = "") -> list[Command]:
-        """The commands, slots tagged, references resolved and values grounded."""
+                   confidences: Sequence[float], domain: str = "", closest: Sequence[str] = ()) -> list[Command]:
+        """The commands, slots tagged, references resolved and values grounded; ``closest``,
+        where given, the other-check's closest action per phrase."""
         check_confidences(confidences)
-        if not (len(offsets) == len(actions) == len(confidences)):
-            raise ValueError(f"{len(offsets)} phrases, {len(actions)} actions and {len(confidences)} "
-                             "confidences: one of each per phrase")
+        closest = list(closest) or [""] * len(actions)
+        if not (len(offsets) == len(actions) == len(confidences) == len(closest)):
+            raise ValueError(f"{len(offsets)} phrases, {len(actions)} actions, {len(confidences)} "
+                             f"confidences and {len(closest)} closest actions: one of each per phrase")
         p = self.parser(domain)
         with self.lock:
             utt = self._utterance(p, text, offsets)
-            for span, action, confidence in zip(utt.spans, actions, confidences):
-                span.action, span.confidence = str(action), float(confidence)
+            for span, action, confidence, near in zip(utt.spans, actions, confidences, closest):
+                span.action, span.confidence, span.closest = str(action), float(confidence), str(near)
             return self._keep(p, p.run(utt, *STAGES["fill_slots"])).commands
 
     def parse(self, text: str, domain: str = "") -> list[Command]:
@@ -147,10 +150,19 @@ class LocalStages:
             return p.parse(text)
 
 
+def as_closest(stages, command: Command, domain: str = "") -> Command:
+    """``command``, which the other-check refused unsure, as its closest action, the slots of
+    that action tagged in its phrase: what the person confirmed when asked."""
+    tokens, _ = stages.split(command.phrase, domain)
+    commands = stages.fill_slots(command.phrase, [(0, len(tokens))], [command.closest], [1.0], domain) \
+        if tokens else []
+    return replace(commands[0], closest="") if commands else replace(command, action=command.closest, closest="")
+
+
 def parse_through(stages, text: str, domain: str = "") -> list[Command]:
     """The whole parse as four stage calls (``LocalStages`` or nlu_server's services): what
     the executive's states do in turn, for answers to its questions that are whole commands."""
     tokens, offsets = stages.split(text, domain)
     _, scores = stages.classify(text, offsets, domain)
     decided = stages.check_other(scores, domain)
-    return stages.fill_slots(text, offsets, decided.actions, decided.confidences, domain)
+    return stages.fill_slots(text, offsets, decided.actions, decided.confidences, domain, decided.closest)

@@ -53,13 +53,13 @@ def too_big(request) -> str:
 
 def command_to_msg(command: Command) -> CommandMsg:
     return CommandMsg(phrase=command.phrase, action=command.action,
-                      confidence=float(command.confidence),
+                      confidence=float(command.confidence), closest=command.closest,
                       slots=[SlotMsg(name=s.name, value=s.value, referent=s.referent, grounded=s.grounded,
                                      grounded_score=float(s.grounded_score)) for s in command.slots])
 
 
 def msg_to_command(msg: CommandMsg) -> Command:
-    return Command(action=msg.action, phrase=msg.phrase, confidence=msg.confidence,
+    return Command(action=msg.action, phrase=msg.phrase, confidence=msg.confidence, closest=msg.closest,
                    slots=[Slot(s.name, s.value, s.referent, s.grounded, float(s.grounded_score)) for s in msg.slots])
 
 

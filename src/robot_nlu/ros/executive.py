@@ -26,7 +26,7 @@ from robot_nlu.ros.master_watch import watch_master
 from robot_nlu.ros.skill_client import Dispatcher
 from robot_nlu.ros.smach_compat import import_smach
 from robot_nlu.ros.speaker import Speaker
-from robot_nlu.nlu.stages import LocalStages, parse_through
+from robot_nlu.nlu.stages import LocalStages, as_closest, parse_through
 from robot_nlu.ros.stages import Cancelled
 
 smach = import_smach()
@@ -40,7 +40,7 @@ FINAL_STATES = DISPATCH_OUTCOMES + (Outcome.NOT_UNDERSTOOD,)
 # Typed records between the states (Command, Question, token offsets); JSON only where a
 # result leaves the executive. ``phrases`` (each span's words) is there for smach_viewer.
 USERDATA = (("instruction", ""), ("tokens", []), ("spans", []), ("phrases", []), ("labels", []), ("scores", []),
-            ("actions", []), ("confidences", []), ("rejected", []), ("commands", []), ("done", []),
+            ("actions", []), ("confidences", []), ("rejected", []), ("closest", []), ("commands", []), ("done", []),
             ("error", ""), ("pending", []), ("question", None), ("dialogue", []), ("failed_answers", 0),
             ("skipped", []), ("confirmed", False))
 
@@ -136,21 +136,23 @@ class Classify(_Stage):
 
 class CheckOther(_Stage):
     def __init__(self, stages, domain, cancel):
-        super().__init__(stages, domain, cancel, "checked", ["scores"], ["actions", "confidences", "rejected"])
+        super().__init__(stages, domain, cancel, "checked", ["scores"], ["actions", "confidences", "rejected",
+                                                                         "closest"])
 
     def run(self, ud):
         d = self.stages.check_other(ud.scores, self.domain)
-        ud.actions, ud.confidences, ud.rejected = d.actions, d.confidences, d.rejected
+        ud.actions, ud.confidences, ud.rejected, ud.closest = d.actions, d.confidences, d.rejected, d.closest
         return "checked"
 
 
 class FillSlots(_Stage):
     def __init__(self, stages, domain, cancel):
-        super().__init__(stages, domain, cancel, "filled", ["instruction", "spans", "actions", "confidences"],
-                         ["commands", "pending"])
+        super().__init__(stages, domain, cancel, "filled", ["instruction", "spans", "actions", "confidences",
+                                                            "closest"], ["commands", "pending"])
 
     def run(self, ud):
-        commands = self.stages.fill_slots(ud.instruction, ud.spans, ud.actions, ud.confidences, self.domain)
+        commands = self.stages.fill_slots(ud.instruction, ud.spans, ud.actions, ud.confidences, self.domain,
+                                          ud.closest)
         ud.commands, ud.pending = commands, list(commands)  # pending: what Dispatch has still to do
         return "filled"
 
@@ -357,7 +359,7 @@ def _dialogue(stages, domain: Domain, rules, grounder=None):
         rospy.logfatal("gpsr_executive cannot start: %s", exc)
         raise SystemExit(1)
     return Dialogue(wording, rules, domain, grounder, lambda text: parse_through(stages, text, domain.name),
-                    bool(rospy.get_param("~confirm", False)))
+                    bool(rospy.get_param("~confirm", False)), lambda command: as_closest(stages, command, domain.name))
 
 
 def _stages(mode: str, domain: str, cancel: Cancel):

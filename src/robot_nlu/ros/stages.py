@@ -30,7 +30,7 @@ class Stages(Protocol):
         """Each phrase's action, or the out-of-domain label, from its raw scores."""
 
     def fill_slots(self, text: str, offsets: Offsets, actions: Sequence[str], confidences: Sequence[float],
-                   domain: str = "") -> List[Command]:
+                   domain: str = "", closest: Sequence[str] = ()) -> List[Command]:
         """The commands, slots tagged and references resolved."""
 
 
@@ -93,11 +93,11 @@ class RemoteStages:
     def check_other(self, scores, domain=""):
         scores = np.asarray(scores, np.float32)
         r = self._call("check_other", scores=scores.ravel().tolist(), phrases=len(scores), domain=domain)
-        return Decisions(list(r.actions), list(r.confidences), list(r.rejected))
+        return Decisions(list(r.actions), list(r.confidences), list(r.rejected), list(r.closest))
 
-    def fill_slots(self, text, offsets, actions, confidences, domain=""):
+    def fill_slots(self, text, offsets, actions, confidences, domain="", closest=()):
         r = self._call("fill_slots", text=text, actions=list(actions), confidences=list(confidences),
-                       domain=domain, **_offsets(offsets))
+                       closest=list(closest), domain=domain, **_offsets(offsets))
         return [msg_to_command(c) for c in r.commands]
 
 
@@ -154,16 +154,17 @@ def serve_stages(stages: LocalStages):
         n = len(stages.parser(req.domain).domain.labels)
         check_scores(req.scores, req.phrases, n)
         d = stages.check_other(req.scores, req.domain)
-        return {"actions": d.actions, "confidences": d.confidences, "rejected": d.rejected}
+        return {"actions": d.actions, "confidences": d.confidences, "rejected": d.rejected, "closest": d.closest}
 
     def fill_slots(req):
-        cmds = stages.fill_slots(*_request_spans(req), list(req.actions), list(req.confidences), req.domain)
+        cmds = stages.fill_slots(*_request_spans(req), list(req.actions), list(req.confidences), req.domain,
+                                 list(req.closest))
         return {"commands": [command_to_msg(c) for c in cmds]}
 
     return [
         rospy.Service("~split", bounded(Split), guarded(split, SplitResponse, {"tokens": [], "phrases": [], "starts": [], "ends": []})),
         rospy.Service("~classify", bounded(Classify), guarded(classify, ClassifyResponse, {"labels": [], "scores": []})),
         rospy.Service("~check_other", bounded(CheckOther), guarded(check_other, CheckOtherResponse,
-                                                          {"actions": [], "confidences": [], "rejected": []})),
+                                                          {"actions": [], "confidences": [], "rejected": [], "closest": []})),
         rospy.Service("~fill_slots", bounded(FillSlots), guarded(fill_slots, FillSlotsResponse, {"commands": []})),
     ]

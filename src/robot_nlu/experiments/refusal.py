@@ -1,0 +1,104 @@
+"""``bench refusal``: how a bundle refuses real requests and keeps real commands.
+
+Real requests to a voice assistant (SLURP devel) by scenario, each marked by the role its
+scenario had in the bundle's training: ``train``, ``calibrate`` (left out of training, where the
+other-check was calibrated) or ``test`` (left out of both: the honest number). Beside them the
+real command sets (gpsr_dev, HuRIC RoCKIn-1, the people's words): how often a robot command is
+called ``other``, and how often the robot would ask first (the band of doubt).
+"""
+from __future__ import annotations
+
+import json
+from collections import defaultdict
+from pathlib import Path
+from typing import Optional, Sequence
+
+from robot_nlu.data.records import Command, Instruction
+
+
+def _is_other(commands: Sequence[Command], other: str) -> bool:
+    return all(c.action == other for c in commands)
+
+
+def _asked(commands: Sequence[Command]) -> bool:
+    return any(c.closest for c in commands)
+
+
+def scenario_roles(train_config: dict) -> dict[str, str]:
+    data = train_config.get("data", {})
+    roles = {s: "calibrate" for s in data.get("slurp_calibrate", [])}
+    roles.update({s: "test" for s in data.get("slurp_test", [])})
+    return roles
+
+
+def refusal_table(gold: Sequence[Instruction], predicted: Sequence[Sequence[Command]], other: str) -> dict:
+    """Over instructions: out of domain ones given an action (false acceptance), robot ones
+    given none (false rejection), and those the robot would ask about first."""
+    outside = [p for g, p in zip(gold, predicted) if _is_other(g.commands, other)]
+    inside = [p for g, p in zip(gold, predicted) if not _is_other(g.commands, other)]
+
+    def share(rows, test) -> Optional[float]:
+        return round(sum(map(test, rows)) / len(rows), 4) if rows else None
+    return {"instructions": len(gold), "out_of_domain": len(outside),
+            "false_acceptance": share(outside, lambda p: not _is_other(p, other)),
+            "false_rejection": share(inside, lambda p: _is_other(p, other)),
+            "asked": share(list(predicted), _asked)}
+
+
+def bench_refusal(model: str, gold_files: Sequence[str] = ()) -> dict:
+    import robot_nlu
+    from robot_nlu.data.records import read_jsonl
+    from robot_nlu.data.slurp import load_slurp
+    from robot_nlu.evaluation.devsets import real_dev_sets
+    from robot_nlu.evaluation.harness import parse_each
+    from robot_nlu.evaluation.metrics import evaluate, scoring_for
+    from robot_nlu.paths import data_dir
+    parser = robot_nlu.open(model)
+    domain, other = parser.domain, parser.domain.other_action
+    train_config = json.loads((Path(model) / "config.json").read_text()).get("train_config", {})
+    roles = scenario_roles(train_config)
+    lines = load_slurp(domain)
+    predicted, _ = parse_each(parser, [line.instruction.text for line in lines])
+    by_scenario, by_role = defaultdict(list), defaultdict(list)
+    for line, pred in zip(lines, predicted):
+        role = roles.get(line.scenario, "train" if train_config.get("data", {}).get("slurp_repeat") else "unseen")
+        by_scenario[(role, line.scenario)].append((line.instruction, pred))
+        by_role[role].append((line.instruction, pred))
+    out = {"model": str(model), "slurp": {}, "slurp_by_role": {}, "commands": {}}
+    for (role, scenario), rows in sorted(by_scenario.items()):
+        out["slurp"][scenario] = {"role": role, **refusal_table(*zip(*rows), other)}
+    for role, rows in sorted(by_role.items()):
+        out["slurp_by_role"][role] = refusal_table(*zip(*rows), other)
+    sets = dict(real_dev_sets(domain))
+    people = data_dir() / "people" / f"{domain.name}_people.jsonl"
+    if people.exists():
+        sets["people"] = read_jsonl(people)
+    for f in gold_files:
+        sets[Path(f).stem] = read_jsonl(f)
+    for name, gold in sets.items():
+        preds, spans = parse_each(parser, [g.text for g in gold])
+        m = evaluate(gold, preds, scoring_for(domain), spans)
+        # as the evaluator counts them: commands, not instructions
+        out["commands"][name] = {**refusal_table(gold, preds, other), "false_rejection": m.false_rejection,
+                                 "false_acceptance": m.false_acceptance,
+                                 "instruction_exact_match": round(m.instruction_exact_match, 4)}
+    return out
+
+
+def refusal_markdown(result: dict) -> str:
+    def cell(v):
+        return "" if v is None else f"{v:.3f}" if isinstance(v, float) else str(v)
+    lines = [f"Model: `{result['model']}`", "", "| SLURP scenario | role | lines | out of domain | false acceptance "
+             "| false rejection | asked first |", "|---|---|---|---|---|---|---|"]
+    for scenario, r in result["slurp"].items():
+        lines.append(f"| {scenario} | {r['role']} | {r['instructions']} | {r['out_of_domain']} | "
+                     f"{cell(r['false_acceptance'])} | {cell(r['false_rejection'])} | {cell(r['asked'])} |")
+    for role, r in result["slurp_by_role"].items():
+        lines.append(f"| **all {role}** | | {r['instructions']} | {r['out_of_domain']} | "
+                     f"{cell(r['false_acceptance'])} | {cell(r['false_rejection'])} | {cell(r['asked'])} |")
+    lines += ["", "| real commands | instructions | instruction EM | false rejection (commands) | "
+              "false acceptance (commands) | asked first |", "|---|---|---|---|---|---|"]
+    for name, r in result["commands"].items():
+        lines.append(f"| {name} | {r['instructions']} | {cell(r['instruction_exact_match'])} | "
+                     f"{cell(r['false_rejection'])} | {cell(r['false_acceptance'])} | {cell(r['asked'])} |")
+    return "\n".join(lines)

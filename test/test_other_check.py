@@ -1,0 +1,88 @@
+"""The other-check: real requests it learns to refuse (SLURP, by scenario), the boundary it
+draws on held-out scenarios, and the band of doubt in which the robot asks first."""
+import json
+
+import numpy as np
+import pytest
+
+from robot_nlu.data.domain import load_domain
+from robot_nlu.data.slurp import load_slurp, scenarios_of
+from robot_nlu.nlu.rejection import ASK_SHARE, OtherRejector, balanced_threshold
+from robot_nlu.training.config import TrainConfig
+from robot_nlu.training.examples import slurp_splits
+
+GPSR, FBM3 = load_domain("gpsr"), load_domain("fbm3")
+
+
+def test_slurp_lines_are_out_of_domain_unless_listed_as_robot_commands():
+    lines = {line.instruction.text: line for line in load_slurp(GPSR)}
+    assert len(lines) > 1900 and len(scenarios_of(list(lines.values()))) == 18
+    order = lines["order me chinese food"]
+    assert (order.scenario, [c.action for c in order.instruction.commands]) == ("takeaway", ["other"])
+    assert order.instruction.tags == ["O"] * 4 and order.instruction.spans == [(0, 4)]
+    time = lines["tell me what time it is"].instruction
+    assert [(c.action, c.slot_values()) for c in time.commands] == [
+        ("tell", {"what_to_tell": "what time it is", "person": "me"})]
+    assert time.tags == ["O", "B-person", "B-what_to_tell", "I-what_to_tell", "I-what_to_tell", "I-what_to_tell"]
+    # tell has no FBM3 frame; a wish for a coffee is BRINGING there
+    fbm3 = {line.instruction.text: line.instruction for line in load_slurp(FBM3)}
+    assert [c.action for c in fbm3["tell me what time it is"].commands] == ["OTHER"]
+    assert fbm3["can i have an espresso please"].commands[0].slot_values() == {"theme": "an espresso"}
+
+
+def test_training_leaves_whole_scenarios_out_for_calibration_and_scoring():
+    cfg = TrainConfig(domain="gpsr")
+    cfg.data.slurp_repeat, cfg.data.slurp_calibrate, cfg.data.slurp_test = 2, ["music", "alarm"], ["cooking"]
+    splits = slurp_splits(cfg, GPSR)
+    by_id = {line.instruction.id: line.scenario for line in load_slurp(GPSR)}
+    assert {by_id[i.id] for i in splits["train"]}.isdisjoint({"music", "alarm", "cooking"})
+    assert len(splits["train"]) == 2 * len(splits["slurp_train"])
+    assert {by_id[i.id] for i in splits["dev"]} == {"music", "alarm"}
+    assert {by_id[i.id] for i in splits["test_slurp"]} == {"cooking"}
+    cfg.data.slurp_test = ["music"]
+    with pytest.raises(ValueError, match="both name music"):
+        slurp_splits(cfg, GPSR)
+    cfg.data.slurp_test = ["weddings"]
+    with pytest.raises(ValueError, match="'weddings' is no SLURP scenario"):
+        slurp_splits(cfg, GPSR)
+
+
+def scores_of(margins, n_actions=3):
+    """Detector score rows whose best in-domain score beats `other` by each margin."""
+    rows = np.full((len(margins), n_actions + 1), -10.0)
+    rows[:, 0], rows[:, n_actions] = margins, 0.0
+    return rows
+
+
+def test_the_margin_method_moves_the_boundary_to_where_both_sides_err_least():
+    # Out-of-domain requests whose `other` score is second by a little: the plain class
+    # decision accepts them all; the calibrated cut does not.
+    inside, outside = np.linspace(1.0, 6.0, 200), np.linspace(-3.0, 0.8, 100)
+    is_other = np.r_[np.zeros(200, bool), np.ones(100, bool)]
+    scores = scores_of(np.r_[inside, outside])
+    assert 0.8 <= balanced_threshold(np.r_[inside, outside], is_other) <= 1.0
+    rejector = OtherRejector(3, "margin").fit(scores, is_other)
+    assert rejector.reject(scores).tolist() == is_other.tolist()
+    assert not OtherRejector(3, "class").fit(scores, is_other).reject(scores_of([0.5]))[0]
+
+
+def test_the_band_of_doubt_asks_about_few_sure_decisions_and_survives_saving(tmp_path):
+    rng = np.random.default_rng(0)
+    inside, outside = rng.normal(3.0, 1.5, 400), rng.normal(-3.0, 1.5, 400)
+    is_other = np.r_[np.zeros(400, bool), np.ones(400, bool)]
+    scores = scores_of(np.r_[inside, outside])
+    rejector = OtherRejector(3, "class").fit(scores, is_other)
+    low, high = rejector.band
+    assert low < 0 < high
+    acceptance = rejector.acceptance(scores)
+    asked = rejector.unsure(acceptance)
+    assert asked[~is_other & (acceptance > 0)].mean() <= ASK_SHARE + 0.01
+    assert asked[is_other & (acceptance <= 0)].mean() <= ASK_SHARE + 0.01
+    rejector.save(tmp_path)
+    again = OtherRejector.load(tmp_path)
+    assert again.band == rejector.band and again.unsure(acceptance).tolist() == asked.tolist()
+    meta = json.loads((tmp_path / "rejector.json").read_text())
+    meta["band"] = [0.5, 1.0]  # not around the boundary
+    (tmp_path / "rejector.json").write_text(json.dumps(meta))
+    with pytest.raises(ValueError, match="'band' two numbers"):
+        OtherRejector.load(tmp_path)
