@@ -285,3 +285,33 @@ def test_a_chain_is_said_whole_its_joining_words_in_no_command(tmp_path):
     with pytest.raises(ConfigError) as err:
         load_grammar(load_domain("gpsr"), grammar)
     assert "earlier command of the chain" in err.value.problem
+
+
+def test_a_fetch_is_a_take_alone_and_a_grasp_when_a_later_command_delivers_it(tmp_path):
+    grammar = tmp_path / "g.yaml"
+    actions = [a for a in load_domain("gpsr").actions if a not in ("take", "place")]
+    text = ("domain: gpsr\nlexicon:\n  go: [go]\ncommands:\n"
+            + "".join(f"  {a}:\n    - {a}\n" for a in actions)
+            + "  take:\n    - ^ get the {object $object}\n"
+            + "  place:\n    - put {object @object} on the {destination $placement}\n    - put down\nother: [dance]\n")
+    grammar.write_text(text + "delivered: {becomes: {take: grasp}, by: [place]}\n")
+    sampler = Sampler(load_grammar(load_domain("gpsr"), grammar), load_arena("default"), seed=3,
+                      config=SamplerConfig(min_commands=2, max_commands=2, command_weights=(1.0,), other_rate=0.0,
+                                           reference_rate=1.0, typo_rate=0.0))
+    seen = set()
+    for _ in range(400):
+        ins = sampler.instruction()
+        first, second = ins.commands
+        if not ins.text.startswith("get"):
+            continue
+        if second.action == "place" and second.referents():
+            assert first.action == "grasp" and first.slot_values().keys() == {"object"}
+            seen.add("grasp")
+        else:
+            assert first.action == "take"
+            seen.add("take")
+    assert seen == {"grasp", "take"}
+    grammar.write_text(text)
+    with pytest.raises(ConfigError) as err:
+        load_grammar(load_domain("gpsr"), grammar)
+    assert "'^'" in err.value.problem

@@ -358,8 +358,8 @@ commands:
     - $ask $bring_v {theme ($np|@object)} $prep_dir $loc_np $corr {goal ($prep_dir|) $loc_np} $end
     - $ask $ben_v {beneficiary $ben} (the|a|my) $restart {theme $np} $end
     # fetch / get / move X (from L) with no one named: brought all the same
-    - $ask $go_and (get|fetch|go get|go fetch|retrieve) $hes {theme $np} $end
-    - $ask (get|fetch|go get|go and get) {theme ($np|$desc_rel)} {source (from|out of|off|off of|from inside) $loc_np} $end
+    - ^ $ask $go_and (get|fetch|go get|go fetch|retrieve) $hes {theme $np} $end
+    - ^ $ask (get|fetch|go get|go and get) {theme ($np|$desc_rel)} {source (from|out of|off|off of|from inside) $loc_np} $end
     - $ask (move|shift) {theme $np} {source from $loc_np} {goal (to|onto|into) $loc_np} $end
     - $ask (get|fetch|grab) {beneficiary (me|us|$nm)} {theme $qty_np} ({source $prep_from $loc_np}|) $end
     # a fronted description of the beneficiary; the pronoun that takes it up is in no slot
@@ -483,6 +483,10 @@ chains:
   - - OTHER: $ask (open|unlock) the (fridge|cupboard|drawer|oven|cabinet|box|door)
     - (and|and then|then)
     - BRINGING: $ben_v {beneficiary (me|us)} {theme $np}
+
+# A fetch (^) followed by a command of `by` that refers back to what it names is a TAKING
+# ("get the apples and put them in the bowl").
+delivered: {becomes: {BRINGING: TAKING}, by: [BRINGING, PLACING]}
 
 connectives: [and, and, and then, then, ",", ", then", ", and", after that, afterwards, next, "", "", "", also,
               and after that, ", and then", once done, when you are done, finally]

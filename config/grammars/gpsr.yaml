@@ -438,11 +438,12 @@ commands:
     - $ask $bring_v {person $pron_me} $hes $det {object $object_any} $hes $from_loc the {source $furniture}
     - $ask $deliver_v $det {object $object_any} to $person_name, $correction to {person $person_name}
     - $ask $carry_v {object @object} to the $where, $correction to the {destination $where}
-    # fetch / get / move X (from L) with no recipient: the robot is to bring it
-    - $ask (fetch|get|retrieve|go get|go fetch|go and get|bring) $det {object $object_any} (please|now|for a sec|)
-    - $ask (fetch|get|retrieve|go get|go fetch) $owner {object $object_any} (please|now|)
-    - $ask (fetch|get|retrieve|go get|grab and bring) $det {object $object_any} (from|out of|off) the {source $furniture}
-    - $ask (get|fetch) $owner {object $object_any} (out of|from|off) the {source $furniture} (please|)
+    # fetch / get / move X (from L) with no recipient: the robot is to bring it; a fetch (^)
+    # that a later command delivers is a grasp (delivered, below)
+    - ^ $ask (fetch|get|retrieve|go get|go fetch|go and get|bring) $det {object $object_any} (please|now|for a sec|)
+    - ^ $ask (fetch|get|retrieve|go get|go fetch) $owner {object $object_any} (please|now|)
+    - ^ $ask (fetch|get|retrieve|go get|grab and bring) $det {object $object_any} (from|out of|off) the {source $furniture}
+    - ^ $ask (get|fetch) $owner {object $object_any} (out of|from|off) the {source $furniture} (please|)
     - $ask (move|shift|relocate) $det {object $object_any} from the {source $furniture} (to|onto|into) the {destination $furniture}
     - $ask (move|carry|get) $owner {object $object_any} (over|) to the {destination $where}
     # quantities, superlatives and relations kept in the object
@@ -450,7 +451,7 @@ commands:
     - $ask $bring_v {person $pron_me} {object $object_qty} (please|now|)
     - $ask (fetch|get|grab|snag) {object $object_qty} for {person $person_any}
     - $ask $deliver_v {object $object_qty} to {person $person_any} $at_loc the {destination $where}
-    - $ask (fetch|get|retrieve) {object $object_qty} (from|out of) the {source $furniture}
+    - ^ $ask (fetch|get|retrieve) {object $object_qty} (from|out of) the {source $furniture}
     - $ask $bring_v {person $pron_me} the {object $object_rel_any}
     - $ask $bring_v {person $pron_me} the {object $obj_name} (that's|that is|which is) (in|on|at|inside) the {source $furniture}
     - $ask $bring_v {person $pron_me} the {object $pos_superl ($obj_name|$thing)} $on_at the {source $furniture}
@@ -857,6 +858,10 @@ chains:
   - - grasp: $ask (get|fetch|grab) ($det {object $object_any}|{object $object_qty})
     - (and|and then|then)
     - place: $place_v {object @object} $on_loc the {destination $furniture}
+
+# A fetch (^) followed by a command of `by` that refers back to what it names is the grasp
+# that command's delivery begins with ("get the plates and put them in the sink").
+delivered: {becomes: {take: grasp}, by: [take, place]}
 
 # How often an instruction of several commands begins with a motion, beside the uniform draw
 # (about 9 %): the official generator's chains and most referees' commands begin "go to the

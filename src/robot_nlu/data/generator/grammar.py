@@ -26,6 +26,10 @@ class Template:
     # A wish ("i need my watch", written "~ i need ..."): the command when said alone, context
     # (`other`, its slots mentions) when a later command refers back to what it names.
     wish: bool = False
+    # A fetch ("get the plates", written "^ get ..."): the command when said alone, the
+    # grammar's ``delivered`` action (a grasp) when a later command delivers what it names
+    # ("get the plates and put them in the sink").
+    fetch: bool = False
 
 
 @dataclass(frozen=True)
@@ -46,6 +50,10 @@ class Grammar:
     # to get me a soda", "count the cups and tell me how many there are"): each chain is a
     # tuple of Templates and joining words (template nodes without slots), said in order.
     chains: tuple = ()
+    # ``^`` templates: action -> the action it becomes when a later command of ``delivered_by``
+    # refers back to what it names.
+    delivered: dict = field(default_factory=dict)
+    delivered_by: frozenset = frozenset()
 
     def templates(self) -> list[Template]:
         return ([t for ts in self.commands.values() for t in ts] + list(self.other)
@@ -118,6 +126,9 @@ def make_template(check, domain: Domain, known: set, container, key, text, actio
         if action == domain.other_action:
             check.fail(container, key, "'~' marks a wish of an action; an out-of-domain template is context already")
         text = text[1:]
+    fetch = isinstance(text, str) and text.startswith("^")
+    if fetch:
+        text = text[1:]
     node = _parsed(check, container, key, text)
     slots, needs, inside = [], set(), {}
     for n in template.walk(node):
@@ -137,7 +148,7 @@ def make_template(check, domain: Domain, known: set, container, key, text, actio
     for n in template.walk(node):
         if isinstance(n, template.Pro) and id(n) not in inside:
             check.fail(container, key, f"pronoun @{n.kind} must stand inside a slot")
-    return Template(tid, action, node, frozenset(needs), tuple(slots), wish)
+    return Template(tid, action, node, frozenset(needs), tuple(slots), wish, fetch)
 
 
 def open_grammar(domain: Domain, path: Path, what: str = "grammar") -> tuple:
@@ -191,8 +202,25 @@ def load_grammar(domain: Domain, path: str | Path | None = None) -> Grammar:
             check.fail(leads, action, f"the lead rate of '{action}' must be between 0 and 1")
     if sum(leads.values()) > 1:
         check.fail(data, "leads", "the lead rates together must be at most 1")
+    chains = _chains(check, domain, data, make)
+    entry = check.mapping(data, "delivered", required=False)
+    becomes = check.mapping(entry, "becomes", required=False) if entry else {}
+    by = frozenset(check.strings(entry, "by", required=False)) if entry else frozenset()
+    for action, target in becomes.items():
+        if action not in domain.actions or target not in domain.actions:
+            check.fail(becomes, action, f"delivered.becomes: '{action}: {target}' must name two actions of {domain.name}")
+    if not by <= set(domain.actions):
+        check.fail(entry, "by", f"delivered.by must list actions of {domain.name}")
+    marked = [t for ts in commands.values() for t in ts if t.fetch]
+    marked += [p for c in chains for p in c if isinstance(p, Template) and p.fetch]
+    for t in marked:
+        target = becomes.get(t.action)
+        if target is None or not all(domain.allows(target, s) for s in t.slots):
+            check.fail(data, "delivered" if "delivered" in data else None,
+                       f"template {t.id} is marked '^' (a fetch): delivered.becomes must give"
+                       f" '{t.action}' an action that carries its slots ({', '.join(t.slots)})")
     return Grammar(domain=domain, lexicon=lexicon, commands=commands, other=other,
-                   leads=dict(leads), chains=_chains(check, domain, data, make), **words)
+                   leads=dict(leads), chains=chains, delivered=dict(becomes), delivered_by=by, **words)
 
 
 def _chains(check, domain: Domain, data: dict, make) -> tuple:

@@ -204,6 +204,15 @@ class Sampler:
         tags[a:b] = ["O"] * (b - a)
         commands[k] = Command(self.grammar.domain.other_action, [], phrase=commands[k].phrase)
 
+    def _as_grasp(self, k: int, commands: list) -> None:
+        """Fetch ``k`` is a grasp when a later command delivers what it names: "get the plates
+        and put them in the sink" picks the plates up, and the placing carries them."""
+        named = {s.value for s in commands[k].slots}
+        later = [c for c in commands[k + 1:] if c.action in self.grammar.delivered_by]
+        if any(s.referent in named for c in later for s in c.slots if s.referent):
+            c = commands[k]
+            commands[k] = Command(self.grammar.delivered[c.action], c.slots, phrase=c.phrase)
+
     def instruction(self, ident: str = "") -> Instruction:
         return self.traced_instruction(ident)[0]
 
@@ -300,11 +309,15 @@ class Sampler:
             build.tags[start:] = ["O"] * (len(build.tokens) - start)
         elif template.wish:
             build.wishes.append(len(build.commands))
+        if template.fetch:
+            build.fetches.append(len(build.commands))
         build.commands.append(Command(template.action, slots, phrase=" ".join(words)))
 
     def _finish(self, build: "_Build", ident: str) -> Instruction:
         for k in build.wishes:
             self._as_context(k, build.commands, build.spans, build.tags, build.mentions)
+        for k in build.fetches:
+            self._as_grasp(k, build.commands)
         text = " ".join(p for p in build.text_parts if p).replace(" ,", ",")
         return Instruction(text=" ".join(text.split()), commands=build.commands, id=ident,
                            tokens=build.tokens, tags=build.tags, spans=build.spans,
@@ -322,6 +335,7 @@ class _Build:
     mentions: list = field(default_factory=list)
     antecedents: dict = field(default_factory=dict)
     wishes: list = field(default_factory=list)
+    fetches: list = field(default_factory=list)
     vocab: list = field(default_factory=list)
     templates: list = field(default_factory=list)   # the template id of each command
 
