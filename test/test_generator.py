@@ -8,7 +8,7 @@ from robot_nlu.data.generator.grammar import load_grammar
 from robot_nlu.data.generator.sampler import Sampler, SamplerConfig
 from robot_nlu.data.generator.template import POSSESSIVE_PRONOUNS
 from robot_nlu.data.text import tokenize
-from robot_nlu.data.words import POINTING
+from robot_nlu.data.words import POINTING, slot_value
 from robot_nlu.data.yamlfile import ConfigError
 
 POINTING_WORDS = frozenset().union(*POINTING.values(), *POSSESSIVE_PRONOUNS.values())
@@ -47,7 +47,8 @@ def test_slot_tags_allowed_for_their_phrase_action_and_match_the_commands(sample
                     values[tag[2:]] = [ins.tokens[i]]
                 elif tag.startswith("I-"):
                     values[tag[2:]].append(ins.tokens[i])
-            assert {k: " ".join(v) for k, v in values.items()} == cmd.slot_values()
+            keyword = domain.span_style == "keyword"
+            assert {k: slot_value(k, v, keyword) for k, v in values.items()} == cmd.slot_values()
 
 
 def test_referents_point_at_an_earlier_phrase(sample):
@@ -129,7 +130,7 @@ def test_typos_keep_the_annotation_aligned_and_slot_values_are_the_words_as_type
                     values[ins.tags[i][2:]] = [ins.tokens[i]]
                 elif ins.tags[i].startswith("I-"):
                     values[ins.tags[i][2:]].append(ins.tokens[i])
-            assert {k: " ".join(v) for k, v in values.items()} == cmd.slot_values()
+            assert {k: slot_value(k, v, True) for k, v in values.items()} == cmd.slot_values()
             for slot in cmd.slots:  # pointing words keep their spelling, so referents stay right
                 if slot.referent:
                     assert slot.value in POINTING_WORDS, slot

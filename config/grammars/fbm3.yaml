@@ -10,9 +10,9 @@
 #   ("take the phone on the couch"); after bring/carry a single place phrase is the goal
 #   ("bring the book near the lamp"); a description followed by a "to" goal stays in the theme.
 # - A beneficiary turns fetching into BRINGING: "get me X", "grab X for me", "bring it to me"
-#   (beneficiary "to me"); a bare "take / grab / pick up X" is TAKING, a bare "bring / fetch /
-#   get / carry X" is BRINGING (docs/annotation.md, "People's own words in FBM3"), but a get that
-#   a later command delivers is TAKING ("get the apples and put them in the bowl"). A wish for a thing ("i need the keys", "can i have a coke") is a BRINGING of
+#   (beneficiary "to me"); a bare "take / grab / pick up / get X" is TAKING (HuRIC's "go get
+#   the book"), a bare "bring / fetch / carry X" is BRINGING (docs/annotation.md, "People's own
+#   words in FBM3"), and a fetch that a later command delivers is TAKING ("get the apples and put them in the bowl"). A wish for a thing ("i need the keys", "can i have a coke") is a BRINGING of
 #   that thing, with no beneficiary since none is said, unless a later command refers back to it
 #   ("i need my watch, bring it to me"): then the wish is context, OTHER (templates marked ~).
 # - Self-corrections: only the corrected part carries the slot ("go to the kitchen no the
@@ -252,7 +252,10 @@ commands:
     - $ask $go_and $for_v {theme for ($nm|my mother|my father|my daughter|the guest|the visitor|grandpa)} $end
     - "(while you're|when you're|if you are|as you are|since you are) {ground (in|at|near) the ($room|$placement|$any_place)} $ask ($find_v {theme $np}|$for_v {theme for $np}) $end"
   TAKING:
-    # bare: take the towel, grab the cup, get the remote control
+    # bare: take the towel, grab the cup, get the remote control; a get with no one named is a
+    # taking, as HuRIC's "go get the book" and "get my coat from the closet"
+    - $ask $go_and (get|go get|go and get|retrieve) $hes {theme $np} $end
+    - $ask (get|go get|go and get|retrieve) {theme ($np|$desc_rel)} {source (from|out of|off|off of|from inside) $loc_np} $end
     - $ask $go_and $take_v $hes {theme $np} $end
     - $ask $go_and $take_v {theme $np} $end
     - $ask $take_v {theme $np} {source $prep_from $loc_np} $end
@@ -357,9 +360,9 @@ commands:
     - $ask $to_v {theme ($np|@object)} to $ben $corr {beneficiary (to|) $ben} $end
     - $ask $bring_v {theme ($np|@object)} $prep_dir $loc_np $corr {goal ($prep_dir|) $loc_np} $end
     - $ask $ben_v {beneficiary $ben} (the|a|my) $restart {theme $np} $end
-    # fetch / get / move X (from L) with no one named: brought all the same
-    - ^ $ask $go_and (get|fetch|go get|go fetch|retrieve) $hes {theme $np} $end
-    - ^ $ask (get|fetch|go get|go and get) {theme ($np|$desc_rel)} {source (from|out of|off|off of|from inside) $loc_np} $end
+    # fetch / move X (from L) with no one named: brought all the same
+    - ^ $ask $go_and (fetch|go fetch|fetch back) $hes {theme $np} $end
+    - ^ $ask (fetch|go fetch|go and fetch) {theme ($np|$desc_rel)} {source (from|out of|off|off of|from inside) $loc_np} $end
     - $ask (move|shift) {theme $np} {source from $loc_np} {goal (to|onto|into) $loc_np} $end
     - $ask (get|fetch|grab) {beneficiary (me|us|$nm)} {theme $qty_np} ({source $prep_from $loc_np}|) $end
     # a fronted description of the beneficiary; the pronoun that takes it up is in no slot

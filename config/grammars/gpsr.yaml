@@ -581,6 +581,9 @@ commands:
     - $ask (answer|reply to|respond to) (any question|the questions|whatever question) {person $person_any} (asks|has|asks you|may ask)
     - $ask (answer|respond to) {person @person} $at_loc the {destination $where}
     - $ask (take|handle|deal with) $question_word (of|from) {person $person_any}
+    # a person named with a possessive is the person (the slot drops its 's: data/words.slot_value)
+    - $ask (go and|go|come and|) $answer_v {person $any_name_possessive} (question|questions|quiz|riddle|question please)
+    - $ask (go and|go|) $answer_v {person $any_name_possessive} (question|questions) $at_loc the {destination $where}
     - $ask $answer_v $question_word (of|from) $person_name, $correction (of|from) {person $person_name}
     - $ask $answer_v $hes $question_word (of|from) {person @person} {destination @place}
     # a possessive pronoun is the person as said, its referent the person named before

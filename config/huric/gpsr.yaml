@@ -18,6 +18,9 @@ frames:
   Taking:
     action: grasp
     elements: {Theme: object, Source: source}
+    # fetched with no one named is brought all the same (annotation.md, item 9 of "People's own
+    # words"); a later command that delivers it keeps this a grasp
+    verbs: {get: take, fetch: take, retrieve: take}
   Placing:
     action: place
     elements: {Theme: object, Goal: destination}

@@ -59,6 +59,8 @@ from robot_nlu.paths import config_dir
 ADDRESSEE = frozenset({"you", "yourself", "robot"})
 # First word of a clause that modifies what the previous phrase ends with.
 RELATIVE = frozenset({"that", "which", "who", "whom", "where"})
+# Actions that hand on what an earlier command took (GPSR take and place, FBM3 BRINGING and PLACING).
+DELIVERING = frozenset({"take", "place", "BRINGING", "PLACING"})
 CONTEXT_KINDS = ("thing", "place")
 _NOUN_GROUP = ("JJ", "JJR", "JJS", "NN", "NNS", "NNP", "NNPS")
 
@@ -67,6 +69,10 @@ _NOUN_GROUP = ("JJ", "JJR", "JJS", "NN", "NNS", "NNP", "NNPS")
 class FrameRule:
     action: str
     elements: dict[str, str]    # frame element -> slot
+    # The lexical unit's verb -> the action it makes the frame instead ("get the book from the
+    # shelf" is a take), unless a later command delivers what it names ("get the phone and take
+    # it to the bathroom": grasp, then take).
+    verbs: dict[str, str] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -159,7 +165,13 @@ def load_mapping(domain_name: str, path: str | Path | None = None) -> FrameMappi
             if not domain.allows(action, slot):
                 check.fail(elements, element, f"frame '{name}': element '{element}' -> slot {slot!r},"
                                               f" which {action} may not carry ({', '.join(domain.allowed_slots[action])})")
-        frames[str(name)] = FrameRule(action, {str(e): s for e, s in elements.items()})
+        verbs = check.mapping(entry, "verbs", required=False)
+        for verb, instead in verbs.items():
+            if instead not in domain.actions or not all(domain.allows(instead, s) for s in elements.values()):
+                check.fail(verbs, verb, f"frame '{name}': verb '{verb}' -> {instead!r}, which is no action of "
+                                        f"{domain.name} carrying all of {', '.join(elements.values())}")
+        frames[str(name)] = FrameRule(action, {str(e): s for e, s in elements.items()},
+                                      {str(v).lower(): str(a) for v, a in verbs.items()})
 
     mentions = {}
     table = check.mapping(data, "mentions", required=False)
@@ -456,9 +468,14 @@ def convert(record: dict, domain: Domain, mapping: FrameMapping) -> Instruction:
 
     tags = ["O"] * len(tokens)
     commands, spans, mention_slots, candidates = [], [], [], []
-    for f in phrases:
+    delivering = {a for r in mapping.frames.values() for a in r.verbs.values()} | \
+        {r.action for r in mapping.frames.values() if r.action in DELIVERING}
+    for k, f in enumerate(phrases):
         rule = mapping.frames.get(f.name)
         action = rule.action if rule else domain.other_action
+        if rule and rule.verbs and f.lu[1] > f.lu[0] and tokens[f.lu[0]] in rule.verbs and not any(
+                mapping.frames.get(g.name) and mapping.frames[g.name].action in delivering for g in phrases[k + 1:]):
+            action = rule.verbs[tokens[f.lu[0]]]
         table = rule.elements if rule else mapping.mentions.get(f.name, {}) if f.name else mapping.context
         used, slots, found = set(), [], []
         named = {table.get(e[0]) for e in f.elements}

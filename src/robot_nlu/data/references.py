@@ -11,7 +11,7 @@ from typing import Sequence
 
 from robot_nlu.data.domain import Domain
 from robot_nlu.data.records import Command, Slot
-from robot_nlu.data.words import POINTING, PRONOUNS, SPEAKER
+from robot_nlu.data.words import POINTING, REFERRING, SPEAKER
 
 # "meet jane ... and follow the woman": a definite description repeating an earlier person.
 GENERIC_PERSON = {"person", "man", "woman", "guy", "girl", "boy", "lady", "gentleman", "child", "kid",
@@ -49,7 +49,7 @@ def resolve(commands: Sequence[Command], domain: Domain,
         for s in cmd.slots:
             kind = kind_of.get(s.name)
             ref = s.referent
-            if kind and not ref and _only_points(s.value, PRONOUNS[kind]):
+            if kind and not ref and _only_points(s.value, REFERRING[kind]):
                 ref = latest.get(kind, "")
             elif (kind == "person" and not ref and s.value in GENERIC_PERSON
                   and f" the {s.value} " in f" {cmd.phrase} " and latest.get(kind, s.value) != s.value):
@@ -61,7 +61,7 @@ def resolve(commands: Sequence[Command], domain: Domain,
                 continue
             if s.referent:
                 latest[kind] = s.referent
-            elif _bare(s.value) not in PRONOUNS[kind] and s.value not in SPEAKER:
+            elif _bare(s.value) not in REFERRING[kind] and s.value not in SPEAKER:
                 latest[kind] = s.value
         out.append(Command(cmd.action, slots, cmd.phrase, cmd.confidence, cmd.closest))
     return out

@@ -17,6 +17,7 @@ from robot_nlu.data.iob import runs
 from robot_nlu.data.records import Command, Slot
 from robot_nlu.data.references import resolve
 from robot_nlu.data.text import tokenize
+from robot_nlu.data.words import slot_value
 from robot_nlu.nlu.features import Featurizer
 from robot_nlu.nlu.limits import MAX_CHARS, MAX_TOKENS
 from robot_nlu.nlu.networks import spans_from_tags
@@ -125,6 +126,7 @@ class FillSlots:
 
     def __init__(self, networks, domain: Domain):
         self.networks, self.domain = networks, domain
+        self.keyword_style = domain.span_style == "keyword"
 
     def __call__(self, utt: Utterance) -> Utterance:
         for span in utt.spans:
@@ -139,7 +141,7 @@ class FillSlots:
             allowed = set(self.domain.allowed_slots.get(span.action, ()))
             words = utt.words(span)
             tagged = runs(span.tags)
-            found = [Slot(r.name, " ".join(words[r.start:r.end])) for r in tagged]
+            found = [Slot(r.name, slot_value(r.name, words[r.start:r.end], self.keyword_style)) for r in tagged]
             span.runs = [SlotRun(r.name, span.start + r.start, span.start + r.end) for r in tagged]
             span.slots = [s for s in found if s.name in allowed]
             span.mentions = [s for s in found if s.name not in allowed]

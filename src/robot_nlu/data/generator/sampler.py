@@ -12,11 +12,11 @@ from typing import Callable, Optional, Sequence
 
 from robot_nlu.data.arena import Arena
 from robot_nlu.data.generator.grammar import Grammar, Template
-from robot_nlu.data.generator.template import POSSESSIVE_PRONOUNS, Alt, Node, Pro, Ref, Seq, SlotNode, Word
+from robot_nlu.data.generator.template import Alt, Node, Pro, Ref, Seq, SlotNode, Word
 from robot_nlu.data.iob import runs
 from robot_nlu.data.records import Command, Instruction, Slot
 from robot_nlu.data.text import tokenize
-from robot_nlu.data.words import ARTICLES, POINTING, PRONOUNS, SPEAKER
+from robot_nlu.data.words import ARTICLES, POINTING, PRONOUNS, SPEAKER, slot_value
 
 # The pronouns the generator says, weighted as people use them (of words.PRONOUNS).
 SAID_PRONOUNS = {"object": ("it", "it", "it", "them"), "person": ("him", "her", "them"), "place": ("there",)}
@@ -41,7 +41,7 @@ def typo(word: str, rng: random.Random) -> str:
 
 
 # Pointing words keep their spelling: a misspelt "there" would be taken for a new antecedent.
-_NO_TYPOS = frozenset().union(*POINTING.values(), *POSSESSIVE_PRONOUNS.values(), SPEAKER)
+_NO_TYPOS = frozenset().union(*POINTING.values(), SPEAKER)
 _ROWS = ("qwertyuiop", "asdfghjkl", "zxcvbnm")
 _KEYBOARD_NEIGHBOURS = {c: "".join(r[j] for j in (k - 1, k + 1) if 0 <= j < len(r))
                         for r in _ROWS for k, c in enumerate(r)}
@@ -292,7 +292,7 @@ class Sampler:
         build.text_parts.append(" ".join(words))
         slots = []
         for name, a, b in values:
-            value = " ".join(words[a:b])
+            value = slot_value(name, words[a:b], self.keyword_style)
             ref = referents.get(name, "")
             if template.action != domain.other_action:
                 slots.append(Slot(name, value, ref))

@@ -19,11 +19,7 @@ from dataclasses import dataclass
 from typing import Iterator, Tuple, Union
 
 from robot_nlu.data.domain import PRONOUN_KINDS
-from robot_nlu.data.words import PRONOUNS
-
-# Possessive pronouns that stand for a person's slot ("answer his question": person=his, its
-# referent the person named before); not pronouns the parser resolves on its own.
-POSSESSIVE_PRONOUNS = {"person": frozenset({"his", "her", "their"})}
+from robot_nlu.data.words import POSSESSIVE_PRONOUNS, PRONOUNS
 
 
 @dataclass(frozen=True, eq=False)  # compared by identity: the same word twice is two nodes
