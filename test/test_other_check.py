@@ -7,7 +7,7 @@ import pytest
 
 from robot_nlu.data.domain import load_domain
 from robot_nlu.data.slurp import load_slurp, scenarios_of
-from robot_nlu.nlu.rejection import ASK_SHARE, OtherRejector, balanced_threshold
+from robot_nlu.nlu.rejection import ASK_SHARE, TARGET_ACCEPTANCE, OtherRejector, acceptance_threshold
 from robot_nlu.training.config import TrainConfig
 from robot_nlu.training.examples import slurp_splits
 
@@ -54,16 +54,19 @@ def scores_of(margins, n_actions=3):
     return rows
 
 
-def test_the_margin_method_moves_the_boundary_to_where_both_sides_err_least():
+def test_the_margin_method_moves_the_boundary_until_few_requests_of_held_out_kinds_pass():
     # Out-of-domain requests whose `other` score is second by a little: the plain class
-    # decision accepts them all; the calibrated cut does not.
+    # decision accepts a fifth of them; the calibrated cut lets at most its target through,
+    # and accepts every in-domain phrase above it.
     inside, outside = np.linspace(1.0, 6.0, 200), np.linspace(-3.0, 0.8, 100)
     is_other = np.r_[np.zeros(200, bool), np.ones(100, bool)]
     scores = scores_of(np.r_[inside, outside])
-    assert 0.8 <= balanced_threshold(np.r_[inside, outside], is_other) <= 1.0
+    cut = acceptance_threshold(np.r_[inside, outside], is_other)
+    assert (outside > cut).mean() <= TARGET_ACCEPTANCE and 0.7 < cut < 0.8
     rejector = OtherRejector(3, "margin").fit(scores, is_other)
-    assert rejector.reject(scores).tolist() == is_other.tolist()
-    assert not OtherRejector(3, "class").fit(scores, is_other).reject(scores_of([0.5]))[0]
+    accepted = ~rejector.reject(scores)
+    assert accepted[~is_other].all() and accepted[is_other].mean() <= TARGET_ACCEPTANCE
+    assert OtherRejector(3, "class").fit(scores, is_other).reject(scores)[is_other].mean() < 0.8
 
 
 def test_the_band_of_doubt_asks_about_few_sure_decisions_and_survives_saving(tmp_path):

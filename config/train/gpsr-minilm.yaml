@@ -8,7 +8,7 @@ data: {train: 14000, dev: 1500, test: 3000, noise: 0.02, typos: 0.01, real: [hur
        slurp_repeat: 2, slurp_calibrate: [recommendation, takeaway, audio, alarm, music],
        slurp_test: [lists, transport, social, cooking, news]}
 embeddings: {kind: onehot, cap: 0}   # the transformer reads pieces, not word vectors
-rejection: auto
+rejection: margin   # drawn on the SLURP scenarios left out of training (slurp_calibrate)
 family: minilm
 transformer: {lr: 6.0e-5, dropout: 0.1, per_channel: true}
 training: {epochs: 8, batch_size: 64, lr: 0.002, patience: 2, word_dropout: 0.0, min_count: 2, threads: 2}

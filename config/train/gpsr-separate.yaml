@@ -9,7 +9,7 @@ data: {train: 14000, dev: 1500, test: 3000, noise: 0.02, typos: 0.01, real: [hur
 embeddings: {kind: glove, cap: 50000}
 approach: 1
 crf: false
-rejection: auto
+rejection: margin   # drawn on the SLURP scenarios left out of training (slurp_calibrate)
 family: separate
 models:
   splitter: {cell: lstm, layers: 2, hidden: 128, bidirectional: true}

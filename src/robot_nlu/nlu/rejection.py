@@ -8,9 +8,12 @@
   score, which the one-feature SVM cannot see.
 - ``class``: the detector's explicit ``other`` label wins when it has the top score.
 - ``margin``: the same two scores, best in-domain against ``other``, with the boundary moved
-  to where it errs least on the calibration phrases (each side weighted alike): trained with
-  real out-of-domain requests, the ``other`` score of a request of an unseen kind is often
-  second by a small margin, and a boundary drawn on held-out scenarios sees that.
+  to the most accepting cut at which at most ``TARGET_ACCEPTANCE`` of the calibration's
+  out-of-domain phrases are accepted: trained with real out-of-domain requests, the ``other``
+  score of a request of an unseen kind is often second by a small margin, and a boundary drawn
+  on held-out scenarios sees that. Calibration's in-domain phrases are mostly generated, and
+  far from any cut; an error rate weighing both sides alike moved the cut far into real
+  commands, so the cut holds the out-of-domain side to its target and accepts all else.
 
 Each method gives an *acceptance*: positive where the phrase is in the repertoire, the further
 from zero the surer. Near zero is the band of doubt (``band``): drawn on the calibration
@@ -42,6 +45,9 @@ MAX_ACTIONS = 1000
 # The most of its sure decisions a band of doubt may turn into questions, on each side: a robot
 # that asks one command in twenty is bearable, one that asks every other one is not.
 ASK_SHARE = 0.05
+# The share of the calibration's out-of-domain phrases the margin method may accept: below the
+# 0.05 a robot should keep to on requests of kinds nobody calibrated on, which fare worse.
+TARGET_ACCEPTANCE = 0.02
 # Where an SVM has seen no phrase (below every support vector's best score): a sure refusal.
 NO_EVIDENCE = -1e6
 
@@ -62,17 +68,16 @@ def class_margin(scores: np.ndarray, n_actions: int) -> np.ndarray:
     return scores[:, :n_actions].max(axis=1) - scores[:, n_actions]
 
 
-def balanced_threshold(values: np.ndarray, is_other: np.ndarray) -> float:
-    """The cut on ``values`` (in domain above it) with the least mean of the two error rates."""
-    inside, outside = np.sort(values[~is_other]), np.sort(values[is_other])
-    if not len(inside) or not len(outside):
+def acceptance_threshold(values: np.ndarray, is_other: np.ndarray, target: float = TARGET_ACCEPTANCE) -> float:
+    """The lowest cut on ``values`` (in domain above it) above which at most ``target`` of the
+    out-of-domain values lie; halfway to the next value, so that a close one is not on the edge."""
+    outside = np.sort(values[is_other])
+    if not len(outside):
         return 0.0
-    cuts = np.unique(np.concatenate([values, [values.min() - 1.0]]))
-    false_rejection = np.searchsorted(inside, cuts, side="right") / len(inside)
-    false_acceptance = 1.0 - np.searchsorted(outside, cuts, side="right") / len(outside)
-    best = int(np.argmin(false_rejection + false_acceptance))
-    upper = cuts[best + 1] if best + 1 < len(cuts) else cuts[best] + 1.0
-    return float((cuts[best] + upper) / 2)
+    allowed = int(np.floor(len(outside) * target + 1e-9))
+    cut = outside[len(outside) - 1 - allowed]
+    above = values[values > cut]
+    return float((cut + above.min()) / 2) if len(above) else float(cut)
 
 
 def doubt_band(acceptance: np.ndarray, is_other: np.ndarray, share: float = ASK_SHARE) -> tuple[float, float]:
@@ -143,7 +148,7 @@ class OtherRejector:
             svm = SVC(kernel="rbf", C=1.0, gamma="scale", class_weight="balanced", random_state=seed)
             svm.fit(_features(scores, self.n_actions, method), is_other.astype(int))
             self.svms[method] = RbfSvm.from_sklearn(svm)
-        self.threshold = -balanced_threshold(class_margin(scores, self.n_actions), is_other)
+        self.threshold = -acceptance_threshold(class_margin(scores, self.n_actions), is_other)
 
     def acceptance(self, scores: np.ndarray, method: str | None = None) -> np.ndarray:
         """How far in the repertoire each phrase is: positive in, zero or less out."""
