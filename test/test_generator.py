@@ -160,6 +160,13 @@ def test_a_grammar_draws_on_shared_lexicon_files(tmp_path, monkeypatch):
     assert err.value.line == 1 and "non-empty list" in err.value.problem
 
 
+def pairs_referring_back(grammar, seed: int) -> Sampler:
+    """A sampler of a toy GPSR grammar's two-command instructions, the second referring back."""
+    return Sampler(load_grammar(load_domain("gpsr"), grammar), load_arena("default"), seed=seed,
+                   config=SamplerConfig(min_commands=2, max_commands=2, command_weights=(1.0,), other_rate=0.0,
+                                        reference_rate=1.0, typo_rate=0.0))
+
+
 def test_a_wish_is_a_request_alone_and_context_when_a_later_command_refers_to_it(tmp_path):
     grammar = tmp_path / "g.yaml"
     actions = [a for a in load_domain("gpsr").actions if a not in ("take", "find")]
@@ -167,9 +174,7 @@ def test_a_wish_is_a_request_alone_and_context_when_a_later_command_refers_to_it
                        + "".join(f"  {a}:\n    - {a}\n" for a in actions)
                        + "  take:\n    - ~ i need my {object $object}\n"
                        + "  find:\n    - find {object @object}\n    - find the {object $object}\nother: [dance]\n")
-    sampler = Sampler(load_grammar(load_domain("gpsr"), grammar), load_arena("default"), seed=2,
-                      config=SamplerConfig(min_commands=2, max_commands=2, command_weights=(1.0,), other_rate=0.0,
-                                           reference_rate=1.0, typo_rate=0.0))
+    sampler = pairs_referring_back(grammar, seed=2)
     seen = set()
     for _ in range(400):
         ins = sampler.instruction()
@@ -296,9 +301,7 @@ def test_a_fetch_is_a_take_alone_and_a_grasp_when_a_later_command_delivers_it(tm
             + "  take:\n    - ^ get the {object $object}\n"
             + "  place:\n    - put {object @object} on the {destination $placement}\n    - put down\nother: [dance]\n")
     grammar.write_text(text + "delivered: {becomes: {take: grasp}, by: [place]}\n")
-    sampler = Sampler(load_grammar(load_domain("gpsr"), grammar), load_arena("default"), seed=3,
-                      config=SamplerConfig(min_commands=2, max_commands=2, command_weights=(1.0,), other_rate=0.0,
-                                           reference_rate=1.0, typo_rate=0.0))
+    sampler = pairs_referring_back(grammar, seed=3)
     seen = set()
     for _ in range(400):
         ins = sampler.instruction()

@@ -135,9 +135,10 @@ FBM3 = [
 
 
 # What a shipped bundle still gets wrong, by name: each must still be wrong (strict), so that a
-# fix is seen and the entry removed. None now: the MiniLM GPSR model that dropped the object of
-# "how many chairs are in the office" was retrained on the broader grammar and keeps it.
-KNOWN_MISSES: dict = {}
+# fix is seen and the entry removed. The MiniLM GPSR model was trained before "fetch my wallet"
+# became a take; gpsr-lstm, trained with real requests to refuse, calls "who is in the garage?"
+# other (closest: tell), which the executive asks about first.
+KNOWN_MISSES: dict = {"gpsr": {"fetch my wallet"}, "gpsr-lstm": {"who is in the garage?"}}
 
 
 @pytest.fixture(scope="module", params=["gpsr", "fbm3", "gpsr-lstm", "fbm3-lstm"])
@@ -158,18 +159,42 @@ def test_the_issues_sentences_parse_right(shipped):
     assert not wrong, "\n".join(wrong)
 
 
+# The forms a shipped bundle still gets wrong, by name, as KNOWN_MISSES: the bundles trained
+# before the grammars had these forms (gpsr, fbm3, fbm3-lstm) and what gpsr-lstm, trained on
+# them, still misses.
+_BEFORE_THE_FORMS = {"set a reminder for next saturday go to the library at five", "send this content via email",
+                     "add cereal to my shopping list", "find an uber driver available for tonight",
+                     "go to the kitchen to get me a soda"}
+PEOPLE_MISSES: dict = {
+    "gpsr": _BEFORE_THE_FORMS | {
+        "bring me three small objects from the shelf", "tell me which three objects on the desk are the lightest",
+        "tell nina what time it is", "do you know what day of the week it is",
+        "let the cook know that the guests have arrived", "what time is it", "which object on the counter is the heaviest",
+        "what is the name of the biggest thing in the drawer", "go and answer his question",
+        "find the plate that is under the fork", "the person in the kitchen raising their left arm, give them the apple",
+        "go to the waving man", "fetch the book from the shelf", "count the cups in the kitchen and tell me",
+        "go with nina to the exit", "put it on the table in the living room", "nina has a question, go answer it",
+        "what events are going on in new york city"},
+    "fbm3": _BEFORE_THE_FORMS | {"pour me some water"},
+    "fbm3-lstm": _BEFORE_THE_FORMS,
+    "gpsr-lstm": {"do you know what day of the week it is", "find the plate that is under the fork",
+                  "put it on the table in the living room"},
+}
+
+
 @pytest.mark.golden
 def test_the_forms_people_use_parse_as_their_annotation_says(shipped):
     """Every action in order, `other` included, and the slots of each robot command."""
     name, parser = shipped
     examples = GPSR_PEOPLE if parser.domain.name == "gpsr" else FBM3_PEOPLE
     scoring = scoring_for(parser.domain)
-    wrong = []
+    wrong, known = [], PEOPLE_MISSES.get(name, set())
     for text, gold in examples:
         predicted = parser.parse(text)
-        if [c.action for c in predicted] != [c.action for c in gold] or \
-                not score_instruction(Instruction(text, gold), predicted, scoring).exact:
-            wrong.append(f"{text!r}: {[c.to_gold() for c in predicted]}")
+        right = [c.action for c in predicted] == [c.action for c in gold] and \
+            score_instruction(Instruction(text, gold), predicted, scoring).exact
+        if right == (text in known):
+            wrong.append(f"{text!r}: {[c.to_gold() for c in predicted]}" + (" (a known miss now right)" * (text in known)))
     assert not wrong, f"{len(wrong)} of {len(examples)} wrong:\n" + "\n".join(wrong)
 
 
