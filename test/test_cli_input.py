@@ -178,7 +178,7 @@ BAD_TRAINING = {
     "epochs: true": ("training: {epochs: true}\n", 1, "'training.epochs' must be a whole number, at least 1, got True"),
     "word_dropout: 1.5": ("training: {word_dropout: 1.5}\n", 1, "'training.word_dropout' must be a number from 0"),
     "unknown key": ("training: {epoch: 3}\n", 1, "unknown training setting 'training.epoch' (known: epochs,"),
-    "rejection": ("rejection: svn\n", 1, "'rejection' must be one of svm, svm_scores, class, auto, got 'svn'"),
+    "rejection": ("rejection: svn\n", 1, "'rejection' must be one of svm, svm_scores, class, margin, auto, got 'svn'"),
 }
 
 
