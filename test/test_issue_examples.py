@@ -2,6 +2,8 @@
 from real commands and a broader grammar, the official generator's commands that lost
 information, and the forms people use that docs/annotation.md decides one by one ("People's own
 words"), and requests a robot must refuse. Each must parse right, as the evaluator scores it."""
+from __future__ import annotations
+
 import pytest
 
 import robot_nlu
@@ -149,14 +151,22 @@ def shipped(request):
 @pytest.mark.golden
 def test_the_issues_sentences_parse_right(shipped):
     name, parser = shipped
-    examples = GPSR if parser.domain.name == "gpsr" else FBM3
+    wrong = surprises(parser, GPSR if parser.domain.name == "gpsr" else FBM3, KNOWN_MISSES.get(name, set()))
+    assert not wrong, "\n".join(wrong)
+
+
+def surprises(parser, examples, known, same_actions: bool = False) -> list[str]:
+    """The examples parsed wrong that are not known misses, and the known misses now right;
+    ``same_actions``: every action in order counts too, `other` included."""
     scoring = scoring_for(parser.domain)
-    wrong, known = [], KNOWN_MISSES.get(name, set())
+    wrong = []
     for text, gold in examples:
         predicted = parser.parse(text)
-        if score_instruction(Instruction(text, gold), predicted, scoring).exact == (text in known):
+        right = score_instruction(Instruction(text, gold), predicted, scoring).exact and \
+            (not same_actions or [c.action for c in predicted] == [c.action for c in gold])
+        if right == (text in known):
             wrong.append(f"{text!r}: {[c.to_gold() for c in predicted]}" + (" (a known miss now right)" * (text in known)))
-    assert not wrong, "\n".join(wrong)
+    return wrong
 
 
 # The forms a shipped bundle still gets wrong, by name, as KNOWN_MISSES: the bundles trained
@@ -187,14 +197,7 @@ def test_the_forms_people_use_parse_as_their_annotation_says(shipped):
     """Every action in order, `other` included, and the slots of each robot command."""
     name, parser = shipped
     examples = GPSR_PEOPLE if parser.domain.name == "gpsr" else FBM3_PEOPLE
-    scoring = scoring_for(parser.domain)
-    wrong, known = [], PEOPLE_MISSES.get(name, set())
-    for text, gold in examples:
-        predicted = parser.parse(text)
-        right = [c.action for c in predicted] == [c.action for c in gold] and \
-            score_instruction(Instruction(text, gold), predicted, scoring).exact
-        if right == (text in known):
-            wrong.append(f"{text!r}: {[c.to_gold() for c in predicted]}" + (" (a known miss now right)" * (text in known)))
+    wrong = surprises(parser, examples, PEOPLE_MISSES.get(name, set()), same_actions=True)
     assert not wrong, f"{len(wrong)} of {len(examples)} wrong:\n" + "\n".join(wrong)
 
 
