@@ -39,7 +39,7 @@ placements: [kitchen table, dining table, coffee table, side table, bedside tabl
   island, trash bin, laundry basket, washing machine, dryer, storage rack, shoe rack, tool
   shelf, workbench, vanity, bathtub, shower, toilet, bathroom sink, end table, console table,
   buffet, display cabinet, filing cabinet, small table, big table, round table, long table,
-  tea table, ottoman, chest, plant stand, coat rack, tray table, high table, low table]
+  tea table, ottoman, chest, plant stand, coat rack, tray table, high table, low table, table]
 locations: [door, front door, back door, main door, exit, entrance door, kitchen door, window,
   fireplace, corner, staircase, stairs, elevator, lamp, plant, floor lamp, television, tv,
   mirror, radiator, charging station, coat hanger, hall tree, umbrella stand, fountain, gate,

@@ -1,9 +1,10 @@
 # FBM3, the MiniLM family, the default (models/fbm3): all-MiniLM-L6-v2 fine-tuned under the joint heads,
-# from the same data as fbm3.yaml. `python -m robot_nlu train --config config/train/fbm3-minilm.yaml --out models/fbm3`
+# from the sources of fbm3.yaml, with 8000 generated commands rather than 14000 and 3 epochs, so that it trains
+# in under 40 min on 2 CPU cores. `python -m robot_nlu train --config config/train/fbm3-minilm.yaml --out models/fbm3`
 domain: fbm3
 arena: default
 seed: 1
-data: {train: 14000, dev: 1500, test: 3000, noise: 0.02, typos: 0.01, real: [huric], real_repeat: 8,
+data: {train: 8000, dev: 1500, test: 3000, noise: 0.02, typos: 0.01, real: [huric], real_repeat: 8,
        real_dev: 0.15,
        slurp_repeat: 2, slurp_calibrate: [recommendation, takeaway, audio, alarm, music],
        slurp_test: [lists, transport, social, cooking, news]}
@@ -11,4 +12,4 @@ embeddings: {kind: onehot, cap: 0}   # the transformer reads pieces, not word ve
 rejection: margin   # drawn on the SLURP scenarios left out of training (slurp_calibrate)
 family: minilm
 transformer: {lr: 6.0e-5, dropout: 0.1, per_channel: true}
-training: {epochs: 8, batch_size: 64, lr: 0.002, patience: 2, word_dropout: 0.0, min_count: 2, threads: 2}
+training: {epochs: 3, batch_size: 64, lr: 0.002, patience: 2, word_dropout: 0.0, min_count: 2, threads: 2}
