@@ -1,5 +1,5 @@
 # FBM3, the MiniLM family, the default (models/fbm3): all-MiniLM-L6-v2 fine-tuned under the joint heads,
-# from the sources of fbm3.yaml, with 8000 generated commands rather than 14000 and 3 epochs, so that it trains
+# from the sources of fbm3.yaml, with 8000 generated commands rather than 14000 and 2 epochs, so that it trains
 # in under 40 min on 2 CPU cores. `python -m robot_nlu train --config config/train/fbm3-minilm.yaml --out models/fbm3`
 domain: fbm3
 arena: default
@@ -12,4 +12,4 @@ embeddings: {kind: onehot, cap: 0}   # the transformer reads pieces, not word ve
 rejection: margin   # drawn on the SLURP scenarios left out of training (slurp_calibrate)
 family: minilm
 transformer: {lr: 6.0e-5, dropout: 0.1, per_channel: true}
-training: {epochs: 3, batch_size: 64, lr: 0.002, patience: 2, word_dropout: 0.0, min_count: 2, threads: 2}
+training: {epochs: 2, batch_size: 64, lr: 0.002, patience: 2, word_dropout: 0.0, min_count: 2, threads: 2}
