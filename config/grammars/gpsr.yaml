@@ -48,7 +48,7 @@ lexicon:
   grasp_v: [grasp, pick up, take, grab, collect, pick, lift, take hold of, seize,
             snag, grab hold of, pick out, get hold of]
   place_v: [put, place, leave, set, drop, put down, set down, deposit, lay, position, stick,
-            pop, drop off, put back, stash]
+            pop, drop off, put back, stash, release]
   # Verbs before a recipient: "bring me X", "grab her a coke".
   bring_v: [bring, give, deliver, hand, pass, take, fetch, get, grab, snag, bring back]
   # Verbs before "X to a place".
@@ -335,10 +335,14 @@ commands:
     - $ask $hes $grasp_v the {object $object_rel_any} (please|now|)
     - $ask $grasp_v the {object $pos_superl ($obj_name|$thing|$category_singular)} $on_at the {source $furniture}
     - the {object ($object_rel_any|$obj_name (on|in|at) the $furniture|$adj $obj_name)} (,|) $hes $ask (pick up|grab|grasp|take) (it|that|that one)
+    - $ask (remove|take away) $det {object $object_any} (please|now|)
+    - $ask (remove|take away|take) $det {object $object_any} (off|from) the {source $furniture}
   place:
     - $ask $place_v $det {object $object_any} $on_loc the {destination $placement}
     - $ask $place_v {object @object} $on_loc the {destination $placement}
     - $ask $place_v {object @object} down (please|now|)
+    # letting go where the robot stands: no destination said
+    - $ask (put down|set down|release|drop|let go of|lay down) $det {object $object_any} (please|now|)
     - $ask $place_v {object @object} $on_loc the {destination $placement} in the $room
     - $ask $place_v $det {object $object_any} $on_loc the {destination $placement} (please|now|)
     - $ask (store|arrange|stow|keep) the {object $object_any} $on_loc the {destination $placement}
