@@ -1,6 +1,7 @@
-# FBM3, the MiniLM family, the default (models/fbm3): all-MiniLM-L6-v2 fine-tuned under the joint heads,
-# from the sources of fbm3.yaml, with 8000 generated commands rather than 14000 and 2 epochs, so that it trains
-# in under 40 min on 2 CPU cores. `python -m robot_nlu train --config config/train/fbm3-minilm.yaml --out models/fbm3`
+# FBM3, the MiniLM family: all-MiniLM-L6-v2 fine-tuned under the joint heads, from the sources of fbm3.yaml
+# with 8000 generated commands rather than 14000 and 2 epochs, so that it trains in under 40 min on 2 CPU
+# cores; so trained it is behind the recurrent default (docs/models.md), and no bundle of it is shipped.
+# `python -m robot_nlu train --config config/train/fbm3-minilm.yaml --out models/fbm3-minilm`
 domain: fbm3
 arena: default
 seed: 1

@@ -1,5 +1,5 @@
-# FBM3, the joint family (one recurrent encoder, three heads), shipped as models/fbm3-lstm:
-# `python -m robot_nlu train --config config/train/fbm3.yaml --out models/fbm3-lstm`
+# FBM3, the joint family (one recurrent encoder, three heads), the default, shipped as models/fbm3:
+# `python -m robot_nlu train --config config/train/fbm3.yaml --out models/fbm3`
 domain: fbm3
 arena: default
 seed: 1

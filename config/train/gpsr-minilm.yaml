@@ -1,6 +1,7 @@
-# GPSR, the MiniLM family, the default (models/gpsr): all-MiniLM-L6-v2 fine-tuned under the joint heads,
-# from the sources of gpsr.yaml, with 8000 generated commands rather than 14000 and 2 epochs, so that it trains
-# in under 40 min on 2 CPU cores. `python -m robot_nlu train --config config/train/gpsr-minilm.yaml --out models/gpsr`
+# GPSR, the MiniLM family: all-MiniLM-L6-v2 fine-tuned under the joint heads, from the sources of gpsr.yaml
+# with 8000 generated commands rather than 14000 and 2 epochs, so that it trains in under 40 min on 2 CPU
+# cores; so trained it is behind the recurrent default (docs/models.md), and no bundle of it is shipped.
+# `python -m robot_nlu train --config config/train/gpsr-minilm.yaml --out models/gpsr-minilm`
 domain: gpsr
 arena: default
 seed: 1

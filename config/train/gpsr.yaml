@@ -1,5 +1,5 @@
-# GPSR, the joint family (one recurrent encoder, three heads), shipped as models/gpsr-lstm:
-# `python -m robot_nlu train --config config/train/gpsr.yaml --out models/gpsr-lstm`
+# GPSR, the joint family (one recurrent encoder, three heads), the default, shipped as models/gpsr:
+# `python -m robot_nlu train --config config/train/gpsr.yaml --out models/gpsr`
 domain: gpsr
 arena: default
 seed: 1
