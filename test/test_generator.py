@@ -106,6 +106,19 @@ def test_asr_noise_keeps_annotation_aligned():
             assert tagged == set(cmd.slot_values())
 
 
+def test_noise_never_leaves_a_command_without_words(tmp_path):
+    # "ok": an out-of-domain phrase of one short word, which the noise may drop
+    grammar = tmp_path / "g.yaml"
+    actions = load_domain("gpsr").actions
+    grammar.write_text("domain: gpsr\nlexicon:\n  go: [go]\ncommands:\n"
+                       + "".join(f"  {a}:\n    - {a} now\n" for a in actions) + "other: [ok]\n")
+    sampler = Sampler(load_grammar(load_domain("gpsr"), grammar), load_arena("default"), seed=3,
+                      config=SamplerConfig(noise_rate=1.0, other_rate=0.5))
+    instructions = [sampler.instruction() for _ in range(300)]
+    assert any(ins.commands[-1].action == "other" for ins in instructions)
+    assert all(b > a for ins in instructions for a, b in ins.spans)
+
+
 def test_typos_are_one_slip_of_the_keyboard():
     import random
 

@@ -281,8 +281,12 @@ class Sampler:
         domain = self.grammar.domain
         words, wtags, values, referents, vocab = self._words(template, build.antecedents)
         if self.config.noise_rate or self.config.typo_rate:
-            words, wtags = self._noise(words, wtags)
-            values = runs(wtags)  # noise may have dropped or swapped tagged words
+            noisy, noisy_tags = self._noise(words, wtags)
+            # a recogniser that drops the "ok" of "..., ok" still heard a phrase: noise never
+            # leaves a command with no words
+            if noisy:
+                words, wtags = noisy, noisy_tags
+                values = runs(wtags)  # noise may have dropped or swapped tagged words
         start = len(build.tokens)
         build.vocab += [(start + a, start + b, name) for a, b, name in vocab]
         build.tokens += words
