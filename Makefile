@@ -108,8 +108,8 @@ test-noetic:
 	PYTHONPATH=$(CURDIR)/src $(VENV38)/bin/python -m pytest test --ignore=test/ros -p no:cacheprovider
 
 bench: setup
-	$(ROS_ENV) $(PY) -m robot_nlu bench latency --model models/gpsr --beside models/gpsr-lstm
-	$(ROS_ENV) $(PY) -m robot_nlu bench ros --model models/gpsr --beside models/gpsr-lstm
+	$(ROS_ENV) $(PY) -m robot_nlu bench latency --model models/gpsr --beside models/gpsr-separate
+	$(ROS_ENV) $(PY) -m robot_nlu bench ros --model models/gpsr --beside models/gpsr-separate
 
 test-unit: setup
 	$(MAKE) --no-print-directory test-imports

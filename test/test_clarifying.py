@@ -214,7 +214,7 @@ def test_through_the_stages_an_unsure_refusal_is_offered_and_a_yes_tags_it_for_i
     import robot_nlu
     from robot_nlu.nlu.stages import LocalStages, as_closest, parse_through
     from robot_nlu.paths import models_dir
-    parser = robot_nlu.open(models_dir() / "gpsr-lstm")
+    parser = robot_nlu.open(models_dir() / "gpsr")
     stages = LocalStages({"gpsr": parser}, "gpsr")
     parser.rejector.band = (-1e5, 1e5)  # every decision in doubt
     heard = parse_through(stages, "open the window and bring me the newspaper")

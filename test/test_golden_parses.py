@@ -16,7 +16,7 @@ from robot_nlu.nlu.stages import LocalStages, parse_through
 from robot_nlu.paths import models_dir
 
 GOLDEN = Path(__file__).parent / "data" / "golden"
-BUNDLES = ("gpsr", "gpsr-lstm", "gpsr-separate", "fbm3", "fbm3-lstm", "fbm3-separate")
+BUNDLES = ("gpsr", "gpsr-separate", "fbm3", "fbm3-separate")
 
 
 def recorded(bundle: str) -> tuple[list[str], list[str]]:

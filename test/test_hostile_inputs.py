@@ -27,6 +27,14 @@ def _copy(name, tmp_path):
     return folder
 
 
+@pytest.fixture
+def minilm_copy(tiny_minilm, tmp_path):
+    """A copy of a bundle of the transformer family (its ONNX graph and tokenizer) to tamper with."""
+    folder = tmp_path / "minilm"
+    shutil.copytree(tiny_minilm[0], folder)
+    return folder
+
+
 def _relist(folder, *names):
     manifest = json.loads((folder / MANIFEST).read_text())
     manifest["files"].update({n: sha256(folder / n) for n in names})
@@ -45,11 +53,11 @@ def _cli_error(folder, tmp_path, capsys) -> str:
 
 # ---- the bundle loader ------------------------------------------------------------------
 
-def test_a_graph_whose_tensor_is_external_data_is_refused_before_onnx_runtime_reads_it(tmp_path, monkeypatch,
-                                                                                         capsys):
+def test_a_graph_whose_tensor_is_external_data_is_refused_before_onnx_runtime_reads_it(minilm_copy, tmp_path,
+                                                                                         monkeypatch, capsys):
     onnx = pytest.importorskip("onnx")
     from onnx.external_data_helper import set_external_data
-    folder = _copy("gpsr", tmp_path)
+    folder = minilm_copy
     model = onnx.load_model_from_string((folder / "transformer.onnx").read_bytes())
     tensor = next(t for t in model.graph.initializer if t.raw_data and len(t.dims) == 1)
     # The secret lies in the working directory: ONNX Runtime resolves a graph-from-bytes there.
@@ -65,9 +73,9 @@ def test_a_graph_whose_tensor_is_external_data_is_refused_before_onnx_runtime_re
     assert "external file" in _cli_error(folder, tmp_path, capsys)
 
 
-def test_a_graph_with_an_operator_outside_the_standard_domains_is_refused(tmp_path):
+def test_a_graph_with_an_operator_outside_the_standard_domains_is_refused(minilm_copy):
     onnx = pytest.importorskip("onnx")
-    folder = _copy("gpsr", tmp_path)
+    folder = minilm_copy
     model = onnx.load_model_from_string((folder / "transformer.onnx").read_bytes())
     model.graph.node[0].domain = "com.evil"
     model.opset_import.add(domain="com.evil", version=1)
@@ -78,7 +86,7 @@ def test_a_graph_with_an_operator_outside_the_standard_domains_is_refused(tmp_pa
 
 
 def test_a_manifest_that_is_a_symlink_is_not_followed(tmp_path, capsys):
-    folder = _copy("gpsr-lstm", tmp_path)
+    folder = _copy("gpsr", tmp_path)
     (tmp_path / "elsewhere.json").write_bytes((folder / MANIFEST).read_bytes())
     (folder / MANIFEST).unlink()
     (folder / MANIFEST).symlink_to(tmp_path / "elsewhere.json")
@@ -88,7 +96,7 @@ def test_a_manifest_that_is_a_symlink_is_not_followed(tmp_path, capsys):
 
 
 def test_a_manifest_that_is_a_fifo_is_refused_without_blocking(tmp_path):
-    folder = _copy("gpsr-lstm", tmp_path)
+    folder = _copy("gpsr", tmp_path)
     (folder / MANIFEST).unlink()
     os.mkfifo(folder / MANIFEST)
     # In a process of its own, with a deadline: opening a FIFO for reading blocks until a
@@ -113,7 +121,7 @@ def _zip_bomb(path, declared: int):
 
 
 def test_a_zip_bomb_as_weights_is_refused_before_it_is_inflated(tmp_path, capsys):
-    folder = _copy("gpsr-lstm", tmp_path)
+    folder = _copy("gpsr", tmp_path)
     _zip_bomb(folder / WEIGHTS, 1 << 30)
     assert (folder / WEIGHTS).stat().st_size < MAX_BYTES[WEIGHTS]  # small on disk: only its members tell
     _relist(folder, WEIGHTS)
@@ -137,7 +145,7 @@ def _npy_with(header: dict, body: bytes, pad: int = 0) -> bytes:
      r"pretrained.npy: .*holds object"),
 ])
 def test_a_pretrained_table_with_a_hostile_npy_header_is_refused(case, make, message, tmp_path):
-    folder = _copy("gpsr-lstm", tmp_path)
+    folder = _copy("gpsr", tmp_path)
     (folder / "pretrained.npy").write_bytes(make())
     _relist(folder, "pretrained.npy")
     with pytest.raises(BundleError, match=message):
@@ -145,7 +153,7 @@ def test_a_pretrained_table_with_a_hostile_npy_header_is_refused(case, make, mes
 
 
 def test_a_file_over_its_cap_is_refused_before_it_is_read(tmp_path):
-    folder = _copy("gpsr-lstm", tmp_path)
+    folder = _copy("gpsr", tmp_path)
     manifest = json.loads((folder / MANIFEST).read_text())
     manifest["padding"] = "x" * (MAX_BYTES[MANIFEST] + 1)
     (folder / MANIFEST).write_text(json.dumps(manifest))
@@ -156,7 +164,7 @@ def test_a_file_over_its_cap_is_refused_before_it_is_read(tmp_path):
 @pytest.mark.parametrize("key, value", [("hidden", 10 ** 9), ("layers", 10 ** 6), ("hidden", -1),
                                         ("char_filters", 10 ** 8)])
 def test_absurd_sizes_in_the_config_are_refused_before_anything_is_allocated(key, value, tmp_path):
-    folder = _copy("gpsr-lstm", tmp_path)
+    folder = _copy("gpsr", tmp_path)
     config = json.loads((folder / "config.json").read_text())
     config["models"]["encoder"][key] = value
     (folder / "config.json").write_text(json.dumps(config))
@@ -166,7 +174,7 @@ def test_absurd_sizes_in_the_config_are_refused_before_anything_is_allocated(key
 
 
 def test_encoder_sizes_that_do_not_fit_the_weights_are_refused_before_anything_is_allocated(tmp_path):
-    folder = _copy("gpsr-lstm", tmp_path)
+    folder = _copy("gpsr", tmp_path)
     config = json.loads((folder / "config.json").read_text())
     config["models"]["encoder"]["hidden"] = 4000  # within bounds, but not the weights' 128
     (folder / "config.json").write_text(json.dumps(config))
@@ -184,8 +192,8 @@ def _precompiled_charsmap_tokenizer(folder):
 
 
 @pytest.mark.parametrize("content", ["{not json", '{"model": {"type": "WordPiece"}}', "panics"])
-def test_a_malformed_tokenizer_is_one_bundle_error_line(content, tmp_path, capsys):
-    folder = _copy("gpsr", tmp_path)
+def test_a_malformed_tokenizer_is_one_bundle_error_line(content, minilm_copy, tmp_path, capsys):
+    folder = minilm_copy
     text = _precompiled_charsmap_tokenizer(folder) if content == "panics" else content
     (folder / "tokenizer.json").write_text(text)
     _relist(folder, "tokenizer.json")
@@ -197,7 +205,7 @@ def test_a_malformed_tokenizer_is_one_bundle_error_line(content, tmp_path, capsy
 @pytest.mark.parametrize("arena", ["../../etc/passwd", "/etc/arena.yaml", "sub/dir"])
 def test_a_training_config_naming_a_path_outside_the_bundle_is_not_followed(arena, tmp_path):
     from robot_nlu.nlu.opening import arena_for
-    folder = _copy("gpsr-lstm", tmp_path)
+    folder = _copy("gpsr", tmp_path)
     config = json.loads((folder / "config.json").read_text())
     config["train_config"]["arena"] = arena
     (folder / "config.json").write_text(json.dumps(config))
@@ -210,7 +218,7 @@ def test_a_training_config_naming_a_path_outside_the_bundle_is_not_followed(aren
 
 
 def test_the_shipped_weights_read_as_numpy_reads_them():
-    for name in ("gpsr-lstm", "fbm3-separate"):
+    for name in ("gpsr", "fbm3-separate"):
         ours = load_weights(models_dir() / name / WEIGHTS)
         with np.load(models_dir() / name / WEIGHTS, allow_pickle=False) as theirs:
             assert sorted(f"{n}/{p}" for n, ps in ours.items() for p in ps) == sorted(theirs.files)
@@ -221,10 +229,11 @@ def test_the_shipped_weights_read_as_numpy_reads_them():
 
 # ---- every request answered ------------------------------------------------------------
 
-def rust_panic() -> BaseException:
-    """A real pyo3 PanicException (a BaseException, not an Exception), from the Rust tokenizer."""
+def rust_panic(folder) -> BaseException:
+    """A real pyo3 PanicException (a BaseException, not an Exception), from the Rust tokenizer
+    of the bundle in ``folder``."""
     from tokenizers import Tokenizer
-    tok = json.loads((models_dir() / "gpsr" / "tokenizer.json").read_text())
+    tok = json.loads((folder / "tokenizer.json").read_text())
     tok["normalizer"] = {"type": "Precompiled", "precompiled_charsmap": "AAAA"}
     try:
         Tokenizer.from_str(json.dumps(tok))
@@ -247,10 +256,10 @@ class PanickingTokenizer:
 
 
 @pytest.fixture(scope="module")
-def panicking_parser():
-    parser = robot_nlu.open(models_dir() / "gpsr")
+def panicking_parser(tiny_minilm):
+    parser = robot_nlu.open(tiny_minilm[0])
     pieces = parser.networks.joint.encoder.pieces
-    pieces.tokenizer = PanickingTokenizer(pieces.tokenizer, rust_panic())
+    pieces.tokenizer = PanickingTokenizer(pieces.tokenizer, rust_panic(tiny_minilm[0]))
     return parser
 
 
@@ -402,9 +411,9 @@ def test_file_names_cannot_forge_lines_in_the_fbm3_results(tmp_path):
 
 # ---- bounded memory ----------------------------------------------------------------------
 
-def test_the_word_piece_and_lemma_caches_are_bounded():
+def test_the_word_piece_and_lemma_caches_are_bounded(tiny_minilm):
     from robot_nlu.nlu import grounding, subwords
-    pieces = robot_nlu.open(models_dir() / "gpsr").networks.joint.encoder.pieces
+    pieces = robot_nlu.open(tiny_minilm[0]).networks.joint.encoder.pieces
     for i in range(subwords.KEPT_WORDS + 500):
         pieces.word(f"zq{i}x")
     assert pieces.word.cache_info().currsize == subwords.KEPT_WORDS

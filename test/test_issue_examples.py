@@ -137,13 +137,11 @@ FBM3 = [
 
 
 # What a shipped bundle still gets wrong, by name: each must still be wrong (strict), so that a
-# fix is seen and the entry removed. The MiniLM GPSR model was trained before "fetch my wallet"
-# became a take; gpsr-lstm, trained with real requests to refuse, calls "who is in the garage?"
-# other (closest: tell), which the executive asks about first.
-KNOWN_MISSES: dict = {"gpsr": {"fetch my wallet"}, "gpsr-lstm": {"who is in the garage?"}}
+# fix is seen and the entry removed. Both defaults parse every one of these right.
+KNOWN_MISSES: dict = {}
 
 
-@pytest.fixture(scope="module", params=["gpsr", "fbm3", "gpsr-lstm", "fbm3-lstm"])
+@pytest.fixture(scope="module", params=["gpsr", "fbm3"])
 def shipped(request):
     return request.param, robot_nlu.open(models_dir() / request.param)
 
@@ -169,26 +167,11 @@ def surprises(parser, examples, known, same_actions: bool = False) -> list[str]:
     return wrong
 
 
-# The forms a shipped bundle still gets wrong, by name, as KNOWN_MISSES: the bundles trained
-# before the grammars had these forms (gpsr, fbm3, fbm3-lstm) and what gpsr-lstm, trained on
-# them, still misses.
-_BEFORE_THE_FORMS = {"set a reminder for next saturday go to the library at five", "send this content via email",
-                     "add cereal to my shopping list", "find an uber driver available for tonight",
-                     "go to the kitchen to get me a soda"}
+# The forms a shipped bundle still gets wrong, by name, as KNOWN_MISSES. "what time is it" is
+# called other inside the band of doubt (closest: tell), so the executive asks before it refuses.
 PEOPLE_MISSES: dict = {
-    "gpsr": _BEFORE_THE_FORMS | {
-        "bring me three small objects from the shelf", "tell me which three objects on the desk are the lightest",
-        "tell nina what time it is", "do you know what day of the week it is",
-        "let the cook know that the guests have arrived", "what time is it", "which object on the counter is the heaviest",
-        "what is the name of the biggest thing in the drawer", "go and answer his question",
-        "find the plate that is under the fork", "the person in the kitchen raising their left arm, give them the apple",
-        "go to the waving man", "fetch the book from the shelf", "count the cups in the kitchen and tell me",
-        "go with nina to the exit", "put it on the table in the living room", "nina has a question, go answer it",
-        "what events are going on in new york city"},
-    "fbm3": _BEFORE_THE_FORMS | {"pour me some water"},
-    "fbm3-lstm": _BEFORE_THE_FORMS,
-    "gpsr-lstm": {"do you know what day of the week it is", "find the plate that is under the fork",
-                  "put it on the table in the living room"},
+    "gpsr": {"do you know what day of the week it is", "let the cook know that the guests have arrived",
+             "what time is it", "find the plate that is under the fork", "put it on the table in the living room"},
 }
 
 

@@ -39,9 +39,11 @@ def _traced_parse(tmp_path, model: str, seconds: float):
     return log.read_text(), written
 
 
-@pytest.mark.parametrize("model", ["gpsr", "gpsr-lstm"])
-def test_a_parse_opens_no_network_socket_and_writes_nothing_under_home(model, tmp_path):
-    trace, written = _traced_parse(tmp_path, str(models_dir() / model), 15)
+@pytest.mark.parametrize("family", ["joint", "minilm"])
+def test_a_parse_opens_no_network_socket_and_writes_nothing_under_home(family, tmp_path, request):
+    # the shipped default, and a bundle of the transformer family (its tokenizer and ONNX Runtime)
+    folder = models_dir() / "gpsr" if family == "joint" else request.getfixturevalue("tiny_minilm")[0]
+    trace, written = _traced_parse(tmp_path, str(folder), 15)
     calls = [line for line in trace.splitlines() if re.search(r"\b(connect|sendto|sendmsg)\(", line)]
     families = re.findall(r"sa_family=(AF_\w+)", "\n".join(calls))
     assert set(families) <= {"AF_UNIX"}, "\n".join(c for c in calls if "AF_UNIX" not in c)[:2000]

@@ -39,10 +39,10 @@ def marker(tmp_path):
 
 @pytest.fixture
 def bundle(tmp_path):
-    """A copy of the shipped GPSR bundle of the recurrent family to tamper with (test_minilm
-    tampers with the transformer's files)."""
+    """A copy of the shipped GPSR default to tamper with (test_minilm tampers with a
+    transformer's files)."""
     folder = tmp_path / "bundle"
-    shutil.copytree(models_dir() / "gpsr-lstm", folder)
+    shutil.copytree(models_dir() / "gpsr", folder)
     return folder
 
 
@@ -253,7 +253,7 @@ def test_the_issue_reproduction_runs_no_code(case, bundle, marker):
 
 def test_shipped_bundles_hold_no_pickle_and_pass_the_check():
     shipped = sorted(p.name for p in models_dir().iterdir() if p.is_dir())
-    assert {"gpsr", "fbm3", "gpsr-lstm", "fbm3-lstm", "gpsr-separate", "fbm3-separate"} <= set(shipped)
+    assert {"gpsr", "fbm3", "gpsr-separate", "fbm3-separate"} <= set(shipped)
     for name in shipped:
         folder = models_dir() / name
         manifest = check_bundle(folder)

@@ -147,16 +147,19 @@ def test_speed_measured_on_a_bundle_joins_its_card_and_the_bundle_stays_intact(t
 
 @pytest.mark.parametrize("domain", ["gpsr", "fbm3"])
 def test_a_shipped_bundles_train_config_reads_back_and_names_its_family(domain):
-    # The shipped bundles were saved before families had names: their settings name them.
-    lstm = json.loads((models_dir() / f"{domain}-lstm" / "config.json").read_text())
-    cfg = TrainConfig.from_dict(lstm["train_config"])
-    assert cfg.domain == domain and cfg.family == family_of(lstm).name == "joint"
-    assert {name: cfg.models[name] for name in lstm["models"]} == {
-        name: EncoderConfig.from_dict(m) for name, m in lstm["models"].items()}
-    # the default, the MiniLM family: the transformer's settings in the encoder's place
-    minilm = json.loads((models_dir() / domain / "config.json").read_text())
+    # the default, the joint recurrent family
+    default = json.loads((models_dir() / domain / "config.json").read_text())
+    cfg = TrainConfig.from_dict(default["train_config"])
+    assert cfg.domain == domain and cfg.family == family_of(default).name == "joint"
+    assert {name: cfg.models[name] for name in default["models"]} == {
+        name: EncoderConfig.from_dict(m) for name, m in default["models"].items()}
+
+
+def test_a_minilm_bundles_train_config_reads_back_with_the_transformers_settings(tiny_minilm):
+    # the transformer's settings in the encoder's place
+    minilm = json.loads((tiny_minilm[0] / "config.json").read_text())
     cfg = TrainConfig.from_dict(minilm["train_config"])
-    assert cfg.domain == domain and cfg.family == family_of(minilm).name == "minilm"
+    assert cfg.family == family_of(minilm).name == "minilm"
     assert TransformerConfig.from_dict(minilm["models"]["encoder"]) == cfg.transformer
 
 

@@ -438,7 +438,7 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--warmup", type=float, default=60.0, help="parse-soak: seconds of warm-up (60)")
     b.add_argument("--threads", type=int, default=1, help="torch threads for in-process parsing")
     b.add_argument("--beside", nargs="*", metavar="MODEL",
-                   help="latency, ros: measure these bundles too, in the same run (e.g. gpsr-lstm)")
+                   help="latency, ros: measure these bundles too, in the same run (e.g. models/gpsr-separate)")
     b.add_argument("--card", action="store_true",
                    help="latency: also write the numbers into the bundle's METRICS.md (section \"Speed and size\")")
     b.add_argument("--peers", action="store_true", help="latency: also time the spaCy and CRF peers (ratios)")

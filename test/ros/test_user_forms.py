@@ -49,16 +49,16 @@ def test_rosrun_finds_the_node_without_walking_a_loop(ros_env, ros_node):
     assert "loop detected" not in out and "non-unique" not in out, out
 
 
-def test_rosrun_serves_the_other_family_by_its_name(ros_env, ros_node):
-    proc = _launch(ros_env, "rosrun", "robot_nlu", "nlu_server", "__name:=nlu_lstm", "_model:=gpsr-lstm")
+def test_rosrun_serves_another_bundle_by_its_name(ros_env, ros_node):
+    proc = _launch(ros_env, "rosrun", "robot_nlu", "nlu_server", "__name:=nlu_separate", "_model:=gpsr-separate")
     try:
-        rospy.wait_for_service("/nlu_lstm/parse", timeout=60)
-        resp = rospy.ServiceProxy("/nlu_lstm/parse", Parse)(text="go to the kitchen, find a coke and bring it to mary",
+        rospy.wait_for_service("/nlu_separate/parse", timeout=60)
+        resp = rospy.ServiceProxy("/nlu_separate/parse", Parse)(text="go to the kitchen, find a coke and bring it to mary",
                                                             domain="")
         assert resp.ok and [c.action for c in resp.commands] == ["motion", "find", "take"]
     finally:
         out = _end(proc)
-    assert "models/gpsr-lstm" in out, out
+    assert "models/gpsr-separate" in out, out
 
 
 @pytest.mark.golden
