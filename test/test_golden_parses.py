@@ -27,7 +27,7 @@ def recorded(bundle: str) -> tuple[list[str], list[str]]:
 
 # The outputs were recorded with the main venv's pinned libraries (requirements.txt). ROS
 # Noetic's Python 3.8 has other builds of numpy and ONNX Runtime (requirements-noetic.txt),
-# whose int8 kernels move the MiniLM bundles' confidences by up to 0.12 and, on 2 of 502
+# whose kernels moved a MiniLM bundle's confidences by up to 0.12 and, on 2 of 502
 # instructions, a decision: there the commands are compared without their confidences, and
 # at most 1 in 100 may differ.
 RECORDED_WITH_MAIN_VENV = sys.version_info >= (3, 11)

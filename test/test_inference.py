@@ -144,8 +144,8 @@ def test_kept_rows_are_copies_and_their_number_is_bounded(monkeypatch):
 
 
 @pytest.mark.parametrize("name", ["gpsr", "fbm3"])
-def test_the_shipped_minilm_bundles_parse_without_torch_or_transformers(name):
-    """The default bundles are of the MiniLM family."""
+def test_the_shipped_defaults_parse_without_torch_or_transformers(name):
+    """Nothing of training is imported to parse, and the recurrent layers run in ONNX Runtime."""
     pytest.importorskip("onnxruntime")
     pytest.importorskip("tokenizers")
     import subprocess

@@ -255,7 +255,7 @@ def run_peers(ex: Experiments, size: Size, work: Path, command: str) -> dict:
         kwargs = {"epochs": max(2, size.epochs * 2)} if peer_cls is SpacyPeer else {}
         peer = peer_cls(ours).fit(tr.phrases["train"], tr.slot_tags, **kwargs)
         candidates.append((peer.name, peer, time.perf_counter() - t0))
-    for name in (ex.domain, f"{ex.domain}-lstm", f"{ex.domain}-minilm"):  # both families as shipped
+    for name in (ex.domain,):  # the shipped default
         if (models_dir() / name).is_dir():
             candidates.append((f"robot_nlu, shipped models/{name} (trained on its own larger split, scored here)",
                                robot_nlu.open(models_dir() / name), None))
