@@ -229,11 +229,12 @@ def test_the_shipped_weights_read_as_numpy_reads_them():
 
 # ---- every request answered ------------------------------------------------------------
 
-def rust_panic(folder) -> BaseException:
+def rust_panic(folder=None) -> BaseException:
     """A real pyo3 PanicException (a BaseException, not an Exception), from the Rust tokenizer
-    of the bundle in ``folder``."""
+    of the bundle in ``folder`` (by default the pretrained MiniLM's)."""
     from tokenizers import Tokenizer
-    tok = json.loads((folder / "tokenizer.json").read_text())
+    from robot_nlu.nlu.minilm import pretrained_folder
+    tok = json.loads(((folder or pretrained_folder()) / "tokenizer.json").read_text())
     tok["normalizer"] = {"type": "Precompiled", "precompiled_charsmap": "AAAA"}
     try:
         Tokenizer.from_str(json.dumps(tok))

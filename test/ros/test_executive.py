@@ -129,7 +129,8 @@ def test_stages_local_and_remote_give_what_parser_parse_gives(loop):
             _, offsets = stages.split(text)
             _, scores = stages.classify(text, offsets)
             d = stages.check_other(scores)
-            results.append(([c.to_json() for c in stages.fill_slots(text, offsets, d.actions, d.confidences)],
+            commands = stages.fill_slots(text, offsets, d.actions, d.confidences, closest=d.closest)
+            results.append(([c.to_json() for c in commands],
                             np.round(scores, 3).tolist()))
         assert results[0] == results[1], text
         assert results[0][0] == [c.to_json() for c in parser.parse(text)], text
