@@ -229,15 +229,13 @@ def test_the_shipped_weights_read_as_numpy_reads_them():
 
 # ---- every request answered ------------------------------------------------------------
 
-def rust_panic(folder=None) -> BaseException:
+def rust_panic() -> BaseException:
     """A real pyo3 PanicException (a BaseException, not an Exception), from the Rust tokenizer
-    of the bundle in ``folder`` (by default the pretrained MiniLM's)."""
+    reading the pretrained MiniLM's tokenizer with a normaliser it panics on."""
     from tokenizers import Tokenizer
     from robot_nlu.nlu.minilm import pretrained_folder
-    tok = json.loads(((folder or pretrained_folder()) / "tokenizer.json").read_text())
-    tok["normalizer"] = {"type": "Precompiled", "precompiled_charsmap": "AAAA"}
     try:
-        Tokenizer.from_str(json.dumps(tok))
+        Tokenizer.from_str(_precompiled_charsmap_tokenizer(pretrained_folder()))
     except BaseException as exc:  # noqa: B036
         assert not isinstance(exc, Exception)
         return exc
@@ -260,7 +258,7 @@ class PanickingTokenizer:
 def panicking_parser(tiny_minilm):
     parser = robot_nlu.open(tiny_minilm[0])
     pieces = parser.networks.joint.encoder.pieces
-    pieces.tokenizer = PanickingTokenizer(pieces.tokenizer, rust_panic(tiny_minilm[0]))
+    pieces.tokenizer = PanickingTokenizer(pieces.tokenizer, rust_panic())
     return parser
 
 

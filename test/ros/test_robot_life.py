@@ -290,11 +290,12 @@ def test_a_burst_while_busy_gets_one_busy_sentence_a_second_and_every_drop_is_pu
 
 # The GPSR default refuses "bring it" inside the band of doubt (closest: grasp), so it confirms
 # that first; strict, so that a default which reads it as a take again is seen.
-BRING_IT_REFUSED = pytest.mark.xfail(strict=True, reason='the default doubts "bring it" is a command: it confirms first')
+BRING_IT_REFUSED = pytest.mark.xfail(strict=True,
+                                     reason='the default doubts "bring it" is a command: it confirms first')
 
 
-@pytest.mark.parametrize("text, word", [pytest.param("bring it", '"it"', marks=BRING_IT_REFUSED), ("go there", '"there"'),
-                                        ("please guide him to the exit", '"him"')])
+@pytest.mark.parametrize("text, word", [pytest.param("bring it", '"it"', marks=BRING_IT_REFUSED),
+                                        ("go there", '"there"'), ("please guide him to the exit", '"him"')])
 def test_a_pointing_word_with_nothing_before_it_is_asked_about(life, text, word):
     # The robot asks what it means; with no answer in ~answer_timeout it gives up, saying why.
     ex = life["ex"]

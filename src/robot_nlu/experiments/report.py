@@ -255,10 +255,9 @@ def run_peers(ex: Experiments, size: Size, work: Path, command: str) -> dict:
         kwargs = {"epochs": max(2, size.epochs * 2)} if peer_cls is SpacyPeer else {}
         peer = peer_cls(ours).fit(tr.phrases["train"], tr.slot_tags, **kwargs)
         candidates.append((peer.name, peer, time.perf_counter() - t0))
-    for name in (ex.domain,):  # the shipped default
-        if (models_dir() / name).is_dir():
-            candidates.append((f"robot_nlu, shipped models/{name} (trained on its own larger split, scored here)",
-                               robot_nlu.open(models_dir() / name), None))
+    if (models_dir() / ex.domain).is_dir():  # the shipped default
+        candidates.append((f"robot_nlu, shipped models/{ex.domain} (trained on its own larger split, scored here)",
+                           robot_nlu.open(models_dir() / ex.domain), None))
     # The whole generated test, then the generalisation table's sets: real commands never
     # trained on, and the generated test's held-out thirds (templates, vocabulary).
     gold_sets = {"generated test": ex.splits["test"], **real_dev_sets(load_domain(ex.domain)),
