@@ -184,6 +184,16 @@ def test_next_step_asks_before_it_stops():
     assert next_step(cmd("other", "open the window"), DISPATCH, GPSR, d).kind == "skip"
 
 
+def test_a_statement_a_later_command_points_back_at_is_context_not_a_refusal():
+    d = Dialogue(RULES, DISPATCH, GPSR, GROUNDER)
+    statement = cmd("other", "i lost my wallet")
+    find = cmd("find", "find it in the bedroom", object=("it", "wallet"), destination="bedroom")
+    assert next_step(statement, DISPATCH, GPSR, d, [find]).kind == "context"
+    # A refusal stays a refusal where nothing later names what it said.
+    assert next_step(cmd("other", "play some music"), DISPATCH, GPSR, d, [find]).kind == "skip"
+    assert next_step(statement, DISPATCH, GPSR, d).kind == "skip"
+
+
 def test_yes_and_no_in_their_common_forms():
     assert [yes_or_no(a) for a in ("yes", "yeah sure", "ok", "no", "no thanks", "nope", "the kitchen")] == [
         True, True, True, False, False, False, None]

@@ -59,11 +59,7 @@ lexicon:
            silver, dark, light blue, striped]
   obj: [$object, $object, $object, $object, $adj $object, $adj $object, $any_object,
         $any_object, $adj $any_object, $category_singular,
-        (glass|cup|bottle|can|carton|jug|mug) of $drink, (box|bag|pack|packet|bowl|jar|plate|piece|tin) of $food]
-  drink: [water, milk, juice, orange juice, coke, wine, red wine, tea, coffee, beer, soda, lemonade]
-  food: [cereal, chips, cookies, biscuits, crackers, sugar, rice, pasta, beans, jam, honey, nuts,
-         candy, pills, tissues, wipes, batteries, grapes, cherries, bread, cheese, cake, popcorn,
-         peanuts, olives, flour, salt]
+        $portion, $portion]
   # A quantity stays in the span ("two clean glasses").
   np: [$det $obj, $det $obj, $det $obj, $det $obj, $det $obj, $det $obj, $qty_np]
   qty_np: [$qty $plural, $qty $adj $plural]

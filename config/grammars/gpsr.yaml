@@ -137,7 +137,7 @@ lexicon:
   obj_name: [$object, $object, $any_object]
   adj: [red, blue, green, yellow, white, black, small, big, empty, full, new, old, little,
         large, clean, dirty, plastic, metal, wooden, glass, pink, purple, brown, grey]
-  object_any: [$obj_name, $obj_name, $obj_name, $category_singular, $obj_name, $adj $obj_name]
+  object_any: [$obj_name, $obj_name, $obj_name, $category_singular, $obj_name, $adj $obj_name, $portion]
   thing: [thing, object, item]
   superl: [biggest, smallest, heaviest, lightest, largest, thinnest, tallest, shortest,
            longest, widest]
@@ -551,6 +551,9 @@ commands:
     - $qask $hes what {what_to_tell (time|day|day of the week|date)} is it (now|right now|today|please|)
     - $qask $hes (what's|what is) {what_to_tell (today's date|your name|your team's name|the name of your team)} (please|again|)
     - (do you know|any idea|can you tell me|robot do you know) what {what_to_tell (time|day)} it is (now|)
+    - $hes what {what_to_tell (time|day)} is it (today|now|please|)
+    - (sorry,|excuse me,|hey,|"hi,"|) (do you have|have you got|do you know|could you tell me) the {what_to_tell (time|date)} (please|by any chance|)
+    - $qask $hes (what|which) {what_to_tell day} is (it|today) (today|now|)
     # superlatives and relative positions asked: the superlative is told, not the question word
     - $qask (which|what) {object ($thing|$category_singular|$obj_name)} $on_at the {destination $furniture} is the {what_to_tell $superl_any}
     - $qask (which|what) {object ($thing|$category_singular|$obj_name)} is the {what_to_tell $superl_any} (on|in|at) the {destination $furniture}

@@ -339,15 +339,29 @@ class Dialogue:
 @dataclass(frozen=True)
 class Step:
     """What Dispatch does with the next command: ``run`` it; ``ask`` ``question`` about it;
-    ``skip`` it (out of domain: said, and the rest goes on); or ``stop`` there, since the
+    ``skip`` it (out of domain: said, and the rest goes on); pass over it in silence where it
+    is ``context`` for a later command; or ``stop`` there, since the
     commands after an unclear one usually build on it ("find it and bring it to me")."""
     kind: str
     reason: str = ""
     question: Optional[Question] = None
 
 
+def gives_context(command: Command, later: Sequence[Command], domain: Domain) -> bool:
+    """Whether an out-of-domain phrase only tells what a later command points back at: "i lost
+    my wallet" before "find it". Nothing is refused there; the robot does what was asked."""
+    if command.action != domain.other_action:
+        return False
+    said = f" {normalize(command.phrase)} "
+    return any(s.referent and f" {normalize(s.referent)} " in said
+               for c in later if c.action != domain.other_action for s in c.slots)
+
+
 def next_step(command: Command, dispatch: DispatchRules, domain: Domain,
-              dialogue: Optional[Dialogue] = None) -> Step:
+              dialogue: Optional[Dialogue] = None, later: Sequence[Command] = ()) -> Step:
+    """``later``: the instruction's commands after this one, which may refer back to it."""
+    if gives_context(command, later, domain):
+        return Step("context")
     question = dialogue.question(command) if dialogue is not None else None
     if question is not None:
         return Step("ask", question.reason, question)

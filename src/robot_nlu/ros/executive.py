@@ -158,7 +158,9 @@ class FillSlots(_Stage):
 
 
 class Dispatch(smach.State):
-    """Executes the commands in order: out-of-domain commands are reported, not executed; a
+    """Executes the commands in order: out-of-domain commands are reported, not executed (a
+    statement that a later command refers back to, "i lost my wallet, find it", is context and
+    passes in silence); a
     command its skill cannot run as it is (a missing slot, "it" with nothing before it, a place
     not in the arena, an unsure other-check) goes to Clarify with its question when there is a
     dialogue, and otherwise stops the instruction for clarification. The commands left to do
@@ -200,7 +202,9 @@ class Dispatch(smach.State):
             if self.cancel():
                 ud.error = "cancelled"
                 return Outcome.PREEMPTED.value
-            step = next_step(cmd, self.dispatcher.rules, self.domain, self.dialogue)
+            step = next_step(cmd, self.dispatcher.rules, self.domain, self.dialogue, commands[i + 1:])
+            if step.kind == "context":
+                continue
             if step.kind == "ask":
                 return self._ask(ud, step.question, commands[i:])
             if step.kind != "run":
