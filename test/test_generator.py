@@ -332,3 +332,16 @@ def test_a_fetch_is_a_take_alone_and_a_grasp_when_a_later_command_delivers_it(tm
     with pytest.raises(ConfigError) as err:
         load_grammar(load_domain("gpsr"), grammar)
     assert "'^'" in err.value.problem
+
+
+def test_a_container_with_what_is_in_it_is_one_object(sample):
+    domain, _, data = sample
+    object_slot = "object" if domain.name == "gpsr" else "theme"
+    containers = ("glass", "cup", "bottle", "can", "mug", "box", "bowl", "jar", "plate")
+    portions = [s.value for i in data for c in i.commands for s in c.slots
+                if s.name == object_slot and any(f"{k} of " in s.value for k in containers)]
+    assert len(portions) > 5, "the grammar says few glasses of milk, cups of tea, boxes of cereal"
+    # Never the content without its container: "bring me a glass of milk" is not object=milk.
+    cut = [(i.text, s.value) for i in data for c in i.commands for s in c.slots
+           if s.name == object_slot and any(f" {k} of {s.value} " in f" {i.text} " for k in containers)]
+    assert not cut

@@ -436,6 +436,13 @@ other:
   - $ask (go|walk|come|stay) with ($nm|him|her|me|them) (to|until you reach|until you get to) $loc_np
   - $ask (guide|escort|lead|accompany) ($nm|him|her|the guest|the visitor) (to|towards) $loc_np
   - $ask (follow|go after|walk behind) ($nm|me|him|her|the (man|woman|person) (in|at) $loc_np) ((to|into) $loc_np|)
+  # a voice assistant's requests in the robot's own verbs: nothing to carry, find or tell
+  - $ask (find|look for|search for|look up|get|bring up|pull up|show|give) (me|us|) (a|some|the|) $info_thing
+  - $ask (get|find|book|call|order) (me|us|) (a|an|the) $ride (for tonight|for tomorrow morning|to the airport|home|now|)
+  - $ask (add|put|write) (a|some|the|) ($drink|$food|$any_object) (to|on) (my|the) $list_name
+  - $ask (remove|take|delete|cross|strike) (the|) ($drink|$food|$any_object) (off|from) (my|the) $list_name
+  - $ask (send|forward|email|text|share) (this|that|the|my) (message|email|photo|picture|file|link|document|location) (to $any_name|via email|on facebook|with $any_name|)
+  - $ask (tweet|post to|email|write to|message) $someone_online (and|to) (say|tell them|let them know) (that|) $message
   # actions without a frame
   - $ask (pour|fill) (me|us|) (some|a glass of|a cup of) (water|milk|juice|wine|coffee|tea)
   - $ask (boil|heat up|warm up|microwave|fry|chop|slice|peel) (the|some|my) (water|milk|soup|leftovers|onions|potatoes|eggs|bread)

@@ -794,6 +794,13 @@ other:
   - $ask (chop|slice|cut|peel|boil|fry|bake|heat up|microwave|warm up) (the|some|my) (onions|vegetables|bread|potatoes|eggs|soup|leftovers|milk|water)
   - $ask (empty|take out) the (trash|garbage|bins|dishwasher|recycling)
   - $ask (plug in|unplug|charge) the (lamp|phone|laptop|tv|kettle)
+  # a voice assistant's requests in the robot's own verbs: nothing to carry, find or tell
+  - $ask (find|look for|search for|look up|get|bring up|pull up|show|give) (me|us|) (a|some|the|) $info_thing
+  - $ask (get|find|book|call|order) (me|us|) (a|an|the) $ride (for tonight|for tomorrow morning|to the airport|home|now|)
+  - $ask (add|put|write) (a|some|the|) ($drink|$food|$any_object) (to|on) (my|the) $list_name
+  - $ask (remove|take|delete|cross|strike) (the|) ($drink|$food|$any_object) (off|from) (my|the) $list_name
+  - $ask (send|forward|email|text|share) (this|that|the|my) (message|email|photo|picture|file|link|document|location) (to $any_name|via email|on facebook|with $any_name|)
+  - $ask (tweet|post to|email|write to|message) $someone_online (and|to) (say|tell them|let them know) (that|) $message
   # yes/no and general questions stay out of the domain
   - (is it raining|will it rain|is it going to rain|is it sunny|is it cold|will it snow) (outside|today|tomorrow|tonight|)
   - (what is|what's) the (weather|temperature) (in paris|in london|tomorrow|next week|in tokyo)

@@ -115,3 +115,20 @@ drink: [water, milk, juice, orange juice, coke, wine, red wine, tea, coffee, bee
 food: [cereal, chips, cookies, biscuits, crackers, sugar, rice, pasta, beans, jam, honey, nuts,
        candy, pills, tissues, wipes, batteries, grapes, cherries, bread, cheese, cake, popcorn,
        peanuts, olives, flour, salt]
+# What a voice assistant finds, books or lists and a robot cannot carry: said with the robot's
+# own verbs ("find me a recipe for pancakes", "get me a taxi"), still out of its domain.
+info_thing: ["recipe for (pancakes|lasagna|apple pie|chicken soup|banana bread|a vegan curry|tonight)",
+             "(good|cheap|nice|) (restaurant|pizza place|sushi bar|coffee shop|bakery) (nearby|near me|in town|around here)",
+             "directions to (the station|the museum|downtown|the airport|my office)",
+             "lyrics (of|to) (this song|that song|the song)",
+             "(movie|film|series|podcast|song) to (watch|listen to) (tonight|)",
+             "weather forecast (for tomorrow|for the weekend|)",
+             "(latest|) (news|headlines|sports scores|stock prices|exchange rate)",
+             "traffic (on my way to work|to the office|downtown)",
+             "(cheap|) (flights|train times|bus times|hotels) (to|for) (london|paris|rome|new york|tomorrow)",
+             "(plumber|electrician|dentist|pharmacy|gas station) (near me|nearby|that is open now)",
+             "(emails|messages|notifications|appointments|meetings) (for today|from yesterday|)"]
+ride: [taxi, uber, cab, ride, lift, train ticket, flight, hotel room, table for two, rental car]
+list_name: [shopping list, to do list, grocery list, todo list, list, playlist, calendar, wish list]
+someone_online: [my followers, twitter, facebook, customer service, the company, the bank, the landlord,
+                 the electricity company, my boss by email]
