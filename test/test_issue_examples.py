@@ -167,11 +167,10 @@ def surprises(parser, examples, known, same_actions: bool = False) -> list[str]:
     return wrong
 
 
-# The forms a shipped bundle still gets wrong, by name, as KNOWN_MISSES. "what time is it" is
-# called other inside the band of doubt (closest: tell), so the executive asks before it refuses.
+# The forms a shipped bundle still gets wrong, by name, as KNOWN_MISSES.
 PEOPLE_MISSES: dict = {
     "gpsr": {"do you know what day of the week it is", "let the cook know that the guests have arrived",
-             "what time is it", "find the plate that is under the fork", "put it on the table in the living room"},
+             "put it on the table in the living room"},
 }
 
 

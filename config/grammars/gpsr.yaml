@@ -550,7 +550,7 @@ commands:
     - $qask $hes (what is|what's) the {what_to_tell (time|date|day|weather|temperature)} (now|right now|today|please|at the moment|)
     - $qask $hes what {what_to_tell (time|day|day of the week|date)} is it (now|right now|today|please|)
     - $qask $hes (what's|what is) {what_to_tell (today's date|your name|your team's name|the name of your team)} (please|again|)
-    - (do you know|any idea|can you tell me|robot do you know) what {what_to_tell (time|day)} it is (now|)
+    - (do you know|any idea|can you tell me|robot do you know) {what_to_tell what (time|day|day of the week) it is} (now|)
     - $hes what {what_to_tell (time|day)} is it (today|now|please|)
     - (sorry,|excuse me,|hey,|"hi,"|) (do you have|have you got|do you know|could you tell me) the {what_to_tell (time|date)} (please|by any chance|)
     - $qask $hes (what|which) {what_to_tell day} is (it|today) (today|now|)

@@ -288,14 +288,8 @@ def test_a_burst_while_busy_gets_one_busy_sentence_a_second_and_every_drop_is_pu
     assert len(dropped) >= 90 and all("already waiting" in r["error"] for r in dropped)  # the queue holds 2
 
 
-# The GPSR default refuses "bring it" inside the band of doubt (closest: grasp), so it confirms
-# that first; strict, so that a default which reads it as a take again is seen.
-BRING_IT_REFUSED = pytest.mark.xfail(strict=True,
-                                     reason='the default doubts "bring it" is a command: it confirms first')
-
-
-@pytest.mark.parametrize("text, word", [pytest.param("bring it", '"it"', marks=BRING_IT_REFUSED),
-                                        ("go there", '"there"'), ("please guide him to the exit", '"him"')])
+@pytest.mark.parametrize("text, word", [("bring it", '"it"'), ("go there", '"there"'),
+                                        ("please guide him to the exit", '"him"')])
 def test_a_pointing_word_with_nothing_before_it_is_asked_about(life, text, word):
     # The robot asks what it means; with no answer in ~answer_timeout it gives up, saying why.
     ex = life["ex"]
@@ -306,6 +300,17 @@ def test_a_pointing_word_with_nothing_before_it_is_asked_about(life, text, word)
     heard = ex.drain()
     assert heard["skills"] == []
     assert any(word in s for s in heard["says"])
+
+
+def test_a_statement_the_next_command_points_back_at_is_not_refused(life):
+    ex = life["ex"]
+    ex.drain()
+    result = ex.say("i lost my wallet, find it in the bedroom")
+    assert result["outcome"] == "succeeded", result
+    time.sleep(0.5)
+    heard = ex.drain()
+    assert [s["action"] for s in heard["skills"]] == ["find"]
+    assert not any("cannot do that" in s for s in heard["says"]), heard["says"]
 
 
 def test_a_result_carries_only_its_own_instruction(life):
