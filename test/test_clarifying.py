@@ -194,6 +194,29 @@ def test_a_statement_a_later_command_points_back_at_is_context_not_a_refusal():
     assert next_step(statement, DISPATCH, GPSR, d).kind == "skip"
 
 
+def test_a_request_the_robot_cannot_do_is_refused_aloud_even_when_pointed_back_at():
+    d = Dialogue(RULES, DISPATCH, GPSR, GROUNDER)
+    put_away = cmd("place", "put them in the cupboard", object=("them", "dishes"), destination="cupboard")
+    assert next_step(cmd("other", "wash the dishes"), DISPATCH, GPSR, d, [put_away]).kind == "skip"
+    wish = cmd("other", "i need you to wash the dishes")
+    assert next_step(wish, DISPATCH, GPSR, d, [put_away]).kind == "skip"
+
+
+def test_what_an_earlier_command_named_makes_no_context_of_a_later_phrase():
+    d = Dialogue(RULES, DISPATCH, GPSR, GROUNDER)
+    grab = cmd("grasp", "grab the milk", object="milk")
+    aside = cmd("other", "the milk is cold")
+    put = cmd("place", "put it in the fridge", object=("it", "milk"), destination="fridge")
+    assert next_step(aside, DISPATCH, GPSR, d, [put], [grab]).kind == "skip"
+
+
+def test_a_doubted_phrase_is_asked_about_before_a_later_pronoun_makes_it_context():
+    d = Dialogue(RULES, DISPATCH, GPSR, GROUNDER)
+    doubted = Command("other", [], "the cup from the shelf", 0.6, closest="grasp")
+    put = cmd("place", "put it on the table", object=("it", "cup"), destination="table")
+    assert next_step(doubted, DISPATCH, GPSR, d, [put]).kind == "ask"
+
+
 def test_yes_and_no_in_their_common_forms():
     assert [yes_or_no(a) for a in ("yes", "yeah sure", "ok", "no", "no thanks", "nope", "the kitchen")] == [
         True, True, True, False, False, False, None]

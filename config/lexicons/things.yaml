@@ -109,7 +109,7 @@ any_place:
     information desk, checkout counter, cash register, vending machine, photocopier, fish tank,
     media console, entertainment center, mantelpiece, hearth, window ledge, bay window]
 # A container and what is in it is one object, said as a whole ("a glass of milk", "a cup of
-# tea": annotation.md, Objects).
+# tea": annotation.md, GPSR domain), so that a fetch of one is not read as a pouring.
 portion: ["(glass|cup|bottle|can|carton|jug|mug) of $drink", "(box|bag|pack|packet|bowl|jar|plate|piece|tin) of $food"]
 drink: [water, milk, juice, orange juice, coke, wine, red wine, tea, coffee, beer, soda, lemonade]
 food: [cereal, chips, cookies, biscuits, crackers, sugar, rice, pasta, beans, jam, honey, nuts,

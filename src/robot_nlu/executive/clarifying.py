@@ -347,20 +347,37 @@ class Step:
     question: Optional[Question] = None
 
 
-def gives_context(command: Command, later: Sequence[Command], domain: Domain) -> bool:
-    """Whether an out-of-domain phrase only tells what a later command points back at: "i lost
-    my wallet" before "find it". Nothing is refused there; the robot does what was asked."""
-    if command.action != domain.other_action:
+# How a statement about the speaker's world begins ("i lost my wallet", "my keys are in the
+# car", "there is a cup on the table"), as against a request ("wash the dishes") or a wish put
+# as one ("i want you to ..."). A statement the robot cannot tell apart stays a refusal, said.
+_STATEMENT = re.compile(r"^(?:(?:um|uh|er|hmm|so|okay|ok|well|oh|hey|robot|listen)\b[ ,]*)*"
+                        r"(?:i|i'm|i've|we|we're|we've|my|our|there|there's|it|it's|this|that|he|she|they|"
+                        r"his|her|their|the|your)\b(?! (?:need|want|would like|'d like) you\b)")
+
+
+def gives_context(command: Command, later: Sequence[Command], domain: Domain,
+                  earlier: Sequence[Command] = ()) -> bool:
+    """Whether an out-of-domain phrase is a statement that only tells what a later command
+    points back at: "i lost my wallet" before "find it". Nothing is refused there; the robot
+    does what was asked. Not a request the robot cannot do ("wash the dishes and put them
+    away"), not a phrase the other-check doubted (that is asked about), and not where the
+    thing pointed at was named by an earlier command."""
+    if command.action != domain.other_action or command.closest:
         return False
-    said = f" {normalize(command.phrase)} "
-    return any(s.referent and f" {normalize(s.referent)} " in said
+    said = normalize(command.phrase)
+    if not _STATEMENT.match(said):
+        return False
+    before = " ".join(f" {normalize(c.phrase)} " for c in earlier if c.action != domain.other_action)
+    return any(s.referent and f" {normalize(s.referent)} " in f" {said} " and f" {normalize(s.referent)} " not in before
                for c in later if c.action != domain.other_action for s in c.slots)
 
 
 def next_step(command: Command, dispatch: DispatchRules, domain: Domain,
-              dialogue: Optional[Dialogue] = None, later: Sequence[Command] = ()) -> Step:
-    """``later``: the instruction's commands after this one, which may refer back to it."""
-    if gives_context(command, later, domain):
+              dialogue: Optional[Dialogue] = None, later: Sequence[Command] = (),
+              earlier: Sequence[Command] = ()) -> Step:
+    """``later``, ``earlier``: the instruction's commands after and before this one, which may
+    refer back to it or name what it names first."""
+    if gives_context(command, later, domain, earlier):
         return Step("context")
     question = dialogue.question(command) if dialogue is not None else None
     if question is not None:

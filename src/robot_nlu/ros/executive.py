@@ -202,8 +202,9 @@ class Dispatch(smach.State):
             if self.cancel():
                 ud.error = "cancelled"
                 return Outcome.PREEMPTED.value
-            step = next_step(cmd, self.dispatcher.rules, self.domain, self.dialogue, commands[i + 1:])
+            step = next_step(cmd, self.dispatcher.rules, self.domain, self.dialogue, commands[i + 1:], commands[:i])
             if step.kind == "context":
+                rospy.loginfo("Dispatch: \"%s\" is context for what follows, not a request", preview(cmd.phrase))
                 continue
             if step.kind == "ask":
                 return self._ask(ud, step.question, commands[i:])
