@@ -262,7 +262,7 @@ def test_shipped_bundles_hold_no_pickle_and_pass_the_check():
         files = set(FILES) | (set(TRANSFORMER_FILES) if transformer else set())
         assert set(manifest["files"]) == files
         assert {p.name for p in folder.iterdir()} == files | {MANIFEST}
-        assert ("converted" in manifest) == name.endswith("-separate")  # the others trained as format 3
+        assert "converted" not in manifest  # trained as format 3, not converted from an older one
         for arrays_file in ("rejector.npz", WEIGHTS):
             with np.load(folder / arrays_file, allow_pickle=False) as arrays:
                 assert all(arrays[k].dtype.kind == "f" for k in arrays.files)
@@ -273,11 +273,11 @@ def test_shipped_bundles_hold_no_pickle_and_pass_the_check():
             assert {n.domain for n in graph.node} == {""}
 
 
-def test_the_shipped_separate_networks_were_converted_not_retrained():
-    for domain in ("gpsr-separate", "fbm3-separate"):
-        manifest = check_bundle(models_dir() / domain)
-        # trained as format 2 (not converted from format 1's pickle), its weights then kept as arrays
-        assert manifest["format"] == 3 and manifest["converted"].startswith("format 2 -> 3")
+def test_every_shipped_bundle_names_the_command_that_trained_it_from_its_config():
+    for name in ("gpsr", "fbm3", "gpsr-separate", "fbm3-separate"):
+        manifest = check_bundle(models_dir() / name)
+        assert manifest["command"] == f"python -m robot_nlu train --config config/train/{name}.yaml --out models/{name}"
+        assert (models_dir().parent / "config" / "train" / f"{name}.yaml").is_file()
 
 
 def test_a_format_2_bundle_still_parses_the_same(bundle):

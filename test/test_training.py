@@ -164,8 +164,11 @@ def test_a_minilm_bundles_train_config_reads_back_with_the_transformers_settings
 
 
 def test_a_config_stored_before_the_joint_heads_reads_as_the_separate_family():
+    # What a bundle's config held then: no family, no encoder, no transformer.
     config = json.loads((models_dir() / "gpsr-separate" / "config.json").read_text())
-    assert "encoder" not in config["train_config"]["models"]
+    for key in ("family", "transformer"):
+        del config["train_config"][key]
+    del config["train_config"]["models"]["encoder"]
     cfg = TrainConfig.from_dict(config["train_config"])
     assert cfg.family == "separate" and cfg.models["encoder"] == TrainConfig().models["encoder"]
 
