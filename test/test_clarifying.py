@@ -194,12 +194,13 @@ def test_a_statement_a_later_command_points_back_at_is_context_not_a_refusal():
     assert next_step(statement, DISPATCH, GPSR, d).kind == "skip"
 
 
-def test_a_request_the_robot_cannot_do_is_refused_aloud_even_when_pointed_back_at():
+@pytest.mark.parametrize("request_", ["wash the dishes", "i need you to wash the dishes",
+                                      "i'd like you to wash the dishes", "we'd like you to wash the dishes",
+                                      "i really need you to wash the dishes", "it's time to wash the dishes"])
+def test_a_request_the_robot_cannot_do_is_refused_aloud_even_when_pointed_back_at(request_):
     d = Dialogue(RULES, DISPATCH, GPSR, GROUNDER)
     put_away = cmd("place", "put them in the cupboard", object=("them", "dishes"), destination="cupboard")
-    assert next_step(cmd("other", "wash the dishes"), DISPATCH, GPSR, d, [put_away]).kind == "skip"
-    wish = cmd("other", "i need you to wash the dishes")
-    assert next_step(wish, DISPATCH, GPSR, d, [put_away]).kind == "skip"
+    assert next_step(cmd("other", request_), DISPATCH, GPSR, d, [put_away]).kind == "skip"
 
 
 def test_what_an_earlier_command_named_makes_no_context_of_a_later_phrase():

@@ -273,13 +273,6 @@ def test_shipped_bundles_hold_no_pickle_and_pass_the_check():
             assert {n.domain for n in graph.node} == {""}
 
 
-def test_every_shipped_bundle_names_the_command_that_trained_it_from_its_config():
-    for name in ("gpsr", "fbm3", "gpsr-separate", "fbm3-separate"):
-        manifest = check_bundle(models_dir() / name)
-        assert manifest["command"] == f"python -m robot_nlu train --config config/train/{name}.yaml --out models/{name}"
-        assert (models_dir().parent / "config" / "train" / f"{name}.yaml").is_file()
-
-
 def test_a_format_2_bundle_still_parses_the_same(bundle):
     text = "go to the kitchen, find the apple and bring it to mary"
     expected = [c.to_json() for c in robot_nlu.open(models_dir() / "gpsr-separate").parse(text)]

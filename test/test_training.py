@@ -163,6 +163,15 @@ def test_a_minilm_bundles_train_config_reads_back_with_the_transformers_settings
     assert TransformerConfig.from_dict(minilm["models"]["encoder"]) == cfg.transformer
 
 
+@pytest.mark.parametrize("name", ["gpsr", "fbm3", "gpsr-separate", "fbm3-separate"])
+def test_a_shipped_bundle_was_trained_from_its_config_file_as_it_is(name):
+    # Its card's command retrains it: the settings it recorded are the file's.
+    config = json.loads((models_dir() / name / "config.json").read_text())
+    manifest = json.loads((models_dir() / name / "manifest.json").read_text())
+    assert manifest["command"] == f"python -m robot_nlu train --config config/train/{name}.yaml --out models/{name}"
+    assert TrainConfig.from_dict(config["train_config"]) == TrainConfig.load(config_dir() / "train" / f"{name}.yaml")
+
+
 def test_a_config_stored_before_the_joint_heads_reads_as_the_separate_family():
     # What a bundle's config held then: no family, no encoder, no transformer.
     config = json.loads((models_dir() / "gpsr-separate" / "config.json").read_text())

@@ -348,11 +348,14 @@ class Step:
 
 
 # How a statement about the speaker's world begins ("i lost my wallet", "my keys are in the
-# car", "there is a cup on the table"), as against a request ("wash the dishes") or a wish put
-# as one ("i want you to ..."). A statement the robot cannot tell apart stays a refusal, said.
-_STATEMENT = re.compile(r"^(?:(?:um|uh|er|hmm|so|okay|ok|well|oh|hey|robot|listen)\b[ ,]*)*"
-                        r"(?:i|i'm|i've|we|we're|we've|my|our|there|there's|it|it's|this|that|he|she|they|"
-                        r"his|her|their|the|your)\b(?! (?:need|want|would like|'d like) you\b)")
+# car", "there is a cup on the table"), as against a request ("wash the dishes"), one put as a
+# wish ("i'd like you to ...", anything that speaks to the robot) or as a reminder ("it's
+# time to ..."). A statement this does not recognise stays a refusal, said aloud, the safe
+# side: a request passed over in silence would be lost.
+_STATEMENT = re.compile(r"^(?!.*\b(?:you|ya|u|your|yourself)\b)(?!(?:it's|it is) time\b)"
+                        r"(?:(?:um|uh|er|hmm|so|okay|ok|well|oh|hey|robot|listen|actually|by the way)(?![\w'])[ ,]*)*"
+                        r"(?:i|i'm|i've|i'd|we|we're|we've|we'd|my|our|there|there's|it|it's|this|that|he|she|"
+                        r"they|his|her|their|the)(?![\w'])")
 
 
 def gives_context(command: Command, later: Sequence[Command], domain: Domain,
