@@ -370,9 +370,11 @@ def gives_context(command: Command, later: Sequence[Command], domain: Domain,
     said = normalize(command.phrase)
     if not _STATEMENT.match(said):
         return False
-    before = " ".join(f" {normalize(c.phrase)} " for c in earlier if c.action != domain.other_action)
-    return any(s.referent and f" {normalize(s.referent)} " in f" {said} " and f" {normalize(s.referent)} " not in before
-               for c in later if c.action != domain.other_action for s in c.slots)
+    # Words padded with spaces, so that "cup" is not found inside "cupboard".
+    named_before = "".join(f" {normalize(c.phrase)} " for c in earlier if c.action != domain.other_action)
+    pointed_at = {f" {normalize(s.referent)} " for c in later if c.action != domain.other_action
+                  for s in c.slots if s.referent}
+    return any(r in f" {said} " and r not in named_before for r in pointed_at)
 
 
 def next_step(command: Command, dispatch: DispatchRules, domain: Domain,
