@@ -194,6 +194,19 @@ def test_a_statement_a_later_command_points_back_at_is_context_not_a_refusal():
     assert next_step(statement, DISPATCH, GPSR, d).kind == "skip"
 
 
+def test_a_statement_is_context_for_a_command_that_names_its_thing_again():
+    d = Dialogue(RULES, DISPATCH, GPSR, GROUNDER)
+    statement = cmd("other", "i lost my wallet")
+    assert next_step(statement, DISPATCH, GPSR, d, [cmd("find", "find my wallet", object="my wallet")]).kind == \
+        "context"
+    there = cmd("other", "there is someone in the bedroom")
+    assert next_step(there, DISPATCH, GPSR, d, [cmd("motion", "go to the bedroom", destination="bedroom")]).kind == \
+        "context"
+    # A word that only points, or the speaker, names nothing the statement could have said.
+    for later in (cmd("find", "find it", object="it"), cmd("take", "bring a coke to me", object="coke", person="me")):
+        assert next_step(cmd("other", "it is late for me"), DISPATCH, GPSR, d, [later]).kind == "skip"
+
+
 @pytest.mark.parametrize("request_", ["wash the dishes", "i need you to wash the dishes",
                                       "i'd like you to wash the dishes", "we'd like you to wash the dishes",
                                       "i really need you to wash the dishes", "it's time to wash the dishes"])
@@ -201,6 +214,25 @@ def test_a_request_the_robot_cannot_do_is_refused_aloud_even_when_pointed_back_a
     d = Dialogue(RULES, DISPATCH, GPSR, GROUNDER)
     put_away = cmd("place", "put them in the cupboard", object=("them", "dishes"), destination="cupboard")
     assert next_step(cmd("other", request_), DISPATCH, GPSR, d, [put_away]).kind == "skip"
+
+
+@pytest.mark.parametrize("wish, later", [
+    ("i want the kitchen cleaned", cmd("motion", "go to the kitchen", destination="kitchen")),
+    ("the living room needs vacuuming", cmd("take", "bring the coke to the living room", object="coke",
+                                            destination="living room")),
+    ("we need the table wiped", cmd("place", "put the cup on the table", object="cup", destination="table")),
+    ("my phone has to be charged", cmd("find", "find my phone", object="my phone")),
+    ("it would be great if the kitchen were clean", cmd("motion", "go to the kitchen", destination="kitchen")),
+    ("i'd like mary to get a haircut", cmd("meet", "meet mary", person="mary"))])
+def test_a_wish_sharing_a_word_with_a_later_command_is_still_refused_aloud(wish, later):
+    d = Dialogue(RULES, DISPATCH, GPSR, GROUNDER)
+    assert next_step(cmd("other", wish), DISPATCH, GPSR, d, [later]).kind == "skip"
+
+
+def test_a_statement_of_what_the_speaker_cannot_do_is_context():
+    d = Dialogue(RULES, DISPATCH, GPSR, GROUNDER)
+    look = cmd("find", "look for them in the bedroom", object=("them", "keys"), destination="bedroom")
+    assert next_step(cmd("other", "i can't find my keys"), DISPATCH, GPSR, d, [look]).kind == "context"
 
 
 def test_what_an_earlier_command_named_makes_no_context_of_a_later_phrase():

@@ -26,6 +26,63 @@ def test_synthesised_command_through_asr_and_parser(asr, tmp_path):
     assert [c.action for c in commands] == ["motion", "take"]
 
 
+def test_a_command_is_read_in_the_short_window_and_a_long_talk_in_whispers_own(asr):
+    assert asr._window(3.0) == 1500  # mel frames: 15 s
+    assert asr._window(14.0) == 1500 and asr._window(14.5) == 3000  # a second left after the speech, or not
+    with pytest.raises(ValueError, match="window"):
+        WhisperASR(window_seconds=45)
+
+
+@pytest.mark.golden
+def test_audio_longer_than_whispers_window_is_read_whole(tmp_path):
+    pytest.importorskip("faster_whisper", reason="speech needs faster-whisper (not in requirements-noetic.txt)")
+    from robot_nlu.speech.asr import load_audio
+    words = load_audio(synthesize("go to the kitchen", tmp_path / "c.wav"))
+    talk = np.concatenate([words, np.zeros(16000 * 32, np.float32), words])
+    heard = WhisperASR(threads=1, max_seconds=60).transcribe(talk)
+    assert heard.audio_seconds > 30 and heard.text.lower().count("kitchen") == 2, heard.text
+
+
+@pytest.mark.golden
+def test_the_second_reading_is_the_same_audio_heard_without_the_prompt(tmp_path):
+    pytest.importorskip("faster_whisper", reason="speech needs faster-whisper (not in requirements-noetic.txt)")
+    wav = synthesize("find the pringles in the pantry", tmp_path / "p.wav")
+    prompted = WhisperASR(prompt="Find the pringles. Take the pringles.", threads=1, second_pass=True)
+    plain = WhisperASR(threads=1)
+    heard = prompted.transcribe(wav)
+    alone = plain.transcribe(wav).text
+    # Either the two readings differ and the plain one is the alternative, or they agree.
+    assert heard.alternatives == ([alone] if alone != heard.text else []), (heard.text, alone)
+    assert 0 < heard.confidence <= 1
+
+
+@pytest.mark.golden
+def test_a_reading_that_runs_to_its_budget_is_not_trusted(asr, tmp_path):
+    from faster_whisper.audio import pad_or_trim
+
+    from robot_nlu.speech.asr import load_audio
+    samples = load_audio(synthesize("go to the kitchen, find a coke and bring it to mary", tmp_path / "b.wav"))
+    seconds = len(samples) / 16000
+    encoded = asr.model.encode(pad_or_trim(asr.model.feature_extractor(samples), asr._window(seconds)))
+    [(cut, sure)] = asr._read(encoded, None, seconds, budget=4)
+    assert sure == 0.0 and 0 < len(asr.tokenizer.encode(cut)) <= 4, cut
+    [(whole, sure)] = asr._read(encoded, None, seconds)
+    assert sure > 0 and "mary" in whole.lower(), whole
+
+
+@pytest.mark.golden
+def test_the_beams_other_hypotheses_can_be_alternatives(tmp_path):
+    pytest.importorskip("faster_whisper", reason="speech needs faster-whisper (not in requirements-noetic.txt)")
+    heard = WhisperASR(threads=1, nbest=3).transcribe(synthesize("find the pringles", tmp_path / "n.wav"))
+    assert 1 <= len(heard.alternatives) <= 2 and heard.text not in heard.alternatives, heard
+
+
+def test_a_reading_that_repeats_itself_compresses_well():
+    from robot_nlu.speech.asr import _compression_ratio
+    assert _compression_ratio("go to the coke. " * 12) > 2.4
+    assert _compression_ratio("go to the kitchen, find a coke and bring it to mary") < 2.4
+
+
 def _silent(path, seconds=1.0):
     with wave.open(str(path), "wb") as w:
         w.setnchannels(1)

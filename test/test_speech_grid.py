@@ -27,6 +27,14 @@ def test_recogniser_settings_are_read_from_their_names():
     assert Recogniser.parse("base:commands+2nd") == Recogniser("base", "commands", True)
     assert Recogniser.parse("tiny.en") == Recogniser("tiny.en", "commands", False)
     assert Recogniser.parse("tiny.en:none").label == "tiny.en/none"
+    assert Recogniser.parse("tiny.en:hotwords+30s") == Recogniser("tiny.en", "hotwords", False, "30s")
+    assert Recogniser.parse("base+2nd+whole").label == "base/commands+2nd+whole"
+    assert Recogniser.parse("tiny.en+2nd+n5") == Recogniser("tiny.en", "commands", True, "", 5)
+    for wrong in ("tiny.en+3rd", "tiny.en+30s+whole", "tiny.en+n1", "tiny.en+whole+n5", "tiny.en+2nd+2nd"):
+        with pytest.raises(ValueError, match="MODEL"):
+            Recogniser.parse(wrong)
+    with pytest.raises(ValueError, match="no prompt"):
+        Recogniser.parse("tiny.en:hotwords+2nd")
     with pytest.raises(ValueError, match="MODEL"):
         Recogniser.parse("large:commands")
 

@@ -302,10 +302,12 @@ def test_a_pointing_word_with_nothing_before_it_is_asked_about(life, text, word)
     assert any(word in s for s in heard["says"])
 
 
-def test_a_statement_the_next_command_points_back_at_is_not_refused(life):
+@pytest.mark.parametrize("text", ["i lost my wallet, find it in the bedroom",
+                                  "i lost my keys, look for my keys in the bedroom"])
+def test_a_statement_the_next_command_speaks_of_is_not_refused(life, text):
     ex = life["ex"]
     ex.drain()
-    result = ex.say("i lost my wallet, find it in the bedroom")
+    result = ex.say(text)
     assert result["outcome"] == "succeeded", result
     time.sleep(0.5)
     heard = ex.drain()

@@ -18,7 +18,7 @@ from typing import Callable, Optional, Sequence
 from robot_nlu.data.domain import Domain
 from robot_nlu.data.records import Command, Slot
 from robot_nlu.data.text import normalize
-from robot_nlu.data.words import ARTICLES
+from robot_nlu.data.words import ARTICLES, POINTING, SPEAKER
 from robot_nlu.data.yamlfile import load_mapping
 from robot_nlu.executive.dispatching import DispatchRules
 from robot_nlu.nlu.grounding import core
@@ -349,32 +349,54 @@ class Step:
 
 # How a statement about the speaker's world begins ("i lost my wallet", "my keys are in the
 # car", "there is a cup on the table"), as against a request ("wash the dishes"), one put as a
-# wish ("i'd like you to ...", anything that speaks to the robot) or as a reminder ("it's
-# time to ..."). A statement this does not recognise stays a refusal, said aloud, the safe
-# side: a request passed over in silence would be lost.
+# wish or a need ("i'd like you to ...", "i want the kitchen cleaned", "the table needs
+# wiping", anything that speaks to the robot) or as a reminder ("it's time to ..."). A
+# statement this does not recognise stays a refusal, said aloud, the safe side: a request
+# passed over in silence would be lost.
 _STATEMENT = re.compile(r"^(?!.*\b(?:you|ya|u|your|yourself)\b)(?!(?:it's|it is) time\b)"
+                        r"(?!.*\b(?:want|wants|wanted|wanna|need|needs|needed|like|love|wish|should|must|"
+                        r"has to|have to|got to|gotta|please|would|let's)\b)"
                         r"(?:(?:um|uh|er|hmm|so|okay|ok|well|oh|hey|robot|listen|actually|by the way)(?![\w'])[ ,]*)*"
                         r"(?:i|i'm|i've|i'd|we|we're|we've|we'd|my|our|there|there's|it|it's|this|that|he|she|"
                         r"they|his|her|their|the)(?![\w'])")
 
 
+# Who has a thing, said before it: "my wallet" names the wallet a statement spoke of.
+_OWNERS = ("my", "our", "your", "his", "her", "their")
+
+
+def _thing_named(slot: Slot, kind: str) -> str:
+    """What a later command's slot names, to look for in a statement: its referent ("it",
+    the wallet), else its own words less articles and owners ("my wallet": wallet); nothing
+    for a word that only points or is the speaker ("it" with nothing before, "me")."""
+    if slot.referent:
+        return normalize(slot.referent)
+    words = normalize(slot.value).split()
+    while words and words[0] in ARTICLES + _OWNERS:
+        words = words[1:]
+    if len(words) == 1 and (words[0] in POINTING.get(kind, ()) or words[0] in SPEAKER):
+        return ""
+    return " ".join(words)
+
+
 def gives_context(command: Command, later: Sequence[Command], domain: Domain,
                   earlier: Sequence[Command] = ()) -> bool:
     """Whether an out-of-domain phrase is a statement that only tells what a later command
-    points back at: "i lost my wallet" before "find it". Nothing is refused there; the robot
-    does what was asked. Not a request the robot cannot do ("wash the dishes and put them
-    away"), not a phrase the other-check doubted (that is asked about), and not where the
-    thing pointed at was named by an earlier command."""
+    speaks of: "i lost my wallet" before "find it" or "find my wallet". Nothing is refused
+    there; the robot does what was asked. Not a request the robot cannot do ("wash the dishes
+    and put them away"), not a phrase the other-check doubted (that is asked about), and not
+    where the thing spoken of was named by an earlier command."""
     if command.action != domain.other_action or command.closest:
         return False
     said = normalize(command.phrase)
     if not _STATEMENT.match(said):
         return False
+    kind_of = domain.slot_kinds()
     # Words padded with spaces, so that "cup" is not found inside "cupboard".
     named_before = "".join(f" {normalize(c.phrase)} " for c in earlier if c.action != domain.other_action)
-    pointed_at = {f" {normalize(s.referent)} " for c in later if c.action != domain.other_action
-                  for s in c.slots if s.referent}
-    return any(r in f" {said} " and r not in named_before for r in pointed_at)
+    spoken_of = {f" {thing} " for c in later if c.action != domain.other_action for s in c.slots
+                 if s.name in kind_of for thing in [_thing_named(s, kind_of[s.name])] if thing}
+    return any(t in f" {said} " and t not in named_before for t in spoken_of)
 
 
 def next_step(command: Command, dispatch: DispatchRules, domain: Domain,

@@ -6,11 +6,12 @@ each is heard clean, at 10 dB SNR of household noise or babble, with reverberati
 both. Every recogniser setting transcribes it, the parser chooses among its readings, and the
 scores are WER, instruction exact match and action accuracy from speech, and the time from the
 end of the utterance to the commands (recognition + choosing and parsing; a live listener adds
-its end-of-speech silence). The voices, noise and reverberation are only ever used here: no
-recogniser is tuned to them.
+its end-of-speech silence), over all sentences and over those of three commands or more. The
+voices, noise and reverberation are only ever used here: no recogniser is tuned to them.
 """
 from __future__ import annotations
 
+import re
 import statistics
 import tempfile
 import time
@@ -50,31 +51,48 @@ def degrade(samples: np.ndarray, condition: str, k: int, babble: np.ndarray, tmp
 
 @dataclass(frozen=True)
 class Recogniser:
-    """One setting to measure: a model, a prompt kind (none, words, commands), a second pass."""
+    """One setting to measure: a model, a prompt kind (none; words, the arena's words as a list;
+    hotwords, the same words as faster-whisper's hotwords; commands), a second pass, the beam's
+    other hypotheses as alternatives (``+n5``), and how a command is read: in the 15 s window,
+    in Whisper's own 30 s one (``+30s``), or as faster-whisper transcribes (``+whole``:
+    timestamps, temperature fallback)."""
     model: str = "tiny.en"
     prompt: str = "commands"
     second_pass: bool = False
+    window: str = ""
+    nbest: int = 1
 
     @property
     def label(self) -> str:
-        return f"{self.model}/{self.prompt}" + ("+2nd" if self.second_pass else "")
+        return f"{self.model}/{self.prompt}" + ("+2nd" if self.second_pass else "") + \
+            (f"+{self.window}" if self.window else "") + (f"+n{self.nbest}" if self.nbest > 1 else "")
 
     @classmethod
     def parse(cls, text: str) -> "Recogniser":
-        """MODEL[:PROMPT][+2nd], e.g. base:commands+2nd."""
-        second = text.endswith("+2nd")
-        model, _, prompt = (text[:-4] if second else text).partition(":")
-        if prompt not in ("", "none", "words", "commands") or model not in ("tiny.en", "base"):
-            raise ValueError(f"a recogniser is MODEL[:none|words|commands][+2nd] with MODEL tiny.en or base, "
-                             f"not {text!r}")
-        return cls(model, prompt or "commands", second)
+        """MODEL[:PROMPT][+2nd][+30s|+whole][+nN], e.g. base:commands+2nd."""
+        setting, *flags = text.split("+")
+        model, _, prompt = setting.partition(":")
+        windows = [f for f in flags if f in ("30s", "whole")]
+        nbest = [int(f[1:]) for f in flags if re.fullmatch(r"n[2-9]", f)]
+        if (prompt not in ("", "none", "words", "hotwords", "commands") or model not in ("tiny.en", "base")
+                or len(windows) + len(nbest) + ("2nd" in flags) != len(flags) or len(windows) > 1 or len(nbest) > 1
+                or (nbest and "whole" in windows)):
+            raise ValueError(f"a recogniser is MODEL[:none|words|hotwords|commands][+2nd][+30s|+whole][+nN] with "
+                             f"MODEL tiny.en or base and N 2-9, not {text!r}")
+        if "2nd" in flags and prompt in ("none", "hotwords"):
+            raise ValueError(f"{text!r}: a second reading is the one without the prompt, and there is no prompt")
+        return cls(model, prompt or "commands", "2nd" in flags, windows[0] if windows else "", nbest[0] if nbest else 1)
 
 
 def _asr(setting: Recogniser, arena):
-    from robot_nlu.speech.asr import WhisperASR, arena_bias
+    from robot_nlu.speech.asr import FULL_WINDOW, WINDOW_SECONDS, WhisperASR, arena_bias
     from robot_nlu.speech.prompts import command_prompt
-    prompt = {"none": "", "words": arena_bias(arena), "commands": command_prompt(arena)}[setting.prompt]
-    return WhisperASR(prompt=prompt, model=setting.model, second_pass=setting.second_pass, threads=1)
+    words = arena_bias(arena)
+    prompt = {"none": "", "hotwords": "", "words": words, "commands": command_prompt(arena)}[setting.prompt]
+    return WhisperASR(prompt=prompt, hotwords=words if setting.prompt == "hotwords" else "", model=setting.model,
+                      second_pass=setting.second_pass, threads=1,
+                      window_seconds=FULL_WINDOW if setting.window == "30s" else WINDOW_SECONDS,
+                      whole_transcription=setting.window == "whole", nbest=setting.nbest)
 
 
 def run_grid(gold_files: Sequence[str], models: Dict[str, str], settings: Sequence[Recogniser],
@@ -124,11 +142,17 @@ def run_grid(gold_files: Sequence[str], models: Dict[str, str], settings: Sequen
                                "exact": summary.get("instruction_exact_match"),
                                "action_accuracy": summary.get("action_accuracy"),
                                "latency_p50_s": round(statistics.median(latency), 3),
-                               "latency_p90_s": round(float(np.percentile(latency, 90)), 3)}
+                               "latency_p90_s": round(float(np.percentile(latency, 90)), 3),
+                               "latency_p50_3_commands_s": _median_of(
+                                   [t for t, g in zip(latency, gold) if len(g.commands) >= 3])}
                         rows.append(row)
                         progress(" ".join(f"{k}={v}" for k, v in row.items()))
     return {"rows": rows, "voices": list(chosen), "conditions": list(conditions),
             "recognisers": [s.label for s in settings]}
+
+
+def _median_of(seconds: List[float]):
+    return round(statistics.median(seconds), 3) if seconds else None
 
 
 def table(rows: List[dict], recogniser: str) -> str:

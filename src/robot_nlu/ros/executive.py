@@ -13,6 +13,7 @@ import rospy
 from std_msgs.msg import Empty, String
 
 from robot_nlu.data.domain import Domain
+from robot_nlu.data.records import Command
 from robot_nlu.data.yamlfile import ConfigError
 from robot_nlu.executive.clarifying import Answer, Dialogue, load_dialogue_rules, next_step
 from robot_nlu.executive.dispatching import load_dispatch_rules
@@ -198,11 +199,14 @@ class Dispatch(smach.State):
             else None
         if plan is not None:
             return self._ask(ud, plan, commands)
+        # What ran before a question was answered is still what came earlier.
+        ran = [Command.from_json(d["command"]) for d in done if d.get("command")]
         for i, cmd in enumerate(commands):
             if self.cancel():
                 ud.error = "cancelled"
                 return Outcome.PREEMPTED.value
-            step = next_step(cmd, self.dispatcher.rules, self.domain, self.dialogue, commands[i + 1:], commands[:i])
+            step = next_step(cmd, self.dispatcher.rules, self.domain, self.dialogue, commands[i + 1:],
+                             ran + commands[:i])
             if step.kind == "context":
                 rospy.loginfo("Dispatch: \"%s\" is context for what follows, not a request", preview(cmd.phrase))
                 continue

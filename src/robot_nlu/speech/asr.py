@@ -25,6 +25,11 @@ SAMPLE_RATE = 16000
 # hostile header. And the longest command, by default: a spoken command takes seconds.
 MIN_RATE, MAX_RATE = 8000, 48000
 MAX_SECONDS = 30.0
+# Whisper's window, and the shorter one a command is read in (WhisperASR says why).
+FULL_WINDOW, WINDOW_SECONDS = 30.0, 15.0
+# A reading's least token budget; and faster-whisper's test of an utterance that held no
+# speech (its no_speech_threshold and log_prob_threshold).
+MIN_BUDGET, NO_SPEECH, LOW_LOGPROB = 16, 0.6, -1.0
 Audio = Union[str, Path, np.ndarray, bytes]
 
 
@@ -154,34 +159,106 @@ class ASR(Protocol):
 class WhisperASR:
     """Whisper through faster-whisper (CTranslate2, int8 on the CPU), English fixed: tiny.en
     or base (speech/recognisers.py says where each lies). ``second_pass``: where a prompt is
-    given, the audio is also decoded without it, and that reading is the alternative, for
-    the parser to choose between (speech/choosing.py)."""
+    given, the audio is also read without it, and that reading is the alternative, for the
+    parser to choose between (speech/choosing.py).
+
+    A command is read in one window of ``window_seconds`` (15 s, half of Whisper's 30), not
+    the 30 s Whisper pads every input to: its encoder, most of the time, then does about a
+    third of the work (bench speech-grid measures what that costs in accuracy: ``+30s`` and
+    ``+whole``). The second reading shares the first one's encoding, so it costs a decoding
+    only. Audio longer than the window gets the full 30 s one; longer than that, faster-whisper's
+    own transcription in 30 s windows, which ``whole_transcription`` uses for everything (as
+    this class read before the short window, kept for comparison). ``nbest``: the beam's
+    other hypotheses are alternatives too."""
 
     def __init__(self, model_path: Optional[str] = None, prompt: str = "", hotwords: str = "",
                  beam_size: int = 5, threads: int = 2, max_seconds: float = MAX_SECONDS,
-                 model: str = "tiny.en", second_pass: bool = False):
+                 model: str = "tiny.en", second_pass: bool = False, window_seconds: float = WINDOW_SECONDS,
+                 whole_transcription: bool = False, nbest: int = 1):
         self.max_seconds = max_seconds
         os.environ.setdefault("HF_HUB_OFFLINE", "1")
         from faster_whisper import WhisperModel
+        from faster_whisper.tokenizer import Tokenizer
+        from faster_whisper.transcribe import get_suppressed_tokens
         if model_path is None:
             from robot_nlu.speech.recognisers import model_path as packaged
             model_path = packaged(model)
+        if not 1 <= window_seconds <= FULL_WINDOW:
+            raise ValueError(f"a Whisper window is 1 to {FULL_WINDOW:g} s, not {window_seconds}")
         self.name = f"faster-whisper {model} int8"
         self.model = WhisperModel(model_path, device="cpu", compute_type="int8", cpu_threads=threads)
+        self.tokenizer = Tokenizer(self.model.hf_tokenizer, self.model.model.is_multilingual, task="transcribe",
+                                   language="en")
+        # What faster-whisper keeps out of a transcript: symbols and the task's own tokens.
+        self.suppressed = get_suppressed_tokens(self.tokenizer, [-1])
         self.prompt, self.hotwords, self.beam_size = prompt or None, hotwords or None, beam_size
         self.second_pass = second_pass and bool(prompt)
+        self.window_seconds, self.whole_transcription = window_seconds, whole_transcription
+        self.nbest = max(1, nbest)
 
     def transcribe(self, audio: Audio) -> Transcript:
         return _transcript(audio, self._recognise, self.max_seconds)
 
-    def _decode(self, samples: np.ndarray, prompt):
+    def _window(self, seconds: float) -> int:
+        """Mel frames (100 a second) of the window a ``seconds`` long utterance is read in:
+        the short one while a second of it stays free after the speech (Whisper learnt to
+        hear the end of an utterance in padding), else the full one."""
+        window = self.window_seconds if seconds + 1.0 <= self.window_seconds else FULL_WINDOW
+        return int(round(window * 100 / 2)) * 2  # the encoder halves the frames
+
+    def _prompt_tokens(self, prompt: Optional[str]) -> list:
+        """The decoder's start: the prompt as text said before (its last half-context of
+        tokens, as faster-whisper keeps it), the hotwords, English, no timestamps; the prompt
+        cut further where prompt and hotwords together would leave too little room to read."""
+        previous = self.tokenizer.encode(" " + prompt.strip()) if prompt else []
+        previous = previous[-(self.model.max_length // 2 - 1):]
+        tokens = self.model.get_prompt(self.tokenizer, previous, without_timestamps=True, hotwords=self.hotwords)
+        excess = len(tokens) - (self.model.max_length - MIN_BUDGET)
+        if excess > 0 and previous:
+            tokens = self.model.get_prompt(self.tokenizer, previous[excess:], without_timestamps=True,
+                                           hotwords=self.hotwords)
+        return tokens
+
+    def _budget(self, seconds: float, tokens: Sequence[int]) -> int:
+        """The most tokens a reading of ``seconds`` of speech may take. A person says a few
+        words a second: a reading many times longer is a loop, and cutting it keeps a noisy
+        utterance's decoding bounded."""
+        return max(1, min(self.model.max_length - len(tokens), int(MIN_BUDGET + 8 * seconds)))
+
+    def _read(self, encoded, prompt: Optional[str], seconds: float, budget: Optional[int] = None) -> list:
+        """The readings of one beam search over ``encoded``, best first (one, or ``nbest``):
+        (text, confidence), the confidence the mean token probability less the chance that it
+        held no speech. No text where Whisper thinks it heard no speech (faster-whisper's own
+        test); confidence 0 for a reading that repeats itself or runs to its budget (Whisper
+        looping on its prompt over noise)."""
+        tokens = self._prompt_tokens(prompt)
+        budget = budget or self._budget(seconds, tokens)
+        # CTranslate2 generates min(max_length // 2, max_length - len(tokens) + 1) tokens.
+        max_length = max(2 * budget, len(tokens) - 1 + budget)
+        result = self.model.model.generate(encoded, [tokens], beam_size=max(self.beam_size, self.nbest),
+                                           num_hypotheses=self.nbest, max_length=max_length, return_scores=True,
+                                           return_no_speech_prob=True, suppress_blank=True,
+                                           suppress_tokens=self.suppressed)[0]
+        return [self._reading(ids, score, result.no_speech_prob, budget)
+                for ids, score in zip(result.sequences_ids, result.scores)]
+
+    def _reading(self, ids: Sequence[int], score: float, no_speech: float, budget: int) -> tuple:
+        text = self.tokenizer.decode(ids).strip()
+        mean_logprob = score * len(ids) / (len(ids) + 1)  # as faster-whisper averages it
+        if no_speech > NO_SPEECH and mean_logprob < LOW_LOGPROB:
+            return "", 0.0
+        if not ids or not text or len(ids) >= budget or _compression_ratio(text) > 2.4:
+            return text, 0.0
+        return text, float(np.exp(mean_logprob)) * (1.0 - no_speech)
+
+    def _read_whole(self, samples: np.ndarray, prompt: Optional[str]) -> tuple:
+        """(text, confidence) as faster-whisper transcribes: 30 s windows, timestamps,
+        temperature fallback."""
         segments, _ = self.model.transcribe(samples, beam_size=self.beam_size, language="en",
                                             initial_prompt=prompt, hotwords=self.hotwords,
                                             condition_on_previous_text=False, vad_filter=False)
         segments = list(segments)
         text = " ".join(s.text.strip() for s in segments).strip()
-        # The mean token probability over the utterance, less the chance it held no speech; a
-        # reading that repeats itself (Whisper looping on its prompt over noise) has none.
         chars = sum(len(s.text) for s in segments) or 1
         logprob = sum(s.avg_logprob * len(s.text) for s in segments) / chars
         speech = 1.0 - max((s.no_speech_prob for s in segments), default=1.0)
@@ -190,13 +267,33 @@ class WhisperASR:
         return text, float(np.exp(logprob)) * speech
 
     def _recognise(self, samples: np.ndarray):
-        text, confidence = self._decode(samples, self.prompt)
-        alternatives = []
+        seconds = len(samples) / SAMPLE_RATE
+        if seconds > FULL_WINDOW or self.whole_transcription:
+            def read(prompt):
+                return [self._read_whole(samples, prompt)]
+        else:
+            from faster_whisper.audio import pad_or_trim
+            features = self.model.feature_extractor(samples)
+            encoded = self.model.encode(pad_or_trim(features, self._window(seconds)))
+
+            def read(prompt):
+                return self._read(encoded, prompt, seconds)
+        (text, confidence), *others = read(self.prompt)
         if self.second_pass:
-            other, _ = self._decode(samples, None)
-            if other and other != text:
+            others += read(None)
+        # Readings that loop or heard nothing are no alternative.
+        alternatives = []
+        for other, sure in others:
+            if other and sure > 0 and other != text and other not in alternatives:
                 alternatives.append(other)
         return text, alternatives, confidence
+
+
+def _compression_ratio(text: str) -> float:
+    """How much a text shrinks under zlib: above 2.4 it repeats itself (Whisper's own test)."""
+    import zlib
+    data = text.encode("utf-8")
+    return len(data) / len(zlib.compress(data))
 
 
 def synthesize(text: str, path: str | Path, voice: str = "en-us", speed: int = 150, pitch: int = 50,
