@@ -223,16 +223,25 @@ def test_a_request_the_robot_cannot_do_is_refused_aloud_even_when_pointed_back_a
     ("we need the table wiped", cmd("place", "put the cup on the table", object="cup", destination="table")),
     ("my phone has to be charged", cmd("find", "find my phone", object="my phone")),
     ("it would be great if the kitchen were clean", cmd("motion", "go to the kitchen", destination="kitchen")),
-    ("i'd like mary to get a haircut", cmd("meet", "meet mary", person="mary"))])
+    ("i'd like mary to get a haircut", cmd("meet", "meet mary", person="mary")),
+    ("the kitchen should be cleaned", cmd("motion", "go to the kitchen", destination="kitchen")),
+    ("the kitchen ought to be tidy", cmd("motion", "go to the kitchen", destination="kitchen")),
+    ("i hope the kitchen gets cleaned", cmd("motion", "go to the kitchen", destination="kitchen")),
+    ("the kitchen is to be cleaned", cmd("motion", "go to the kitchen", destination="kitchen")),
+    ("the kitchen could use a wipe", cmd("motion", "go to the kitchen", destination="kitchen"))])
 def test_a_wish_sharing_a_word_with_a_later_command_is_still_refused_aloud(wish, later):
     d = Dialogue(RULES, DISPATCH, GPSR, GROUNDER)
     assert next_step(cmd("other", wish), DISPATCH, GPSR, d, [later]).kind == "skip"
 
 
-def test_a_statement_of_what_the_speaker_cannot_do_is_context():
+@pytest.mark.parametrize("statement", ["i can't find my keys", "my keys must be in the bedroom",
+                                       "i must have dropped my keys", "the keys should be in the bedroom",
+                                       "i feel like my keys are gone", "i would usually keep my keys here",
+                                       "i got to bed late and lost my keys"])
+def test_a_statement_of_where_things_may_be_is_context(statement):
     d = Dialogue(RULES, DISPATCH, GPSR, GROUNDER)
     look = cmd("find", "look for them in the bedroom", object=("them", "keys"), destination="bedroom")
-    assert next_step(cmd("other", "i can't find my keys"), DISPATCH, GPSR, d, [look]).kind == "context"
+    assert next_step(cmd("other", statement), DISPATCH, GPSR, d, [look]).kind == "context"
 
 
 def test_what_an_earlier_command_named_makes_no_context_of_a_later_phrase():

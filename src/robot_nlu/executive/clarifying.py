@@ -354,8 +354,13 @@ class Step:
 # statement this does not recognise stays a refusal, said aloud, the safe side: a request
 # passed over in silence would be lost.
 _STATEMENT = re.compile(r"^(?!.*\b(?:you|ya|u|your|yourself)\b)(?!(?:it's|it is) time\b)"
-                        r"(?!.*\b(?:want|wants|wanted|wanna|need|needs|needed|like|love|wish|should|must|"
-                        r"has to|have to|got to|gotta|please|would|let's)\b)"
+                        r"(?!.*\b(?:want|wants|wanted|wanna|need|needs|needed|wish|wishes|wished|hope|hopes|"
+                        r"expect|expects|require|requires|prefer|prefers|please|let's|could use|(?:is|are) to be)\b)"
+                        r"(?!.*\b(?:would|\w+'d) (?:like|love|prefer|appreciate|be)\b)"
+                        # "the cup should be washed", not "my keys must be in the car" or "must have".
+                        r"(?!.*\b(?:should|must|ought to|has to|have to|supposed to)\b(?! (?:have|be (?:in|on|at|"
+                        r"under|near|inside|somewhere|there|here|around|by|behind|next|upstairs|downstairs|"
+                        r"outside))\b))"
                         r"(?:(?:um|uh|er|hmm|so|okay|ok|well|oh|hey|robot|listen|actually|by the way)(?![\w'])[ ,]*)*"
                         r"(?:i|i'm|i've|i'd|we|we're|we've|we'd|my|our|there|there's|it|it's|this|that|he|she|"
                         r"they|his|her|their|the)(?![\w'])")

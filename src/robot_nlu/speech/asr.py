@@ -206,14 +206,16 @@ class WhisperASR:
         window = self.window_seconds if seconds + 1.0 <= self.window_seconds else FULL_WINDOW
         return int(round(window * 100 / 2)) * 2  # the encoder halves the frames
 
-    def _prompt_tokens(self, prompt: Optional[str]) -> list:
+    def _prompt_tokens(self, prompt: Optional[str], seconds: float) -> list:
         """The decoder's start: the prompt as text said before (its last half-context of
         tokens, as faster-whisper keeps it), the hotwords, English, no timestamps; the prompt
-        cut further where prompt and hotwords together would leave too little room to read."""
+        cut further where prompt and hotwords together would leave too little room to read
+        ``seconds`` of speech."""
         previous = self.tokenizer.encode(" " + prompt.strip()) if prompt else []
         previous = previous[-(self.model.max_length // 2 - 1):]
         tokens = self.model.get_prompt(self.tokenizer, previous, without_timestamps=True, hotwords=self.hotwords)
-        excess = len(tokens) - (self.model.max_length - MIN_BUDGET)
+        wanted = min(self.model.max_length // 2, int(MIN_BUDGET + 8 * seconds))
+        excess = len(tokens) - (self.model.max_length - wanted)
         if excess > 0 and previous:
             tokens = self.model.get_prompt(self.tokenizer, previous[excess:], without_timestamps=True,
                                            hotwords=self.hotwords)
@@ -231,7 +233,7 @@ class WhisperASR:
         held no speech. No text where Whisper thinks it heard no speech (faster-whisper's own
         test); confidence 0 for a reading that repeats itself or runs to its budget (Whisper
         looping on its prompt over noise)."""
-        tokens = self._prompt_tokens(prompt)
+        tokens = self._prompt_tokens(prompt, seconds)
         budget = budget or self._budget(seconds, tokens)
         # CTranslate2 generates min(max_length // 2, max_length - len(tokens) + 1) tokens.
         max_length = max(2 * budget, len(tokens) - 1 + budget)
