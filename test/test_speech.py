@@ -78,9 +78,10 @@ def test_the_beams_other_hypotheses_can_be_alternatives(tmp_path):
 
 
 def test_a_reading_that_repeats_itself_compresses_well():
-    from robot_nlu.speech.asr import _compression_ratio
-    assert _compression_ratio("go to the coke. " * 12) > 2.4
-    assert _compression_ratio("go to the kitchen, find a coke and bring it to mary") < 2.4
+    pytest.importorskip("faster_whisper", reason="speech needs faster-whisper (not in requirements-noetic.txt)")
+    from robot_nlu.speech.asr import _repeats
+    assert _repeats("go to the coke. " * 12)
+    assert not _repeats("go to the kitchen, find a coke and bring it to mary")
 
 
 def _silent(path, seconds=1.0):

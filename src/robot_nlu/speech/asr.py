@@ -27,9 +27,10 @@ MIN_RATE, MAX_RATE = 8000, 48000
 MAX_SECONDS = 30.0
 # Whisper's window, and the shorter one a command is read in (WhisperASR says why).
 FULL_WINDOW, WINDOW_SECONDS = 30.0, 15.0
-# A reading's least token budget; and faster-whisper's test of an utterance that held no
-# speech (its no_speech_threshold and log_prob_threshold).
-MIN_BUDGET, NO_SPEECH, LOW_LOGPROB = 16, 0.6, -1.0
+# A reading's least token budget; faster-whisper's test of an utterance that held no speech
+# (its no_speech_threshold and log_prob_threshold) and of one that repeats itself (its
+# compression_ratio_threshold).
+MIN_BUDGET, NO_SPEECH, LOW_LOGPROB, REPEATING = 16, 0.6, -1.0, 2.4
 Audio = Union[str, Path, np.ndarray, bytes]
 
 
@@ -214,7 +215,7 @@ class WhisperASR:
         previous = self.tokenizer.encode(" " + prompt.strip()) if prompt else []
         previous = previous[-(self.model.max_length // 2 - 1):]
         tokens = self.model.get_prompt(self.tokenizer, previous, without_timestamps=True, hotwords=self.hotwords)
-        wanted = min(self.model.max_length // 2, int(MIN_BUDGET + 8 * seconds))
+        wanted = min(self.model.max_length // 2, _tokens_for(seconds))
         excess = len(tokens) - (self.model.max_length - wanted)
         if excess > 0 and previous:
             tokens = self.model.get_prompt(self.tokenizer, previous[excess:], without_timestamps=True,
@@ -222,10 +223,8 @@ class WhisperASR:
         return tokens
 
     def _budget(self, seconds: float, tokens: Sequence[int]) -> int:
-        """The most tokens a reading of ``seconds`` of speech may take. A person says a few
-        words a second: a reading many times longer is a loop, and cutting it keeps a noisy
-        utterance's decoding bounded."""
-        return max(1, min(self.model.max_length - len(tokens), int(MIN_BUDGET + 8 * seconds)))
+        """The most tokens a reading of ``seconds`` of speech may take after ``tokens``."""
+        return max(1, min(self.model.max_length - len(tokens), _tokens_for(seconds)))
 
     def _read(self, encoded, prompt: Optional[str], seconds: float, budget: Optional[int] = None) -> list:
         """The readings of one beam search over ``encoded``, best first (one, or ``nbest``):
@@ -249,7 +248,7 @@ class WhisperASR:
         mean_logprob = score * len(ids) / (len(ids) + 1)  # as faster-whisper averages it
         if no_speech > NO_SPEECH and mean_logprob < LOW_LOGPROB:
             return "", 0.0
-        if not ids or not text or len(ids) >= budget or _compression_ratio(text) > 2.4:
+        if not ids or not text or len(ids) >= budget or _repeats(text):
             return text, 0.0
         return text, float(np.exp(mean_logprob)) * (1.0 - no_speech)
 
@@ -264,7 +263,7 @@ class WhisperASR:
         chars = sum(len(s.text) for s in segments) or 1
         logprob = sum(s.avg_logprob * len(s.text) for s in segments) / chars
         speech = 1.0 - max((s.no_speech_prob for s in segments), default=1.0)
-        if not segments or any(s.compression_ratio > 2.4 for s in segments):
+        if not segments or any(s.compression_ratio > REPEATING for s in segments):
             return text, 0.0
         return text, float(np.exp(logprob)) * speech
 
@@ -291,11 +290,16 @@ class WhisperASR:
         return text, alternatives, confidence
 
 
-def _compression_ratio(text: str) -> float:
-    """How much a text shrinks under zlib: above 2.4 it repeats itself (Whisper's own test)."""
-    import zlib
-    data = text.encode("utf-8")
-    return len(data) / len(zlib.compress(data))
+def _tokens_for(seconds: float) -> int:
+    """The tokens ``seconds`` of speech may take. A person says a few words a second: a reading
+    many times longer is a loop, and cutting it keeps a noisy utterance's decoding bounded."""
+    return int(MIN_BUDGET + 8 * seconds)
+
+
+def _repeats(text: str) -> bool:
+    """Whether a reading repeats itself: it shrinks under zlib as Whisper's loops do."""
+    from faster_whisper.transcribe import get_compression_ratio
+    return get_compression_ratio(text) > REPEATING
 
 
 def synthesize(text: str, path: str | Path, voice: str = "en-us", speed: int = 150, pitch: int = 50,
