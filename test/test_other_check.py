@@ -89,3 +89,27 @@ def test_the_band_of_doubt_asks_about_few_sure_decisions_and_survives_saving(tmp
     (tmp_path / "rejector.json").write_text(json.dumps(meta))
     with pytest.raises(ValueError, match="'band' two numbers"):
         OtherRejector.load(tmp_path)
+
+
+def test_plain_commands_are_said_with_every_word_of_the_arena():
+    from robot_nlu.data.arena import load_arena
+    from robot_nlu.experiments.refusal import load_plain_forms, plain_commands
+    lists = load_arena("default").lists()
+    said = plain_commands(["put the {object} on the {placement}"], lists)["put the {object} on the {placement}"]
+    assert len(said) == len(lists["object"])
+    assert said[0] == f"put the {lists['object'][0]} on the {lists['placement'][0]}"
+    assert said[1] == f"put the {lists['object'][1]} on the {lists['placement'][1 % len(lists['placement'])]}"
+    for domain in ("gpsr", "fbm3"):
+        assert plain_commands(load_plain_forms(domain), lists)
+    with pytest.raises(ValueError, match="no arena list 'spaceship'"):
+        plain_commands(["fly the {spaceship}"], lists)
+
+
+def test_bench_refusal_says_how_often_plain_commands_are_refused_or_asked_about(tiny):
+    from robot_nlu.experiments.refusal import bench_refusal, refusal_markdown
+    path, _, _ = tiny
+    plain = bench_refusal(str(path))["plain"]
+    assert plain["all"]["commands"] == sum(r["commands"] for form, r in plain.items() if form != "all") > 0
+    assert all(0 <= r["refused"] <= 1 and 0 <= r["asked"] <= 1 for r in plain.values())
+    assert "| `find the {object}` |" in refusal_markdown({"model": "m", "slurp": {}, "slurp_by_role": {},
+                                                           "commands": {}, "plain": plain})

@@ -11,9 +11,15 @@ from robot_nlu.speech.asr import WhisperASR, synthesize, wav_bytes_to_array, wor
 
 
 @pytest.fixture(scope="module")
-def asr():
+def whisper():
+    """The recogniser, where faster-whisper is installed (requirements-noetic.txt has none)."""
     pytest.importorskip("faster_whisper", reason="speech needs faster-whisper (not in requirements-noetic.txt)")
-    return WhisperASR(prompt="kitchen, bedroom, coke, mary", threads=1)
+    return WhisperASR
+
+
+@pytest.fixture(scope="module")
+def asr(whisper):
+    return whisper(prompt="kitchen, bedroom, coke, mary", threads=1)
 
 
 @pytest.mark.golden
@@ -26,29 +32,31 @@ def test_synthesised_command_through_asr_and_parser(asr, tmp_path):
     assert [c.action for c in commands] == ["motion", "take"]
 
 
-def test_a_command_is_read_in_the_short_window_and_a_long_talk_in_whispers_own(asr):
+def test_a_command_is_read_in_the_short_window_and_a_long_talk_in_whispers_own(asr, whisper):
     assert asr._window(3.0) == 1500  # mel frames: 15 s
     assert asr._window(14.0) == 1500 and asr._window(14.5) == 3000  # a second left after the speech, or not
+    shorter = whisper(threads=1, window_seconds=10)
+    assert [shorter._window(s) for s in (3.0, 9.0, 12.0, 20.0)] == [1000, 1000, 1500, 3000]
     with pytest.raises(ValueError, match="window"):
-        WhisperASR(window_seconds=45)
+        whisper(window_seconds=45)
 
 
 @pytest.mark.golden
-def test_audio_longer_than_whispers_window_is_read_whole(tmp_path):
-    pytest.importorskip("faster_whisper", reason="speech needs faster-whisper (not in requirements-noetic.txt)")
+def test_audio_longer_than_whispers_window_is_read_whole(whisper, tmp_path):
     from robot_nlu.speech.asr import load_audio
     words = load_audio(synthesize("go to the kitchen", tmp_path / "c.wav"))
     talk = np.concatenate([words, np.zeros(16000 * 32, np.float32), words])
-    heard = WhisperASR(threads=1, max_seconds=60).transcribe(talk)
+    heard = whisper(threads=1, max_seconds=60).transcribe(talk)
     assert heard.audio_seconds > 30 and heard.text.lower().count("kitchen") == 2, heard.text
 
 
 @pytest.mark.golden
-def test_the_second_reading_is_the_same_audio_heard_without_the_prompt(tmp_path):
-    pytest.importorskip("faster_whisper", reason="speech needs faster-whisper (not in requirements-noetic.txt)")
+@pytest.mark.parametrize("suggested", [{"prompt": "Find the pringles. Take the pringles."},
+                                       {"hotwords": "pringles pantry"}])
+def test_the_second_reading_is_the_same_audio_heard_without_suggested_words(whisper, suggested, tmp_path):
     wav = synthesize("find the pringles in the pantry", tmp_path / "p.wav")
-    prompted = WhisperASR(prompt="Find the pringles. Take the pringles.", threads=1, second_pass=True)
-    plain = WhisperASR(threads=1)
+    prompted = whisper(threads=1, second_pass=True, **suggested)
+    plain = whisper(threads=1)
     heard = prompted.transcribe(wav)
     alone = plain.transcribe(wav).text
     # Either the two readings differ and the plain one is the alternative, or they agree.
@@ -64,21 +72,19 @@ def test_a_reading_that_runs_to_its_budget_is_not_trusted(asr, tmp_path):
     samples = load_audio(synthesize("go to the kitchen, find a coke and bring it to mary", tmp_path / "b.wav"))
     seconds = len(samples) / 16000
     encoded = asr.model.encode(pad_or_trim(asr.model.feature_extractor(samples), asr._window(seconds)))
-    [(cut, sure)] = asr._read(encoded, None, seconds, budget=4)
+    [(cut, sure)] = asr._read(encoded, None, None, seconds, budget=4)
     assert sure == 0.0 and 0 < len(asr.tokenizer.encode(cut)) <= 4, cut
-    [(whole, sure)] = asr._read(encoded, None, seconds)
+    [(whole, sure)] = asr._read(encoded, None, None, seconds)
     assert sure > 0 and "mary" in whole.lower(), whole
 
 
 @pytest.mark.golden
-def test_the_beams_other_hypotheses_can_be_alternatives(tmp_path):
-    pytest.importorskip("faster_whisper", reason="speech needs faster-whisper (not in requirements-noetic.txt)")
-    heard = WhisperASR(threads=1, nbest=3).transcribe(synthesize("find the pringles", tmp_path / "n.wav"))
+def test_the_beams_other_hypotheses_can_be_alternatives(whisper, tmp_path):
+    heard = whisper(threads=1, nbest=3).transcribe(synthesize("find the pringles", tmp_path / "n.wav"))
     assert 1 <= len(heard.alternatives) <= 2 and heard.text not in heard.alternatives, heard
 
 
-def test_a_reading_that_repeats_itself_compresses_well():
-    pytest.importorskip("faster_whisper", reason="speech needs faster-whisper (not in requirements-noetic.txt)")
+def test_a_reading_that_repeats_itself_compresses_well(whisper):
     from robot_nlu.speech.asr import _repeats
     assert _repeats("go to the coke. " * 12)
     assert not _repeats("go to the kitchen, find a coke and bring it to mary")

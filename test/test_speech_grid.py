@@ -30,11 +30,15 @@ def test_recogniser_settings_are_read_from_their_names():
     assert Recogniser.parse("tiny.en:hotwords+30s") == Recogniser("tiny.en", "hotwords", False, "30s")
     assert Recogniser.parse("base+2nd+whole").label == "base/commands+2nd+whole"
     assert Recogniser.parse("tiny.en+2nd+n5") == Recogniser("tiny.en", "commands", True, "", 5)
-    for wrong in ("tiny.en+3rd", "tiny.en+30s+whole", "tiny.en+n1", "tiny.en+whole+n5", "tiny.en+2nd+2nd"):
+    assert Recogniser.parse("base+10s+b2") == Recogniser("base", "commands", False, "10s", 1, 2)
+    assert Recogniser.parse("base+10s+b2").label == "base/commands+10s+b2"
+    for wrong in ("tiny.en+3rd", "tiny.en+30s+whole", "tiny.en+n1", "tiny.en+whole+n5", "tiny.en+2nd+2nd",
+                  "tiny.en+31s", "tiny.en+0s", "tiny.en+b0", "tiny.en+n5+b2", "tiny.en+10s+30s"):
         with pytest.raises(ValueError, match="MODEL"):
             Recogniser.parse(wrong)
     with pytest.raises(ValueError, match="no prompt"):
-        Recogniser.parse("tiny.en:hotwords+2nd")
+        Recogniser.parse("tiny.en:none+2nd")
+    assert Recogniser.parse("tiny.en:hotwords+2nd").second_pass
     with pytest.raises(ValueError, match="MODEL"):
         Recogniser.parse("large:commands")
 

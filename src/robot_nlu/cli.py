@@ -454,8 +454,8 @@ def build_parser() -> argparse.ArgumentParser:
                                                "piper-joe festival-kal festival-ked)")
     b.add_argument("--conditions", nargs="*", help="speech-grid: clean noise reverb noise+reverb (default all)")
     b.add_argument("--asr", nargs="*", default=["tiny.en:commands"],
-                   help="speech-grid: recogniser settings MODEL[:none|words|hotwords|commands][+2nd][+30s|+whole][+nN] "
-                        "(tiny.en:commands)")
+                   help="speech-grid: recogniser settings MODEL[:none|words|hotwords|commands][+2nd][+Ns|+whole][+nN][+bN] "
+                        "(tiny.en:commands; +10s a 10 s window, +b2 a beam of 2)")
     b.add_argument("--out", help="speech-grid: also write a markdown table and a plot per recogniser here")
     b.add_argument("--json", help="also write the result here")
     b.set_defaults(func=cmd_bench)

@@ -4,16 +4,20 @@ Real requests to a voice assistant (SLURP devel) by scenario, each marked by the
 scenario had in the bundle's training: ``train``, ``calibrate`` (left out of training, where the
 other-check was calibrated) or ``test`` (left out of both: the honest number). Beside them the
 real command sets (gpsr_dev, HuRIC RoCKIn-1, the people's words): how often a robot command is
-called ``other``, and how often the robot would ask first (the band of doubt).
+called ``other``, and how often the robot would ask first (the band of doubt). And plain
+commands in the arena's words (config/refusal/plain.yaml), which should be neither.
 """
 from __future__ import annotations
 
 import json
+import re
 from collections import defaultdict
 from pathlib import Path
 from typing import Optional, Sequence
 
 from robot_nlu.data.records import Command, Instruction
+
+_LIST = re.compile(r"\{([a-z_]+)\}")
 
 
 def _is_other(commands: Sequence[Command], other: str) -> bool:
@@ -45,8 +49,38 @@ def refusal_table(gold: Sequence[Instruction], predicted: Sequence[Sequence[Comm
             "asked": share(list(predicted), _asked)}
 
 
+def plain_commands(forms: Sequence[str], lists: dict) -> dict[str, list[str]]:
+    """Each form said with every word of its first list, the others cycled alongside:
+    "put the {object} on the {placement}" -> "put the cup on the table", "put the coke on the
+    shelf", ..."""
+    out = {}
+    for form in forms:
+        names = _LIST.findall(form)
+        unknown = [n for n in names if not lists.get(n)]
+        if not names or unknown:
+            raise ValueError(f"plain command {form!r}: " + (f"no arena list {unknown[0]!r}" if unknown
+                                                            else "names no arena list"))
+        out[form] = [_LIST.sub(lambda m: lists[m.group(1)][i % len(lists[m.group(1)])], form)
+                     for i in range(len(lists[names[0]]))]
+    return out
+
+
+def load_plain_forms(domain: str, path: Optional[Path] = None) -> list[str]:
+    from robot_nlu.data.yamlfile import load_mapping
+    from robot_nlu.paths import config_dir
+    data, check = load_mapping(path or config_dir() / "refusal" / "plain.yaml", "a plain-commands file")
+    return check.strings(data, domain)
+
+
+def plain_table(predicted: Sequence[Sequence[Command]], other: str) -> dict:
+    n = len(predicted)
+    return {"commands": n, "refused": round(sum(_is_other(p, other) for p in predicted) / n, 4) if n else None,
+            "asked": round(sum(map(_asked, predicted)) / n, 4) if n else None}
+
+
 def bench_refusal(model: str, gold_files: Sequence[str] = ()) -> dict:
     import robot_nlu
+    from robot_nlu.data.arena import load_arena
     from robot_nlu.data.records import read_jsonl
     from robot_nlu.data.slurp import load_slurp
     from robot_nlu.evaluation.devsets import real_dev_sets
@@ -64,7 +98,7 @@ def bench_refusal(model: str, gold_files: Sequence[str] = ()) -> dict:
         role = roles.get(line.scenario, "train" if train_config.get("data", {}).get("slurp_repeat") else "unseen")
         by_scenario[(role, line.scenario)].append((line.instruction, pred))
         by_role[role].append((line.instruction, pred))
-    out = {"model": str(model), "slurp": {}, "slurp_by_role": {}, "commands": {}}
+    out = {"model": str(model), "slurp": {}, "slurp_by_role": {}, "commands": {}, "plain": {}}
     for (role, scenario), rows in sorted(by_scenario.items()):
         out["slurp"][scenario] = {"role": role, **refusal_table(*zip(*rows), other)}
     for role, rows in sorted(by_role.items()):
@@ -82,6 +116,14 @@ def bench_refusal(model: str, gold_files: Sequence[str] = ()) -> dict:
         out["commands"][name] = {**refusal_table(gold, preds, other), "false_rejection": m.false_rejection,
                                  "false_acceptance": m.false_acceptance,
                                  "instruction_exact_match": round(m.instruction_exact_match, 4)}
+    from robot_nlu.nlu.opening import arena_for
+    arena = arena_for("", model)[0] or load_arena("default")
+    everything = []
+    for form, texts in plain_commands(load_plain_forms(domain.name), arena.lists()).items():
+        preds, _ = parse_each(parser, texts)
+        out["plain"][form] = plain_table(preds, other)
+        everything += preds
+    out["plain"]["all"] = plain_table(everything, other)
     return out
 
 
@@ -101,4 +143,8 @@ def refusal_markdown(result: dict) -> str:
     for name, r in result["commands"].items():
         lines.append(f"| {name} | {r['instructions']} | {cell(r['instruction_exact_match'])} | "
                      f"{cell(r['false_rejection'])} | {cell(r['false_acceptance'])} | {cell(r['asked'])} |")
+    lines += ["", "| plain command, in the arena's words | commands | refused | asked first |", "|---|---|---|---|"]
+    for form, r in result.get("plain", {}).items():
+        name = "**all**" if form == "all" else f"`{form}`"
+        lines.append(f"| {name} | {r['commands']} | {cell(r['refused'])} | {cell(r['asked'])} |")
     return "\n".join(lines)

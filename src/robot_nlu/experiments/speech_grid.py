@@ -53,46 +53,52 @@ def degrade(samples: np.ndarray, condition: str, k: int, babble: np.ndarray, tmp
 class Recogniser:
     """One setting to measure: a model, a prompt kind (none; words, the arena's words as a list;
     hotwords, the same words as faster-whisper's hotwords; commands), a second pass, the beam's
-    other hypotheses as alternatives (``+n5``), and how a command is read: in the 15 s window,
-    in Whisper's own 30 s one (``+30s``), or as faster-whisper transcribes (``+whole``:
-    timestamps, temperature fallback)."""
+    other hypotheses as alternatives (``+n5``), its width (``+b2``; 5 unless said), and how a
+    command is read: in the 15 s window, in one of another length (``+10s``, ``+30s``: Whisper's
+    own), or as faster-whisper transcribes (``+whole``: timestamps, temperature fallback)."""
     model: str = "tiny.en"
     prompt: str = "commands"
     second_pass: bool = False
     window: str = ""
     nbest: int = 1
+    beam: int = 5
 
     @property
     def label(self) -> str:
         return f"{self.model}/{self.prompt}" + ("+2nd" if self.second_pass else "") + \
-            (f"+{self.window}" if self.window else "") + (f"+n{self.nbest}" if self.nbest > 1 else "")
+            (f"+{self.window}" if self.window else "") + (f"+n{self.nbest}" if self.nbest > 1 else "") + \
+            (f"+b{self.beam}" if self.beam != 5 else "")
 
     @classmethod
     def parse(cls, text: str) -> "Recogniser":
-        """MODEL[:PROMPT][+2nd][+30s|+whole][+nN], e.g. base:commands+2nd."""
+        """MODEL[:PROMPT][+2nd][+Ns|+whole][+nN][+bN], e.g. base:commands+2nd+10s."""
         setting, *flags = text.split("+")
         model, _, prompt = setting.partition(":")
-        windows = [f for f in flags if f in ("30s", "whole")]
+        windows = [f for f in flags if f == "whole" or (re.fullmatch(r"[1-9][0-9]?s", f) and int(f[:-1]) <= 30)]
         nbest = [int(f[1:]) for f in flags if re.fullmatch(r"n[2-9]", f)]
+        beams = [int(f[1:]) for f in flags if re.fullmatch(r"b[1-9]", f)]
         if (prompt not in ("", "none", "words", "hotwords", "commands") or model not in ("tiny.en", "base")
-                or len(windows) + len(nbest) + ("2nd" in flags) != len(flags) or len(windows) > 1 or len(nbest) > 1
-                or (nbest and "whole" in windows)):
-            raise ValueError(f"a recogniser is MODEL[:none|words|hotwords|commands][+2nd][+30s|+whole][+nN] with "
-                             f"MODEL tiny.en or base and N 2-9, not {text!r}")
-        if "2nd" in flags and prompt in ("none", "hotwords"):
+                or len(windows) + len(nbest) + len(beams) + ("2nd" in flags) != len(flags)
+                or max(len(windows), len(nbest), len(beams)) > 1 or (nbest and "whole" in windows)
+                or (nbest and beams and beams[0] < nbest[0])):
+            raise ValueError(f"a recogniser is MODEL[:none|words|hotwords|commands][+2nd][+Ns|+whole][+nN][+bN] "
+                             f"with MODEL tiny.en or base, a window of 1-30 s and N 2-9 (a beam 1-9, no narrower "
+                             f"than its hypotheses), not {text!r}")
+        if "2nd" in flags and prompt == "none":
             raise ValueError(f"{text!r}: a second reading is the one without the prompt, and there is no prompt")
-        return cls(model, prompt or "commands", "2nd" in flags, windows[0] if windows else "", nbest[0] if nbest else 1)
+        return cls(model, prompt or "commands", "2nd" in flags, windows[0] if windows else "",
+                   nbest[0] if nbest else 1, beams[0] if beams else 5)
 
 
 def _asr(setting: Recogniser, arena):
-    from robot_nlu.speech.asr import FULL_WINDOW, WINDOW_SECONDS, WhisperASR, arena_bias
+    from robot_nlu.speech.asr import WINDOW_SECONDS, WhisperASR, arena_bias
     from robot_nlu.speech.prompts import command_prompt
     words = arena_bias(arena)
     prompt = {"none": "", "hotwords": "", "words": words, "commands": command_prompt(arena)}[setting.prompt]
+    seconds = float(setting.window[:-1]) if setting.window.endswith("s") else WINDOW_SECONDS
     return WhisperASR(prompt=prompt, hotwords=words if setting.prompt == "hotwords" else "", model=setting.model,
-                      second_pass=setting.second_pass, threads=1,
-                      window_seconds=FULL_WINDOW if setting.window == "30s" else WINDOW_SECONDS,
-                      whole_transcription=setting.window == "whole", nbest=setting.nbest)
+                      second_pass=setting.second_pass, threads=1, window_seconds=seconds,
+                      whole_transcription=setting.window == "whole", nbest=setting.nbest, beam_size=setting.beam)
 
 
 def run_grid(gold_files: Sequence[str], models: Dict[str, str], settings: Sequence[Recogniser],

@@ -159,9 +159,9 @@ class ASR(Protocol):
 
 class WhisperASR:
     """Whisper through faster-whisper (CTranslate2, int8 on the CPU), English fixed: tiny.en
-    or base (speech/recognisers.py says where each lies). ``second_pass``: where a prompt is
-    given, the audio is also read without it, and that reading is the alternative, for the
-    parser to choose between (speech/choosing.py).
+    or base (speech/recognisers.py says where each lies). ``second_pass``: where a prompt or
+    hotwords are given, the audio is also read without them, and that reading is the
+    alternative, for the parser to choose between (speech/choosing.py).
 
     A command is read in one window of ``window_seconds`` (15 s, half of Whisper's 30), not
     the 30 s Whisper pads every input to: its encoder, most of the time, then does about a
@@ -193,7 +193,7 @@ class WhisperASR:
         # What faster-whisper keeps out of a transcript: symbols and the task's own tokens.
         self.suppressed = get_suppressed_tokens(self.tokenizer, [-1])
         self.prompt, self.hotwords, self.beam_size = prompt or None, hotwords or None, beam_size
-        self.second_pass = second_pass and bool(prompt)
+        self.second_pass = second_pass and bool(prompt or hotwords)
         self.window_seconds, self.whole_transcription = window_seconds, whole_transcription
         self.nbest = max(1, nbest)
 
@@ -201,38 +201,40 @@ class WhisperASR:
         return _transcript(audio, self._recognise, self.max_seconds)
 
     def _window(self, seconds: float) -> int:
-        """Mel frames (100 a second) of the window a ``seconds`` long utterance is read in:
-        the short one while a second of it stays free after the speech (Whisper learnt to
-        hear the end of an utterance in padding), else the full one."""
-        window = self.window_seconds if seconds + 1.0 <= self.window_seconds else FULL_WINDOW
+        """Mel frames (100 a second) of the window a ``seconds`` long utterance is read in: the
+        shortest of ``window_seconds``, 15 s and the full 30 s that leaves a second free after
+        the speech (Whisper learnt to hear the end of an utterance in padding)."""
+        windows = sorted({self.window_seconds, WINDOW_SECONDS, FULL_WINDOW})
+        window = next(w for w in windows if seconds + 1.0 <= w or w == FULL_WINDOW)
         return int(round(window * 100 / 2)) * 2  # the encoder halves the frames
 
-    def _prompt_tokens(self, prompt: Optional[str], seconds: float) -> list:
+    def _prompt_tokens(self, prompt: Optional[str], hotwords: Optional[str], seconds: float) -> list:
         """The decoder's start: the prompt as text said before (its last half-context of
         tokens, as faster-whisper keeps it), the hotwords, English, no timestamps; the prompt
         cut further where prompt and hotwords together would leave too little room to read
         ``seconds`` of speech."""
         previous = self.tokenizer.encode(" " + prompt.strip()) if prompt else []
         previous = previous[-(self.model.max_length // 2 - 1):]
-        tokens = self.model.get_prompt(self.tokenizer, previous, without_timestamps=True, hotwords=self.hotwords)
+        tokens = self.model.get_prompt(self.tokenizer, previous, without_timestamps=True, hotwords=hotwords)
         wanted = min(self.model.max_length // 2, _tokens_for(seconds))
         excess = len(tokens) - (self.model.max_length - wanted)
         if excess > 0 and previous:
             tokens = self.model.get_prompt(self.tokenizer, previous[excess:], without_timestamps=True,
-                                           hotwords=self.hotwords)
+                                           hotwords=hotwords)
         return tokens
 
     def _budget(self, seconds: float, tokens: Sequence[int]) -> int:
         """The most tokens a reading of ``seconds`` of speech may take after ``tokens``."""
         return max(1, min(self.model.max_length - len(tokens), _tokens_for(seconds)))
 
-    def _read(self, encoded, prompt: Optional[str], seconds: float, budget: Optional[int] = None) -> list:
+    def _read(self, encoded, prompt: Optional[str], hotwords: Optional[str], seconds: float,
+              budget: Optional[int] = None) -> list:
         """The readings of one beam search over ``encoded``, best first (one, or ``nbest``):
         (text, confidence), the confidence the mean token probability less the chance that it
         held no speech. No text where Whisper thinks it heard no speech (faster-whisper's own
         test); confidence 0 for a reading that repeats itself or runs to its budget (Whisper
         looping on its prompt over noise)."""
-        tokens = self._prompt_tokens(prompt, seconds)
+        tokens = self._prompt_tokens(prompt, hotwords, seconds)
         budget = budget or self._budget(seconds, tokens)
         # CTranslate2 generates min(max_length // 2, max_length - len(tokens) + 1) tokens.
         max_length = max(2 * budget, len(tokens) - 1 + budget)
@@ -252,11 +254,11 @@ class WhisperASR:
             return text, 0.0
         return text, float(np.exp(mean_logprob)) * (1.0 - no_speech)
 
-    def _read_whole(self, samples: np.ndarray, prompt: Optional[str]) -> tuple:
+    def _read_whole(self, samples: np.ndarray, prompt: Optional[str], hotwords: Optional[str]) -> tuple:
         """(text, confidence) as faster-whisper transcribes: 30 s windows, timestamps,
         temperature fallback."""
         segments, _ = self.model.transcribe(samples, beam_size=self.beam_size, language="en",
-                                            initial_prompt=prompt, hotwords=self.hotwords,
+                                            initial_prompt=prompt, hotwords=hotwords,
                                             condition_on_previous_text=False, vad_filter=False)
         segments = list(segments)
         text = " ".join(s.text.strip() for s in segments).strip()
@@ -270,18 +272,19 @@ class WhisperASR:
     def _recognise(self, samples: np.ndarray):
         seconds = len(samples) / SAMPLE_RATE
         if seconds > FULL_WINDOW or self.whole_transcription:
-            def read(prompt):
-                return [self._read_whole(samples, prompt)]
+            def read(prompt, hotwords):
+                return [self._read_whole(samples, prompt, hotwords)]
         else:
             from faster_whisper.audio import pad_or_trim
             features = self.model.feature_extractor(samples)
             encoded = self.model.encode(pad_or_trim(features, self._window(seconds)))
 
-            def read(prompt):
-                return self._read(encoded, prompt, seconds)
-        (text, confidence), *others = read(self.prompt)
+            def read(prompt, hotwords):
+                return self._read(encoded, prompt, hotwords, seconds)
+        (text, confidence), *others = read(self.prompt, self.hotwords)
         if self.second_pass:
-            others += read(None)
+            # The second reading is the audio as heard, with no words suggested.
+            others += read(None, None)
         # Readings that loop or heard nothing are no alternative.
         alternatives = []
         for other, sure in others:
