@@ -103,6 +103,7 @@ def test_plain_commands_are_said_with_every_word_of_the_arena():
         assert plain_commands(load_plain_forms(domain), lists)
     with pytest.raises(ValueError, match="no arena list 'spaceship'"):
         plain_commands(["fly the {spaceship}"], lists)
+    assert plain_commands(["follow {name}"], {**lists, "name": ()}) == {}  # an arena without people
 
 
 def test_bench_refusal_says_how_often_plain_commands_are_refused_or_asked_about(tiny):
@@ -110,6 +111,9 @@ def test_bench_refusal_says_how_often_plain_commands_are_refused_or_asked_about(
     path, _, _ = tiny
     plain = bench_refusal(str(path))["plain"]
     assert plain["all"]["commands"] == sum(r["commands"] for form, r in plain.items() if form != "all") > 0
-    assert all(0 <= r["refused"] <= 1 and 0 <= r["asked"] <= 1 for r in plain.values())
+    forms = [r for form, r in plain.items() if form != "all"]
+    for share in ("refused", "asked"):
+        weighted = sum(r[share] * r["commands"] for r in forms) / plain["all"]["commands"]
+        assert abs(plain["all"][share] - weighted) < 1e-3 and 0 <= plain["all"][share] <= 1
     assert "| `find the {object}` |" in refusal_markdown({"model": "m", "slurp": {}, "slurp_by_role": {},
                                                            "commands": {}, "plain": plain})

@@ -37,6 +37,7 @@ def test_a_command_is_read_in_the_short_window_and_a_long_talk_in_whispers_own(a
     assert asr._window(14.0) == 1500 and asr._window(14.5) == 3000  # a second left after the speech, or not
     shorter = whisper(threads=1, window_seconds=10)
     assert [shorter._window(s) for s in (3.0, 9.0, 12.0, 20.0)] == [1000, 1000, 1500, 3000]
+    assert whisper(threads=1, window_seconds=30)._window(3.0) == 3000  # Whisper's own, as asked
     with pytest.raises(ValueError, match="window"):
         whisper(window_seconds=45)
 

@@ -52,14 +52,16 @@ def refusal_table(gold: Sequence[Instruction], predicted: Sequence[Sequence[Comm
 def plain_commands(forms: Sequence[str], lists: dict) -> dict[str, list[str]]:
     """Each form said with every word of its first list, the others cycled alongside:
     "put the {object} on the {placement}" -> "put the cup on the table", "put the coke on the
-    shelf", ..."""
+    shelf", ...; a form one of whose lists the arena leaves empty is not said."""
     out = {}
     for form in forms:
         names = _LIST.findall(form)
-        unknown = [n for n in names if not lists.get(n)]
+        unknown = [n for n in names if n not in lists]
         if not names or unknown:
             raise ValueError(f"plain command {form!r}: " + (f"no arena list {unknown[0]!r}" if unknown
                                                             else "names no arena list"))
+        if not all(lists[n] for n in names):
+            continue
         out[form] = [_LIST.sub(lambda m: lists[m.group(1)][i % len(lists[m.group(1)])], form)
                      for i in range(len(lists[names[0]]))]
     return out
@@ -69,7 +71,7 @@ def load_plain_forms(domain: str, path: Optional[Path] = None) -> list[str]:
     from robot_nlu.data.yamlfile import load_mapping
     from robot_nlu.paths import config_dir
     data, check = load_mapping(path or config_dir() / "refusal" / "plain.yaml", "a plain-commands file")
-    return check.strings(data, domain)
+    return check.strings(data, domain, required=False)
 
 
 def plain_table(predicted: Sequence[Sequence[Command]], other: str) -> dict:

@@ -201,10 +201,10 @@ class WhisperASR:
         return _transcript(audio, self._recognise, self.max_seconds)
 
     def _window(self, seconds: float) -> int:
-        """Mel frames (100 a second) of the window a ``seconds`` long utterance is read in: the
-        shortest of ``window_seconds``, 15 s and the full 30 s that leaves a second free after
-        the speech (Whisper learnt to hear the end of an utterance in padding)."""
-        windows = sorted({self.window_seconds, WINDOW_SECONDS, FULL_WINDOW})
+        """Mel frames (100 a second) of the window a ``seconds`` long utterance is read in:
+        ``window_seconds`` where it leaves a second free after the speech (Whisper learnt to
+        hear the end of an utterance in padding), else the next longer of 15 s and the full 30 s."""
+        windows = sorted(w for w in {self.window_seconds, WINDOW_SECONDS, FULL_WINDOW} if w >= self.window_seconds)
         window = next(w for w in windows if seconds + 1.0 <= w or w == FULL_WINDOW)
         return int(round(window * 100 / 2)) * 2  # the encoder halves the frames
 
