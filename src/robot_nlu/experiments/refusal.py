@@ -35,18 +35,19 @@ def scenario_roles(train_config: dict) -> dict[str, str]:
     return roles
 
 
+def _share(rows: Sequence, test) -> Optional[float]:
+    return round(sum(map(test, rows)) / len(rows), 4) if rows else None
+
+
 def refusal_table(gold: Sequence[Instruction], predicted: Sequence[Sequence[Command]], other: str) -> dict:
     """Over instructions: out of domain ones given an action (false acceptance), robot ones
     given none (false rejection), and those the robot would ask about first."""
     outside = [p for g, p in zip(gold, predicted) if _is_other(g.commands, other)]
     inside = [p for g, p in zip(gold, predicted) if not _is_other(g.commands, other)]
-
-    def share(rows, test) -> Optional[float]:
-        return round(sum(map(test, rows)) / len(rows), 4) if rows else None
     return {"instructions": len(gold), "out_of_domain": len(outside),
-            "false_acceptance": share(outside, lambda p: not _is_other(p, other)),
-            "false_rejection": share(inside, lambda p: _is_other(p, other)),
-            "asked": share(list(predicted), _asked)}
+            "false_acceptance": _share(outside, lambda p: not _is_other(p, other)),
+            "false_rejection": _share(inside, lambda p: _is_other(p, other)),
+            "asked": _share(list(predicted), _asked)}
 
 
 def plain_commands(forms: Sequence[str], lists: dict) -> dict[str, list[str]]:
@@ -75,9 +76,8 @@ def load_plain_forms(domain: str, path: Optional[Path] = None) -> list[str]:
 
 
 def plain_table(predicted: Sequence[Sequence[Command]], other: str) -> dict:
-    n = len(predicted)
-    return {"commands": n, "refused": round(sum(_is_other(p, other) for p in predicted) / n, 4) if n else None,
-            "asked": round(sum(map(_asked, predicted)) / n, 4) if n else None}
+    return {"commands": len(predicted), "refused": _share(predicted, lambda p: _is_other(p, other)),
+            "asked": _share(predicted, _asked)}
 
 
 def bench_refusal(model: str, gold_files: Sequence[str] = ()) -> dict:
@@ -88,6 +88,7 @@ def bench_refusal(model: str, gold_files: Sequence[str] = ()) -> dict:
     from robot_nlu.evaluation.devsets import real_dev_sets
     from robot_nlu.evaluation.harness import parse_each
     from robot_nlu.evaluation.metrics import evaluate, scoring_for
+    from robot_nlu.nlu.opening import arena_for
     from robot_nlu.paths import data_dir
     parser = robot_nlu.open(model)
     domain, other = parser.domain, parser.domain.other_action
@@ -118,7 +119,6 @@ def bench_refusal(model: str, gold_files: Sequence[str] = ()) -> dict:
         out["commands"][name] = {**refusal_table(gold, preds, other), "false_rejection": m.false_rejection,
                                  "false_acceptance": m.false_acceptance,
                                  "instruction_exact_match": round(m.instruction_exact_match, 4)}
-    from robot_nlu.nlu.opening import arena_for
     arena = arena_for("", model)[0] or load_arena("default")
     everything = []
     for form, texts in plain_commands(load_plain_forms(domain.name), arena.lists()).items():
