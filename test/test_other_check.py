@@ -9,7 +9,7 @@ from robot_nlu.data.domain import load_domain
 from robot_nlu.data.slurp import load_slurp, scenarios_of
 from robot_nlu.nlu.rejection import ASK_SHARE, TARGET_ACCEPTANCE, OtherRejector, acceptance_threshold
 from robot_nlu.training.config import TrainConfig
-from robot_nlu.training.examples import slurp_splits
+from robot_nlu.training.examples import said_by_people, slurp_splits
 
 GPSR, FBM3 = load_domain("gpsr"), load_domain("fbm3")
 
@@ -39,6 +39,11 @@ def test_training_leaves_whole_scenarios_out_for_calibration_and_scoring():
     assert len(splits["train"]) == 2 * len(splits["slurp_train"])
     assert {by_id[i.id] for i in splits["dev"]} == {"music", "alarm"}
     assert {by_id[i.id] for i in splits["test_slurp"]} == {"cooking"}
+    # The band of doubt knows which calibration phrases people said, one flag per command.
+    copies = [line.instruction for line in load_slurp(GPSR)[:3]]  # equal lines, other objects
+    flags = said_by_people(copies + splits["dev"], splits["dev"])
+    assert len(flags) == sum(len(i.commands) for i in copies + splits["dev"])
+    assert not flags[:sum(len(i.commands) for i in copies)].any() and flags[-1]
     cfg.data.slurp_test = ["music"]
     with pytest.raises(ValueError, match="both name music"):
         slurp_splits(cfg, GPSR)
@@ -89,6 +94,27 @@ def test_the_band_of_doubt_asks_about_few_sure_decisions_and_survives_saving(tmp
     (tmp_path / "rejector.json").write_text(json.dumps(meta))
     with pytest.raises(ValueError, match="'band' two numbers"):
         OtherRejector.load(tmp_path)
+
+
+def test_the_band_asks_about_few_of_what_people_said_though_generated_phrases_are_surer():
+    rng = np.random.default_rng(1)
+    generated, people = rng.normal(8.0, 1.5, 1500), rng.normal(3.0, 1.5, 60)
+    outside = rng.normal(-4.0, 1.5, 400)
+    acceptance = np.r_[generated, people, outside]
+    is_other = np.r_[np.zeros(1560, bool), np.ones(400, bool)]
+    said = np.r_[np.zeros(1500, bool), np.ones(60, bool), np.zeros(400, bool)]
+    scores = scores_of(acceptance)
+    careless = OtherRejector(3, "class").fit(scores, is_other)
+    rejector = OtherRejector(3, "class").fit(scores, is_other, said=said)
+    accepted_people = people[people > 0]
+
+    def asked(r):
+        return float(r.unsure(accepted_people).mean())
+    assert asked(careless) > 0.5 and asked(rejector) <= ASK_SHARE + 0.02
+    assert rejector.band[0] == careless.band[0]  # no phrase people said was refused
+    # A handful said is no evidence: the band stays as all phrases draw it.
+    few = said & (np.cumsum(said) <= 5)
+    assert OtherRejector(3, "class").fit(scores, is_other, said=few).band == careless.band
 
 
 def test_plain_commands_are_said_with_every_word_of_the_arena():

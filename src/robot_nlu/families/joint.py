@@ -58,7 +58,7 @@ class Joint(Family):
         joint = self.export(model, trainer)
         is_other = np.array([x == n_act for e in dev for x in e.labels])
         rejector = OtherRejector(n_act, cfg.rejection).fit(self.calibration_scores(trainer, model, joint, dev),
-                                                           is_other, cfg.seed)
+                                                           is_other, cfg.seed, trainer.said_by_people("dev"))
         networks = JointNetworks(trainer.feat, joint, family=self.name)
         return networks, rejector, {"joint": curve}, self.calibration_scores(trainer, model, joint, test)
 

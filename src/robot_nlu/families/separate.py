@@ -56,7 +56,8 @@ class Separate(Family):
         n_act = len(trainer.domain.actions)
         dev = trainer.phrases["dev"]
         is_other = np.array([e.label == n_act for e in dev])
-        rejector = OtherRejector(n_act, cfg.rejection).fit(trainer.scores(detector, dev), is_other, cfg.seed)
+        rejector = OtherRejector(n_act, cfg.rejection).fit(trainer.scores(detector, dev), is_other, cfg.seed,
+                                                           trainer.said_by_people("dev"))
         networks = SeparateNetworks(trainer.feat, *from_modules(splitter, detector, taggers, trainer.emb.vectors,
                                                                 trainer.feat.unknown_word), family=self.name)
         return networks, rejector, curves, trainer.scores(detector, trainer.phrases.get("test", dev))

@@ -19,6 +19,10 @@ Each method gives an *acceptance*: positive where the phrase is in the repertoir
 from zero the surer. Near zero is the band of doubt (``band``): drawn on the calibration
 phrases so that at most ``ASK_SHARE`` of the in-domain phrases it accepts, and of the
 out-of-domain ones it refuses, fall inside it. There the robot asks before it acts or refuses.
+The share holds for all calibration phrases and, on its own, for those people said (real
+commands and requests, not generated ones): a generated phrase is accepted far more surely than
+a person's command, so a band drawn on all of them alone reached into ordinary commands, by
+how much depending on the draw of the generator.
 
 ``auto`` picks, at training time, the method that rejects best on held-out generated phrases.
 
@@ -32,6 +36,7 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Optional
 
 import numpy as np
 
@@ -45,6 +50,8 @@ MAX_ACTIONS = 1000
 # The most of its sure decisions a band of doubt may turn into questions, on each side: a robot
 # that asks one command in twenty is bearable, one that asks every other one is not.
 ASK_SHARE = 0.05
+# The fewest phrases people said, on one side of the boundary, that may narrow the band.
+FEWEST_SAID = 20
 # The share of the calibration's out-of-domain phrases the margin method may accept: below the
 # 0.05 a robot should keep to on requests of kinds nobody calibrated on, which fare worse.
 TARGET_ACCEPTANCE = 0.02
@@ -80,14 +87,29 @@ def acceptance_threshold(values: np.ndarray, is_other: np.ndarray, target: float
     return float((cut + above.min()) / 2) if len(above) else float(cut)
 
 
-def doubt_band(acceptance: np.ndarray, is_other: np.ndarray, share: float = ASK_SHARE) -> tuple[float, float]:
-    """(low, high) around zero: at most ``share`` of the accepted in-domain phrases lie in
-    [0, high), and of the refused out-of-domain ones in (low, 0)."""
+def _band_edges(acceptance: np.ndarray, is_other: np.ndarray, share: float,
+                fewest: int = 1) -> tuple[Optional[float], Optional[float]]:
+    """(low, high), each None where fewer than ``fewest`` phrases are on its side."""
     accepted = np.sort(acceptance[~is_other & (acceptance > 0)])
     refused = np.sort(acceptance[is_other & (acceptance <= 0) & (acceptance > NO_EVIDENCE)])
-    high = float(accepted[int(len(accepted) * share)]) if len(accepted) else 0.0
-    low = float(refused[-1 - int(len(refused) * share)]) if len(refused) else 0.0
-    return min(low, 0.0), max(high, 0.0)
+    high = float(accepted[int(len(accepted) * share)]) if len(accepted) >= fewest else None
+    low = float(refused[-1 - int(len(refused) * share)]) if len(refused) >= fewest else None
+    return low, high
+
+
+def doubt_band(acceptance: np.ndarray, is_other: np.ndarray, share: float = ASK_SHARE,
+               said: Optional[np.ndarray] = None) -> tuple[float, float]:
+    """(low, high) around zero: at most ``share`` of the accepted in-domain phrases lie in
+    [0, high), and of the refused out-of-domain ones in (low, 0); where ``said`` marks the
+    phrases people said, the same holds for them alone (on a side with at least
+    ``FEWEST_SAID`` of them: a share of a handful is no evidence)."""
+    low, high = _band_edges(acceptance, is_other, share)
+    if said is not None:
+        said = np.asarray(said, bool)
+        said_low, said_high = _band_edges(acceptance[said], is_other[said], share, FEWEST_SAID)
+        low = low if said_low is None else max(low, said_low)
+        high = high if said_high is None else min(high, said_high)
+    return min(low or 0.0, 0.0), max(high or 0.0, 0.0)
 
 
 def _features(scores: np.ndarray, n_actions: int, method: str) -> np.ndarray:
@@ -129,7 +151,10 @@ class OtherRejector:
         self.threshold = 0.0                    # the margin method's cut
         self.band: tuple[float, float] = (0.0, 0.0)
 
-    def fit(self, scores: np.ndarray, is_other: np.ndarray, seed: int = 0) -> "OtherRejector":
+    def fit(self, scores: np.ndarray, is_other: np.ndarray, seed: int = 0,
+            said: Optional[np.ndarray] = None) -> "OtherRejector":
+        """Fitted on calibration phrases' raw scores; ``said`` marks those people said (see
+        ``doubt_band``)."""
         order = np.random.default_rng(seed).permutation(len(scores))
         fit_idx, pick_idx = (order[: len(order) // 2], order[len(order) // 2:]) if self.method == "auto" else (order, order)
         self._fit_svms(scores[fit_idx], is_other[fit_idx], seed)
@@ -139,7 +164,7 @@ class OtherRejector:
             self.method = max(METHODS, key=lambda m: (accuracy[m], -METHODS.index(m)))
             self.auto_accuracy = accuracy
             self._fit_svms(scores, is_other, seed)  # refit on all of it for use
-        self.band = doubt_band(self.acceptance(scores), is_other)
+        self.band = doubt_band(self.acceptance(scores), is_other, said=said)
         return self
 
     def _fit_svms(self, scores: np.ndarray, is_other: np.ndarray, seed: int):

@@ -5,6 +5,7 @@ import json
 from dataclasses import asdict
 
 from robot_nlu.nlu.family import family_named
+from robot_nlu.nlu.rejection import ASK_SHARE
 from robot_nlu.training.config import TrainConfig
 from robot_nlu.training.scores import TrainMetrics
 
@@ -43,7 +44,9 @@ def _band_lines(metrics: TrainMetrics) -> list[str]:
     return ["", "## Band of doubt", "",
             f"Where the other-check's acceptance ({metrics.rejection_method}) lies between {b['low']:.3f} and "
             f"{b['high']:.3f}, the command carries `closest` and the executive asks a yes/no question before it "
-            f"acts or refuses. On the generated test phrases: {_fmt(b['asked_inside'])} of the in-domain and "
+            f"acts or refuses. It is drawn on the calibration phrases (dev), so that the robot asks about "
+            f"at most {ASK_SHARE:.0%} of the sure decisions of each side, of all phrases and of those people said alone. "
+            f"On the generated test phrases: {_fmt(b['asked_inside'])} of the in-domain and "
             f"{_fmt(b['asked_outside'])} of the out-of-domain phrases are asked about, and "
             f"{_fmt(b['errors_asked'])} of the other-check's wrong decisions."]
 

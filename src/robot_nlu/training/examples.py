@@ -7,6 +7,8 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Sequence
 
+import numpy as np
+
 from robot_nlu.data.domain import Domain
 from robot_nlu.data.generator.dataset import DatasetConfig, build_splits
 from robot_nlu.data.generator.grammar import load_grammar
@@ -41,9 +43,11 @@ def dataset_config(cfg: TrainConfig) -> DatasetConfig:
 
 
 def make_splits(cfg: TrainConfig, domain: Domain, arena) -> dict:
-    """Generated splits, with the configured real commands added to train, dev and test_real."""
+    """Generated splits, with the configured real commands added to train, dev and test_real;
+    ``dev_said`` is the part of dev that people said (real commands and requests)."""
     d = cfg.data
     splits = build_splits(load_grammar(domain), arena, dataset_config(cfg))
+    said: list[Instruction] = []
     if d.real:
         from robot_nlu.data.huric import load_huric
         real = [ins for source in d.real for ins in load_huric(real_data_path(source), domain)]
@@ -52,12 +56,16 @@ def make_splits(cfg: TrainConfig, domain: Domain, arena) -> dict:
         splits["dev"] = splits["dev"] + held
         splits["test_real"] = held
         splits["real_train"] = train  # distinct; only counted, for the model card
+        said += held
     if d.competition:
         for name, part in competition_splits(cfg, domain, arena).items():
             splits[name] = splits.get(name, []) + part
     if d.slurp_repeat:
-        for name, part in slurp_splits(cfg, domain).items():
+        slurp = slurp_splits(cfg, domain)
+        for name, part in slurp.items():
             splits[name] = splits.get(name, []) + part
+        said += slurp["dev"]
+    splits["dev_said"] = said
     return splits
 
 
@@ -125,6 +133,14 @@ def tags_with_mentions(ins: Instruction) -> list[str]:
     for a, b, name in ins.mentions:
         tags[a:b] = [f"B-{name}"] + [f"I-{name}"] * (b - a - 1)
     return tags
+
+
+def said_by_people(instructions: Sequence[Instruction], said: Sequence[Instruction]) -> np.ndarray:
+    """One flag per command of ``instructions``, as phrase_examples and joint_examples list
+    them: whether its instruction is one of ``said``. By identity: a generated instruction
+    may have the same text, or a real file no ids."""
+    people = {id(ins) for ins in said}
+    return np.array([id(ins) in people for ins in instructions for _ in ins.commands], bool)
 
 
 def phrase_examples(instructions: Sequence[Instruction], domain: Domain, tag_index: dict) -> list[PhraseExample]:

@@ -26,7 +26,7 @@ from robot_nlu.nlu.family import family_named
 from robot_nlu.nlu.networks import REFERRED_LATER, SHARED, SPLIT_TAGS
 from robot_nlu.training.config import TrainConfig, TrainingConfig
 from robot_nlu.training.examples import (JointExample, PhraseExample, joint_examples, make_splits, phrase_examples,
-                                         split_examples)
+                                         said_by_people, split_examples)
 
 
 def _seed(seed: int):
@@ -144,6 +144,10 @@ class Trainer:
         self.tag_index = {t: i for i, t in enumerate(self.slot_tags)}
         self.phrases = {name: phrase_examples(data, self.domain, self.tag_index)
                         for name, data in self.splits.items() if name in ("train", "dev", "test", "test_vocab")}
+
+    def said_by_people(self, name: str = "dev") -> np.ndarray:
+        """Per command of the split ``name``: whether people said it (``dev_said``), not the generator."""
+        return said_by_people(self.splits[name], self.splits.get(f"{name}_said", []))
 
     def encoder(self, name: str, override: Optional[dict] = None):
         """The encoder of the network ``name``, as the config's family makes it."""
