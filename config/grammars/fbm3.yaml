@@ -37,8 +37,7 @@ lexicon:
   # Said after the command, before the next one.
   end: ["", "", "", "", "", "", "", "", "", "", please, please, thanks, thank you,
         "if you can", "if you don't mind", "if possible", right now, now, quickly, when you can,
-        "when you have a moment", as soon as possible, "for a (second|sec|moment|minute)",
-        real quick]
+        "when you have a moment", as soon as possible]
   # "go get the book" is one taking (HuRIC): the leading go / come is no motion of its own.
   go_and: ["", "", "", "", "", "", "", "", go, go and, come and, "go ahead and", run and]
   hes: ["", "", "", "", "", "", "", "", "", "", um, uh, er, like, "um like", hmm, "uh like"]
@@ -112,10 +111,6 @@ lexicon:
             over, by, inside of]
   prep_from: [from, from, from, off, out of, away from, from inside, from under, off of,
               from on top of]
-  # a direction relative to the robot: no place, so no goal
-  direction: [to the left, to the right, to your left, to your right, left, right, around, closer,
-              forward, back, backwards, to the side, aside]
-  degree: ["", "", "", a little, a bit, a little bit, slightly, just a bit, a few steps, one step]
   path_prep: [through, through, across, along, past, by, via, around, passing by,
               passing through, by crossing, going through, going past]
 
@@ -142,7 +137,7 @@ lexicon:
           look all over, dig around]
   for_ing: [looking, searching, checking, hunting, having a look]
   take_v: [take, take, take, grab, grab, pick up, pick up, collect, snag, retrieve,
-           grasp, lift, catch, pick, take hold of, seize, pick out, lift up, get hold of, remove]
+           grasp, lift, catch, pick, take hold of, seize, pick out, lift up, get hold of]
   take_it: [take, take, grab, grab, collect, snag, retrieve, grasp, lift, catch, seize,
             take hold of, get hold of]
   take_ing: [taking, grabbing, picking up, collecting, retrieving, lifting, grasping]
@@ -199,12 +194,8 @@ commands:
     - $ask $go {path $path_prep $loc_np} $end
     - $ask $go {path from $loc_np} {goal $prep_to $loc_np} $end
     - $ask (enter|reach) {goal $loc_np} {path (from|through|via|by) $loc_np} $end
-    # directions only: no goal nor path (HuRIC's "move to your left", "move a little bit to the
-    # right"); moving away from a place names no goal either ("move away from the oven")
-    - $ask $go (forward|backward|backwards|back|ahead|straight ahead|straight|a bit forward|a little back|a step back|a step forward|one step back) $end
-    - $ask $go $degree $direction $end
-    - $ask (move|step|back|get|go|back up) (away|a bit away|a little away|further away) from $loc_np $end
-    - $ask (step aside|move aside|get out of the way|back up|make some room|move over) $end
+    # directions only: no goal nor path
+    - $ask $go (forward|backward|backwards|back|ahead|straight ahead|straight|a bit forward|a little back) $end
     # wishes and indirect requests
     - (would you mind|could you try|how about|do you mind) $go_ing {goal $prep_to $loc_np} $end
     - (i want you|i need you|i would like you|"i'd like you") (to be {goal (in|at|near|next to|by) $loc_np}|to go {goal $prep_to $loc_np}) $end
@@ -267,7 +258,6 @@ commands:
     - $ask $take_v {theme $np} {source from ($nm|my mother|the guest|my son|the kids)} $end
     - $ask $take_v {theme $np $prep_at $loc_np} $end
     - $ask $take_v {theme $desc} $end
-    - $ask $go_and $take_v {theme $np (that is|which is|"that's"|that are|that was) $prep_at $loc_np} $end
     - $ask $take_v {theme $desc_rel} {source $prep_from $loc_np} $end
     - $ask $take_v {theme $things} ({source $prep_from $loc_np}|) $end
     - $ask $take_it {theme @object} $end
@@ -293,8 +283,6 @@ commands:
     - $ask $place_v $hes {theme $np} {goal $prep_on $loc_np} $end
     - $ask $place_v {theme $np} (back|) {goal $prep_on $loc_np} $end
     - $ask $place_down {theme $np} {goal $prep_on $loc_np} $end
-    # putting down with no place said: the theme only (HuRIC's "put down the newspaper")
-    - $ask (put down|set down|lay down|place down) $hes {theme ($np|@object)} $end
     - $ask $place_v {theme $desc_rel} {goal $prep_on $loc_np} $end
     - $ask $place_v {theme $things} {goal $prep_on $loc_np} $end
     - $ask $place_v {theme @object} (back|) {goal $prep_on $loc_np} $end
@@ -386,7 +374,6 @@ other:
   - $ask (cook|make|prepare) (dinner|lunch|breakfast|a cake|coffee|pancakes|a sandwich|the bed)
   - $ask (sing|play) (a song|some music|the piano|a game|chess)
   - $ask (dance|jump|sit down|stand up|spin around|wait here|stop|wait|release it|release the $object)
-  - $ask (turn|veer|rotate|spin) (left|right|around|to the left|to the right) (by (ninety|ninety|a hundred and eighty|forty five|a few) degrees|slowly|quickly|a bit|)
   - $ask (call|phone|text) (my mom|the police|a taxi|an ambulance|the doctor|$name|$any_name)
   - $ask (water|feed) the (plants|flowers|cat|dog|fish)
   - $ask (vacuum|sweep|mop|tidy up|clean) {ground the $room}
@@ -451,7 +438,7 @@ other:
   - $ask (follow|go after|walk behind) ($nm|me|him|her|the (man|woman|person) (in|at) $loc_np) ((to|into) $loc_np|)
   # a voice assistant's requests in the robot's own verbs: nothing to carry, find or tell
   - $ask (find|look for|search for|look up|get|bring up|pull up|show|give) (me|us|) (a|some|the|) $info_thing
-  - $ask (get|find|book|call|order) (me|us|) (a|the) $ride (for tonight|for tomorrow morning|to the airport|home|now|)
+  - $ask (get|find|book|call|order) (me|us|) (a|an|the) $ride (for tonight|for tomorrow morning|to the airport|home|now|)
   - $ask (add|put|write) (a|some|the|) ($drink|$food|$any_object) (to|on) (my|the) $list_name
   - $ask (remove|take|delete|cross|strike) (the|) ($drink|$food|$any_object) (off|from) (my|the) $list_name
   - $ask (send|forward|email|text|share) (this|that|the|my) (message|email|photo|picture|file|link|document|location) (to $any_name|via email|on facebook|with $any_name|)
