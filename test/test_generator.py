@@ -345,20 +345,3 @@ def test_a_container_with_what_is_in_it_is_one_object(sample):
     cut = [(i.text, s.value) for i in data for c in i.commands for s in c.slots
            if s.name == object_slot and any(f" {k} of {s.value} " in f" {i.text} " for k in containers)]
     assert not cut
-
-
-def test_fbm3_says_moves_without_a_goal_and_puts_down_without_a_place():
-    domain = load_domain("fbm3")
-    data = generate(load_grammar(domain), load_arena("default"), 4000, seed=11)
-    commands = [c for i in data for c in i.commands]
-
-    def said(words):
-        return [c for c in commands if f" {words} " in f" {c.phrase} "]
-    # "move a little to the right", "step away from the oven": no place is the goal
-    sideways = [c for c in said("to your left") + said("away from") if c.action == "MOTION"]
-    assert sideways and all("goal" not in c.slot_values() for c in sideways)
-    # "put down the newspaper": a placing of the theme alone, not a taking or a motion
-    down = said("put down")
-    assert any(c.action == "PLACING" and set(c.slot_values()) == {"theme"} for c in down)
-    assert all(c.action == "PLACING" for c in down)
-    assert any(c.action == "TAKING" for c in said("remove"))

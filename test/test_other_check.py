@@ -40,7 +40,9 @@ def test_training_leaves_whole_scenarios_out_for_calibration_and_scoring():
     assert {by_id[i.id] for i in splits["dev"]} == {"music", "alarm"}
     assert {by_id[i.id] for i in splits["test_slurp"]} == {"cooking"}
     # The band of doubt knows which calibration phrases people said, one flag per command.
-    copies = [line.instruction for line in load_slurp(GPSR)[:3]]  # equal lines, other objects
+    # The same calibration lines read again: equal text and ids, other objects, not said in dev.
+    copies = [line.instruction for line in load_slurp(GPSR) if line.scenario == "music"][:3]
+    assert {i.id for i in copies} <= {i.id for i in splits["dev"]}
     flags = said_by_people(copies + splits["dev"], splits["dev"])
     assert len(flags) == sum(len(i.commands) for i in copies + splits["dev"])
     assert not flags[:sum(len(i.commands) for i in copies)].any() and flags[-1]
@@ -111,10 +113,26 @@ def test_the_band_asks_about_few_of_what_people_said_though_generated_phrases_ar
     def asked(r):
         return float(r.unsure(accepted_people).mean())
     assert asked(careless) > 0.5 and asked(rejector) <= ASK_SHARE + 0.02
-    assert rejector.band[0] == careless.band[0]  # no phrase people said was refused
+    assert rejector.band[0] == careless.band[0]  # people said no out-of-domain phrase here
     # A handful said is no evidence: the band stays as all phrases draw it.
     few = said & (np.cumsum(said) <= 5)
     assert OtherRejector(3, "class").fit(scores, is_other, said=few).band == careless.band
+
+
+def test_the_band_refuses_without_asking_what_people_asked_for_out_of_the_repertoire():
+    # Real requests lie nearer the cut than generated out-of-domain phrases.
+    rng = np.random.default_rng(2)
+    inside, generated, requests = rng.normal(5.0, 1.5, 800), rng.normal(-8.0, 1.5, 800), rng.normal(-1.0, 0.5, 60)
+    acceptance = np.r_[inside, generated, requests]
+    is_other = np.r_[np.zeros(800, bool), np.ones(860, bool)]
+    said = np.r_[np.zeros(1600, bool), np.ones(60, bool)]
+    scores = scores_of(acceptance)
+    careless = OtherRejector(3, "class").fit(scores, is_other)
+    rejector = OtherRejector(3, "class").fit(scores, is_other, said=said)
+    refused = requests[requests <= 0]
+    assert careless.unsure(refused).mean() > 0.5
+    assert rejector.band[0] > careless.band[0] and rejector.unsure(refused).mean() <= ASK_SHARE + 0.02
+    assert rejector.band[1] == careless.band[1]
 
 
 def test_plain_commands_are_said_with_every_word_of_the_arena():

@@ -124,7 +124,7 @@ def test_a_bundle_stores_what_training_measured(tiny):
     # Real commands: most in training, some held out and scored, and the card says how many.
     assert stored["sizes"]["real_train"] + stored["sizes"]["test_real"] == 420
     assert stored["sizes"]["test_real"] == 63
-    assert stored["sizes"]["dev_said"] == 63  # the part of dev people said: the band of doubt holds for it too
+    assert stored["sizes"]["dev_said"] == 63  # the part of dev people said: the held-out real commands
     card = (folder / "METRICS.md").read_text()
     assert f"Real commands in training: {stored['sizes']['real_train']} distinct from huric" in card
     assert "false rejection" in card

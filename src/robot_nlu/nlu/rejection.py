@@ -50,7 +50,8 @@ MAX_ACTIONS = 1000
 # The most of its sure decisions a band of doubt may turn into questions, on each side: a robot
 # that asks one command in twenty is bearable, one that asks every other one is not.
 ASK_SHARE = 0.05
-# The fewest phrases people said, on one side of the boundary, that may narrow the band.
+# The fewest phrases people said, on one side of the boundary, whose share may narrow the
+# band: the 5 % of a handful is one phrase, no evidence of where people's commands lie.
 FEWEST_SAID = 20
 # The share of the calibration's out-of-domain phrases the margin method may accept: below the
 # 0.05 a robot should keep to on requests of kinds nobody calibrated on, which fare worse.
@@ -101,8 +102,8 @@ def doubt_band(acceptance: np.ndarray, is_other: np.ndarray, share: float = ASK_
                said: Optional[np.ndarray] = None) -> tuple[float, float]:
     """(low, high) around zero: at most ``share`` of the accepted in-domain phrases lie in
     [0, high), and of the refused out-of-domain ones in (low, 0); where ``said`` marks the
-    phrases people said, the same holds for them alone (on a side with at least
-    ``FEWEST_SAID`` of them: a share of a handful is no evidence)."""
+    phrases people said, the same holds for them alone, on a side with at least
+    ``FEWEST_SAID`` of them."""
     low, high = _band_edges(acceptance, is_other, share)
     if said is not None:
         said = np.asarray(said, bool)

@@ -5,7 +5,7 @@ import json
 from dataclasses import asdict
 
 from robot_nlu.nlu.family import family_named
-from robot_nlu.nlu.rejection import ASK_SHARE
+from robot_nlu.nlu.rejection import ASK_SHARE, FEWEST_SAID
 from robot_nlu.training.config import TrainConfig
 from robot_nlu.training.scores import TrainMetrics
 
@@ -37,6 +37,13 @@ def _slurp_line(cfg: TrainConfig, sizes: dict) -> str:
             f"calibrated), {', '.join(d.slurp_test) or 'none'} (test_slurp: scored only).")
 
 
+def _said_clause(sizes: dict) -> str:
+    if not sizes.get("dev_said"):
+        return ""
+    return (f", of all phrases and of the {sizes['dev_said']} instructions people said alone "
+            f"(on a side with at least {FEWEST_SAID} of their phrases)")
+
+
 def _band_lines(metrics: TrainMetrics) -> list[str]:
     b = metrics.band
     if not b:
@@ -45,7 +52,7 @@ def _band_lines(metrics: TrainMetrics) -> list[str]:
             f"Where the other-check's acceptance ({metrics.rejection_method}) lies between {b['low']:.3f} and "
             f"{b['high']:.3f}, the command carries `closest` and the executive asks a yes/no question before it "
             f"acts or refuses. It is drawn on the calibration phrases (dev), so that the robot asks about "
-            f"at most {ASK_SHARE:.0%} of the sure decisions of each side, of all phrases and of those people said alone. "
+            f"at most {ASK_SHARE:.0%} of the sure decisions of each side{_said_clause(metrics.sizes)}. "
             f"On the generated test phrases: {_fmt(b['asked_inside'])} of the in-domain and "
             f"{_fmt(b['asked_outside'])} of the out-of-domain phrases are asked about, and "
             f"{_fmt(b['errors_asked'])} of the other-check's wrong decisions."]
