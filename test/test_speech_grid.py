@@ -32,6 +32,8 @@ def test_recogniser_settings_are_read_from_their_names():
     assert Recogniser.parse("tiny.en+2nd+n5") == Recogniser("tiny.en", "commands", True, "", 5)
     assert Recogniser.parse("base+10s+b2") == Recogniser("base", "commands", False, "10s", 1, 2)
     assert Recogniser.parse("base+10s+b2").label == "base/commands+10s+b2"
+    assert Recogniser.parse("tiny.en+n9").label == "tiny.en/commands+n9+b9"  # the beam that runs
+    assert Recogniser.parse("tiny.en+n5").label == "tiny.en/commands+n5"
     for wrong in ("tiny.en+3rd", "tiny.en+30s+whole", "tiny.en+n1", "tiny.en+whole+n5", "tiny.en+2nd+2nd",
                   "tiny.en+31s", "tiny.en+0s", "tiny.en+b0", "tiny.en+n5+b2", "tiny.en+10s+30s"):
         with pytest.raises(ValueError, match="MODEL"):

@@ -86,8 +86,11 @@ class Recogniser:
                              f"than its hypotheses), not {text!r}")
         if "2nd" in flags and prompt == "none":
             raise ValueError(f"{text!r}: a second reading is the one without the prompt, and there is no prompt")
-        return cls(model, prompt or "commands", "2nd" in flags, windows[0] if windows else "",
-                   nbest[0] if nbest else 1, beams[0] if beams else 5)
+        # The beam holds at least the hypotheses asked for (WhisperASR widens it so): the label
+        # says the width that runs, "+n9" reads as "+n9+b9".
+        n = nbest[0] if nbest else 1
+        return cls(model, prompt or "commands", "2nd" in flags, windows[0] if windows else "", n,
+                   beams[0] if beams else max(5, n))
 
 
 def _asr(setting: Recogniser, arena):

@@ -146,7 +146,9 @@ class Trainer:
                         for name, data in self.splits.items() if name in ("train", "dev", "test", "test_vocab")}
 
     def said_by_people(self, name: str = "dev") -> np.ndarray:
-        """Per command of the split ``name``: whether people said it (``dev_said``), not the generator."""
+        """Per command of the split ``name``: whether people said it (``{name}_said``), not the
+        generator. Splits given without that part (not made by ``make_splits``) flag nothing, and
+        the band of doubt is drawn on all of dev alone."""
         return said_by_people(self.splits[name], self.splits.get(f"{name}_said", []))
 
     def encoder(self, name: str, override: Optional[dict] = None):
