@@ -3,7 +3,7 @@ import pytest
 
 from robot_nlu.data.arena import load_arena
 from robot_nlu.data.domain import load_domain
-from robot_nlu.data.generator.dataset import DatasetConfig, build_splits, generate, statistics
+from robot_nlu.data.generator.dataset import DatasetConfig, build_splits, generate, heldout_template_ids, statistics
 from robot_nlu.data.generator.grammar import load_grammar
 from robot_nlu.data.generator.sampler import Sampler, SamplerConfig
 from robot_nlu.data.generator.template import POSSESSIVE_PRONOUNS
@@ -217,6 +217,18 @@ def test_splits_hold_out_vocabulary_and_templates():
     assert not (vocab_persons & set(arena_train.names))
     assert vocab_persons & set(arena_held.names)
     assert not (train_persons & set(arena_held.names))
+
+
+def test_a_split_without_held_out_templates_trains_on_every_template():
+    # A shipped bundle learns every form its grammar knows; draws measure the held-out ones.
+    domain = load_domain("fbm3")
+    grammar, arena = load_grammar(domain), load_arena("default")
+    held = DatasetConfig(train=10, dev=10, test=30, seed=1)
+    whole = DatasetConfig(train=10, dev=10, test=30, seed=1, heldout_templates=0.0)
+    assert heldout_template_ids(grammar, held.heldout_templates, 1)
+    assert not heldout_template_ids(grammar, 0.0, 1)
+    splits = build_splits(grammar, arena, whole)
+    assert splits["test_templates"] == [] and len(splits["test"]) == 20
 
 
 def test_a_traced_instruction_names_the_template_of_each_command():

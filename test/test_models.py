@@ -269,10 +269,11 @@ def test_approach_two_taggers_get_the_shared_taggers_update_budget():
 
 
 def test_bench_draws_trains_once_per_seed_and_reports_the_spread(tmp_path, capsys):
-    # Each seed holds out other templates, so the held-out-template score is read as a spread.
+    # Each seed holds out other templates, so the held-out-template score is read as a spread;
+    # a config that learns every template, as a shipped one does, is drawn with the usual share.
     config = tmp_path / "draws.yaml"
     config.write_text("seed: 1\narchitecture: joint\n"
-                      "data: {train: 300, dev: 60, test: 60, noise: 0.0}\n"
+                      "data: {train: 300, dev: 60, test: 60, noise: 0.0, heldout_templates: 0}\n"
                       "embeddings: {kind: onehot, cap: 0}\n"
                       "models:\n  encoder: {hidden: 16, word_dim: 16, char_filters: 8, layers: 1}\n"
                       "training: {epochs: 1, batch_size: 32, min_count: 1, threads: 1}\n")
@@ -289,4 +290,6 @@ def test_bench_draws_trains_once_per_seed_and_reports_the_spread(tmp_path, capsy
     assert "huric_rockin1" in result["instruction_exact_match"]   # the real dev sets, every run
     assert (keep / "seed2" / "manifest.json").exists()
     manifest = json.loads((keep / "seed2" / "manifest.json").read_text())
-    assert manifest["seed"] == 2 and manifest["command"].endswith(f"--seed 2 --out {keep / 'seed2'}")
+    assert manifest["seed"] == 2
+    assert manifest["command"].endswith(f"--seed 2 --heldout-templates 0.12 --out {keep / 'seed2'}")
+    assert runs["2"]["heldout_share"] == 0.12

@@ -1,7 +1,7 @@
 """Training's records: the config as typed sections, examples cut from instructions, the
 networks' losses, and what a bundle stores of what training measured."""
 import json
-from dataclasses import asdict, fields
+from dataclasses import asdict, fields, replace
 
 import pytest
 import torch
@@ -18,6 +18,8 @@ from robot_nlu.nlu.networks import REFERRED_LATER, detector_phrases
 from robot_nlu.paths import config_dir, models_dir
 from robot_nlu.training.config import SETTINGS, DataConfig, EmbeddingsConfig, TrainConfig, TrainingConfig
 from robot_nlu.training.examples import PhraseExample, SplitExample, phrase_examples, split_examples
+from robot_nlu.training.card import render_card
+from robot_nlu.training.scores import TrainMetrics
 from robot_nlu.training.train import STORED_FAILURES
 from robot_nlu.training.trainer import network_epochs
 
@@ -127,6 +129,7 @@ def test_a_bundle_stores_what_training_measured(tiny):
     assert stored["sizes"]["dev_said"] == 63  # the part of dev people said: the held-out real commands
     card = (folder / "METRICS.md").read_text()
     assert f"Real commands in training: {stored['sizes']['real_train']} distinct from huric" in card
+    assert "Held-out templates: 12% of each action's plain templates" in card
     assert "false rejection" in card
     assert stored["rejection"][metrics.rejection_method]["accuracy"] == metrics.rejection[metrics.rejection_method].accuracy
     config = json.loads((folder / "config.json").read_text())
@@ -171,6 +174,18 @@ def test_a_shipped_bundle_was_trained_from_its_config_file_as_it_is(name):
     manifest = json.loads((models_dir() / name / "manifest.json").read_text())
     assert manifest["command"] == f"python -m robot_nlu train --config config/train/{name}.yaml --out models/{name}"
     assert TrainConfig.from_dict(config["train_config"]) == TrainConfig.load(config_dir() / "train" / f"{name}.yaml")
+
+
+def test_a_card_says_where_the_templates_never_seen_are_measured():
+    # A bundle trained on every template has no held-out-template set: its card names the
+    # benchmark that trains the same config holding some out.
+    cfg = TrainConfig.load(config_dir() / "train" / "fbm3.yaml")
+    cfg.data = replace(cfg.data, heldout_templates=0.0)
+    metrics = TrainMetrics(train_seconds=1.0, embeddings_load_seconds=0.0, sizes={}, rejection={}, sets={},
+                           rejection_method="margin")
+    card = render_card("fbm3", cfg, metrics, "python -m robot_nlu train --heldout-templates 0")
+    assert "Held-out templates: none; this bundle learns every template" in card
+    assert "bench draws --config" in card
 
 
 def test_a_config_stored_before_the_joint_heads_reads_as_the_separate_family():

@@ -87,6 +87,8 @@ def cmd_train(args) -> int:
         cfg.data = replace(cfg.data, train=args.train_size)
     if args.epochs:
         cfg.training = replace(cfg.training, epochs=args.epochs)
+    if args.heldout_templates is not None:
+        cfg.data = replace(cfg.data, heldout_templates=args.heldout_templates)
     if args.eval is None:
         from robot_nlu.data.domain import load_domain
         from robot_nlu.evaluation.devsets import real_dev_sets
@@ -347,6 +349,14 @@ def cmd_demo(args) -> int:
     return run_demo(args)
 
 
+def _share(text: str) -> float:
+    """argparse type: a share from 0 up to (not including) 1."""
+    value = float(text)
+    if not 0 <= value < 1:
+        raise argparse.ArgumentTypeError(f"must be from 0 up to (not including) 1, got {value}")
+    return value
+
+
 def _at_least(low: int):
     """argparse type: a whole number of at least ``low`` (as the training config requires)."""
     def whole(text: str) -> int:
@@ -394,6 +404,9 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--seed", type=_at_least(0))
     t.add_argument("--train-size", type=_at_least(1), help="training instructions (overrides the config)")
     t.add_argument("--epochs", type=_at_least(1))
+    t.add_argument("--heldout-templates", type=_share, metavar="SHARE",
+                   help="share of each action's templates never trained on, scored as test_templates "
+                        "(overrides the config; 0 learns every template)")
     t.add_argument("--eval", nargs="*", help="gold JSONL files to score the bundle on, never trained on "
                                                "(default: the domain's real dev sets; none: --eval alone)")
     t.add_argument("--out", required=True)

@@ -27,6 +27,16 @@ def _real_data_line(cfg: TrainConfig, sizes: dict) -> str:
             "the other-check's calibration and the test_real scores.")
 
 
+def _templates_line(cfg: TrainConfig) -> str:
+    share = cfg.data.heldout_templates
+    if share:
+        return (f"Held-out templates: {share:.0%} of each action's plain templates, drawn by the seed, never "
+                "trained on (test_templates).")
+    return ("Held-out templates: none; this bundle learns every template of its grammar. How a form never "
+            "seen carries over is measured by `python -m robot_nlu bench draws --config CONFIG`, which "
+            "trains this config once per seed holding some out.")
+
+
 def _slurp_line(cfg: TrainConfig, sizes: dict) -> str:
     d = cfg.data
     if not d.slurp_repeat:
@@ -68,7 +78,7 @@ def render_card(domain: str, cfg: TrainConfig, metrics: TrainMetrics, command: s
              f"approach {cfg.approach}; CRF {cfg.crf}; "
              f"rejection {cfg.rejection} -> {metrics.rejection_method}.", "",
              "Data sizes: " + ", ".join(f"{k} {v}" for k, v in metrics.sizes.items()), "",
-             _real_data_line(cfg, metrics.sizes), "", _slurp_line(cfg, metrics.sizes), "",
+             _templates_line(cfg), "", _real_data_line(cfg, metrics.sizes), "", _slurp_line(cfg, metrics.sizes), "",
              "## Scores (evaluator of docs/annotation.md; sets never trained on)", "",
              "False rejection: gold in-domain commands the other-check called out of domain; false "
              "acceptance: gold out-of-domain commands given an action.", "",

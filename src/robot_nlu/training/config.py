@@ -19,6 +19,10 @@ class DataConfig:
     train: int = 20000
     dev: int = 2000
     test: int = 3000
+    # The share of each action's plain templates never trained on, scored as test_templates
+    # (drawn by the seed). 0 learns every template; ``bench draws`` then still measures how a
+    # template never seen carries over, on trainings of the same config that hold some out.
+    heldout_templates: float = 0.12
     noise: float = 0.02
     typos: float = 0.0
     # Real commands in HuRIC form: "huric" (data/huric/train.jsonl) or a file. A share of them
@@ -144,7 +148,7 @@ SETTINGS = {
     "rejection": _one_of(*METHODS, "auto"),
     "family": (str, lambda v: v in families(), "an encoder family of robot_nlu/families/"),
     "transformer": {"lr": (float, lambda v: v > 0, "a number above 0"), "dropout": _SHARE, "per_channel": _FLAG},
-    "data": {"train": _whole(1), "dev": _whole(1), "test": _whole(1),
+    "data": {"train": _whole(1), "dev": _whole(1), "test": _whole(1), "heldout_templates": _SHARE,
              "noise": (float, lambda v: 0 <= v <= 1, "a number from 0 to 1"),
              "typos": (float, lambda v: 0 <= v <= 1, "a number from 0 to 1"),
              "real": (list, lambda v: all(isinstance(x, str) and x.strip() for x in v),

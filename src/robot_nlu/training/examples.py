@@ -38,7 +38,7 @@ class SplitExample:
 
 def dataset_config(cfg: TrainConfig) -> DatasetConfig:
     d = cfg.data
-    return DatasetConfig(train=d.train, dev=d.dev, test=d.test, seed=cfg.seed,
+    return DatasetConfig(train=d.train, dev=d.dev, test=d.test, seed=cfg.seed, heldout_templates=d.heldout_templates,
                          sampler=SamplerConfig(noise_rate=d.noise, typo_rate=d.typos))
 
 

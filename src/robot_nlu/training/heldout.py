@@ -30,8 +30,11 @@ def heldout_templates(train_config: dict, domain: Domain) -> list[tuple[Instruct
 
 def default_sets(model: str | Path, domain: Domain) -> tuple[dict[str, list[Instruction]], dict[str, list]]:
     """The sets ``evaluate`` scores by default, and for the generated one the template ids of
-    each instruction's commands (set name -> one list per instruction)."""
+    each instruction's commands (set name -> one list per instruction). A bundle trained on
+    every template has no generated set here (``bench draws`` measures held-out templates)."""
     from robot_nlu.nlu.bundle import train_config
     traced = heldout_templates(train_config(model), domain)
+    if not traced:
+        return real_dev_sets(domain), {}
     return ({**real_dev_sets(domain), "test_templates": [ins for ins, _ in traced]},
             {"test_templates": [ids for _, ids in traced]})

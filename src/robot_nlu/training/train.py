@@ -34,7 +34,8 @@ def train(cfg: TrainConfig, out_dir: str | Path, splits: Optional[dict] = None, 
     train_seconds = time.perf_counter() - t_start
 
     test_ph = tr.phrases.get("test", tr.phrases["dev"])
-    sets = {k: v for k, v in tr.splits.items() if k.startswith("test")}
+    # A bundle that learns every template has no held-out-template set to score.
+    sets = {k: v for k, v in tr.splits.items() if k.startswith("test") and v}
     sets.update(evaluate_on or {})
     truth = np.array([e.label == n_act for e in test_ph])
     metrics = TrainMetrics(

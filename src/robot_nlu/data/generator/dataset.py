@@ -29,9 +29,12 @@ class DatasetConfig:
 
 
 def heldout_template_ids(grammar: Grammar, fraction: float, seed: int) -> frozenset:
-    """Some plain (pronoun-free) templates of every action and of ``other``, never trained on."""
+    """Some plain (pronoun-free) templates of every action and of ``other``, never trained on
+    (none for a ``fraction`` of 0)."""
     rng = random.Random(seed)
     out = set()
+    if fraction <= 0:
+        return frozenset()
     groups = list(grammar.commands.values()) + [grammar.other]
     for templates in groups:
         plain = [t.id for t in templates if not t.needs]
@@ -83,6 +86,8 @@ def heldout_templates_traced(grammar: Grammar, arena: Arena, config: DatasetConf
     """``heldout_templates_split`` with the template id of every command."""
     train_arena, _ = arena.split(config.heldout_vocab, config.seed)
     held = heldout_template_ids(grammar, config.heldout_templates, config.seed)
+    if not held:
+        return []
     count = config.test - 2 * (config.test // 3)
     return generate_traced(grammar, train_arena, count, config.seed * 7 + 5, config.sampler,
                            f"{grammar.domain.name}/test/templates", lambda t: t.id in held)
