@@ -213,6 +213,9 @@ def test_train_overrides_on_the_command_line_are_checked_too(capsys):
     with pytest.raises(SystemExit):
         cli.main(["train", "--epochs", "0", "--out", "x"])
     assert "--epochs: must be at least 1, got 0" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        cli.main(["train", "--heldout-templates", "1", "--out", "x"])
+    assert "--heldout-templates: must be from 0 up to (not including) 1, got 1.0" in capsys.readouterr().err
 
 
 def test_hostile_lines_through_parse_file_and_stdin():

@@ -219,13 +219,12 @@ def test_splits_hold_out_vocabulary_and_templates():
     assert not (train_persons & set(arena_held.names))
 
 
-def test_a_split_without_held_out_templates_trains_on_every_template():
-    # A shipped bundle learns every form its grammar knows; draws measure the held-out ones.
+def test_splits_that_hold_out_no_template_have_no_held_out_template_set():
+    # heldout_templates 0 trains on every template; bench draws measures the held-out ones.
     domain = load_domain("fbm3")
     grammar, arena = load_grammar(domain), load_arena("default")
-    held = DatasetConfig(train=10, dev=10, test=30, seed=1)
     whole = DatasetConfig(train=10, dev=10, test=30, seed=1, heldout_templates=0.0)
-    assert heldout_template_ids(grammar, held.heldout_templates, 1)
+    assert heldout_template_ids(grammar, DatasetConfig().heldout_templates, 1)
     assert not heldout_template_ids(grammar, 0.0, 1)
     splits = build_splits(grammar, arena, whole)
     assert splits["test_templates"] == [] and len(splits["test"]) == 20

@@ -236,6 +236,21 @@ def test_slots_from_tags_reads_runs():
         ("object", "coke"), ("person", "peter"), ("destination", "living room")]
 
 
+def test_a_bundle_trained_on_every_template_is_scored_on_the_real_sets(tmp_path, capsys):
+    from robot_nlu.paths import config_dir
+    out = tmp_path / "every_template"
+    assert cli.main(["train", "--config", str(config_dir() / "train" / "tiny.yaml"), "--domain", "gpsr",
+                     "--heldout-templates", "0", "--epochs", "1", "--out", str(out), "--quiet"]) == 0
+    printed = capsys.readouterr().out
+    assert "test_iid" in printed and "test_templates" not in printed
+    assert "test_templates" not in json.loads((out / "metrics.json").read_text())["sets"]
+    assert "Held-out templates: none; this bundle learns every template" in (out / "METRICS.md").read_text()
+    # evaluate's default sets: the real ones only, no generated split to draw again
+    assert cli.main(["evaluate", "--model", str(out)]) == 0
+    table = capsys.readouterr().out.split("\n\n")[0]
+    assert [line.split()[0] for line in table.splitlines()[1:]] == ["gpsr_dev", "huric_rockin1"]
+
+
 def test_one_command_trains_a_bundle_for_a_teams_arena(tmp_path, capsys):
     # A CompetitionTemplate checkout as published (objects in objects/test.md and gpsr.md).
     from robot_nlu.paths import config_dir
@@ -270,7 +285,7 @@ def test_approach_two_taggers_get_the_shared_taggers_update_budget():
 
 def test_bench_draws_trains_once_per_seed_and_reports_the_spread(tmp_path, capsys):
     # Each seed holds out other templates, so the held-out-template score is read as a spread;
-    # a config that learns every template, as a shipped one does, is drawn with the usual share.
+    # a config that learns every template is drawn with the usual share.
     config = tmp_path / "draws.yaml"
     config.write_text("seed: 1\narchitecture: joint\n"
                       "data: {train: 300, dev: 60, test: 60, noise: 0.0, heldout_templates: 0}\n"

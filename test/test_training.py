@@ -129,7 +129,7 @@ def test_a_bundle_stores_what_training_measured(tiny):
     assert stored["sizes"]["dev_said"] == 63  # the part of dev people said: the held-out real commands
     card = (folder / "METRICS.md").read_text()
     assert f"Real commands in training: {stored['sizes']['real_train']} distinct from huric" in card
-    assert "Held-out templates: 12% of each action's plain templates" in card
+    assert "Held-out templates: 12 % of the plain templates of each action" in card
     assert "false rejection" in card
     assert stored["rejection"][metrics.rejection_method]["accuracy"] == metrics.rejection[metrics.rejection_method].accuracy
     config = json.loads((folder / "config.json").read_text())

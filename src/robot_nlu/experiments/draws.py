@@ -18,7 +18,7 @@ def bench_draws(config: str, seeds: list[int], keep: Optional[str] = None, progr
     from dataclasses import replace
 
     from robot_nlu.data.domain import load_domain
-    from robot_nlu.data.generator.dataset import DatasetConfig, heldout_template_ids
+    from robot_nlu.data.generator.dataset import HELDOUT_TEMPLATES, heldout_template_ids
     from robot_nlu.data.generator.grammar import load_grammar
     from robot_nlu.evaluation.devsets import real_dev_sets
     from robot_nlu.training.config import TrainConfig
@@ -28,7 +28,7 @@ def bench_draws(config: str, seeds: list[int], keep: Optional[str] = None, progr
     runs = {}
     for seed in seeds:
         cfg = TrainConfig.load(config, seed=seed)
-        share = cfg.data.heldout_templates or DatasetConfig().heldout_templates
+        share = cfg.data.heldout_templates or HELDOUT_TEMPLATES
         cfg.data = replace(cfg.data, heldout_templates=share)
         domain = load_domain(cfg.domain)
         data = dataset_config(cfg)

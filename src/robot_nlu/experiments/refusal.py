@@ -9,6 +9,7 @@ commands in the arena's words (config/refusal/plain.yaml), which should be neith
 """
 from __future__ import annotations
 
+import json
 import re
 from collections import defaultdict
 from pathlib import Path
@@ -87,18 +88,17 @@ def bench_refusal(model: str, gold_files: Sequence[str] = ()) -> dict:
     from robot_nlu.evaluation.devsets import real_dev_sets
     from robot_nlu.evaluation.harness import parse_each
     from robot_nlu.evaluation.metrics import evaluate, scoring_for
-    from robot_nlu.nlu.bundle import train_config
     from robot_nlu.nlu.opening import arena_for
     from robot_nlu.paths import data_dir
     parser = robot_nlu.open(model)
     domain, other = parser.domain, parser.domain.other_action
-    config = train_config(model)
-    roles = scenario_roles(config)
+    train_config = json.loads((Path(model) / "config.json").read_text()).get("train_config", {})
+    roles = scenario_roles(train_config)
     lines = load_slurp(domain)
     predicted, _ = parse_each(parser, [line.instruction.text for line in lines])
     by_scenario, by_role = defaultdict(list), defaultdict(list)
     for line, pred in zip(lines, predicted):
-        role = roles.get(line.scenario, "train" if config.get("data", {}).get("slurp_repeat") else "unseen")
+        role = roles.get(line.scenario, "train" if train_config.get("data", {}).get("slurp_repeat") else "unseen")
         by_scenario[(role, line.scenario)].append((line.instruction, pred))
         by_role[role].append((line.instruction, pred))
     out = {"model": str(model), "slurp": {}, "slurp_by_role": {}, "commands": {}, "plain": {}}

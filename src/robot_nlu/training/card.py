@@ -30,8 +30,8 @@ def _real_data_line(cfg: TrainConfig, sizes: dict) -> str:
 def _templates_line(cfg: TrainConfig) -> str:
     share = cfg.data.heldout_templates
     if share:
-        return (f"Held-out templates: {share:.0%} of each action's plain templates, drawn by the seed, never "
-                "trained on (test_templates).")
+        return (f"Held-out templates: {share * 100:g} % of the plain templates of each action and of `other`, "
+                "drawn by the seed, never trained on (test_templates).")
     return ("Held-out templates: none; this bundle learns every template of its grammar. How a form never "
             "seen carries over is measured by `python -m robot_nlu bench draws --config CONFIG`, which "
             "trains this config once per seed holding some out.")

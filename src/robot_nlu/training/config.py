@@ -6,6 +6,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Optional
 
+from robot_nlu.data.generator.dataset import HELDOUT_TEMPLATES
 from robot_nlu.data.yamlfile import Checker, load_mapping
 from robot_nlu.nlu.encoder_config import CELL_NAMES, EncoderConfig, TransformerConfig
 from robot_nlu.nlu.family import families, family_named, family_of
@@ -22,7 +23,7 @@ class DataConfig:
     # The share of each action's plain templates never trained on, scored as test_templates
     # (drawn by the seed). 0 learns every template; ``bench draws`` then still measures how a
     # template never seen carries over, on trainings of the same config that hold some out.
-    heldout_templates: float = 0.12
+    heldout_templates: float = HELDOUT_TEMPLATES
     noise: float = 0.02
     typos: float = 0.0
     # Real commands in HuRIC form: "huric" (data/huric/train.jsonl) or a file. A share of them

@@ -17,6 +17,10 @@ from robot_nlu.data.generator.sampler import Sampler, SamplerConfig
 from robot_nlu.data.records import Instruction, write_jsonl
 
 
+# The share of each action's plain templates a split holds out of training, unless told.
+HELDOUT_TEMPLATES = 0.12
+
+
 @dataclass(frozen=True)
 class DatasetConfig:
     train: int = 20000
@@ -24,17 +28,17 @@ class DatasetConfig:
     test: int = 3000            # split evenly over iid / vocab / templates
     seed: int = 13
     heldout_vocab: float = 0.2
-    heldout_templates: float = 0.12
+    heldout_templates: float = HELDOUT_TEMPLATES
     sampler: SamplerConfig = SamplerConfig()
 
 
 def heldout_template_ids(grammar: Grammar, fraction: float, seed: int) -> frozenset:
     """Some plain (pronoun-free) templates of every action and of ``other``, never trained on
     (none for a ``fraction`` of 0)."""
-    rng = random.Random(seed)
-    out = set()
     if fraction <= 0:
         return frozenset()
+    rng = random.Random(seed)
+    out = set()
     groups = list(grammar.commands.values()) + [grammar.other]
     for templates in groups:
         plain = [t.id for t in templates if not t.needs]
