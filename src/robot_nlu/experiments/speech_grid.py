@@ -186,8 +186,13 @@ def plot(rows: List[dict], recogniser: str, path: Path) -> Path:
     import matplotlib.pyplot as plt
     mine = [r for r in rows if r["recogniser"] == recogniser]
     sets = list(dict.fromkeys(r["set"] for r in mine))
-    fig, axes = plt.subplots(1, len(sets), figsize=(6 * len(sets), 4), squeeze=False)
-    for ax, name in zip(axes[0], sets):
+    # Two panels a row: four sets side by side are too wide to read in a page.
+    cols = min(2, len(sets))
+    n_rows = -(-len(sets) // cols)
+    fig, axes = plt.subplots(n_rows, cols, figsize=(6 * cols, 4 * n_rows), squeeze=False)
+    for ax in axes.flat[len(sets):]:
+        ax.set_visible(False)
+    for ax, name in zip(axes.flat, sets):
         part = [r for r in mine if r["set"] == name]
         vs = list(dict.fromkeys(r["voice"] for r in part))
         cs = list(dict.fromkeys(r["condition"] for r in part))
@@ -197,7 +202,8 @@ def plot(rows: List[dict], recogniser: str, path: Path) -> Path:
             ax.bar(np.arange(len(vs)) + j * width, ys, width, label=c)
         ax.set_xticks(np.arange(len(vs)) + 0.4 - width / 2, vs, rotation=20)
         ax.set_ylim(0, 1)
-        ax.set_title(f"{name}: instruction exact from speech ({recogniser})")
+        ax.set_title(f"{name} ({recogniser})")
+        ax.set_ylabel("instruction exact from speech")
     axes[0][0].legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=90)
