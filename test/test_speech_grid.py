@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from robot_nlu.experiments.speech_grid import Recogniser, degrade, table
+from robot_nlu.experiments.speech_grid import Recogniser, degrade, plot, table
 from robot_nlu.experiments.synthetic_speech import SAMPLE_RATE
 from robot_nlu.speech.prompts import command_prompt
 
@@ -58,3 +58,16 @@ def test_the_table_puts_conditions_side_by_side():
              "exact": 0.9, "action_accuracy": 1.0} for c in ("clean", "noise")]
     text = table(rows, "tiny.en/commands")
     assert "clean: WER / exact / action" in text and "| gpsr_dev | v | 0.100 / 0.900 / 1.000 | 0.100" in text
+
+
+@pytest.mark.parametrize("n_sets", [1, 3])
+def test_the_plot_has_a_panel_per_set_two_a_row(tmp_path, n_sets):
+    rows = [{"set": f"set{i}", "voice": v, "condition": c, "recogniser": "tiny.en/commands", "exact": 0.5}
+            for i in range(n_sets) for v in ("espeak-ng", "piper-joe") for c in ("clean", "noise")]
+    path = plot(rows, "tiny.en/commands", tmp_path / "grid.png")
+    import matplotlib.image
+    height, width = matplotlib.image.imread(path).shape[:2]
+    panels_across, panel_rows = min(2, n_sets), -(-n_sets // 2)
+    assert (width, height) == (540 * panels_across, 360 * panel_rows)  # 6 x 4 inches a panel, at 90 dpi
+    with pytest.raises(ValueError, match="no rows of base/commands"):
+        plot(rows, "base/commands", tmp_path / "none.png")

@@ -186,6 +186,8 @@ def plot(rows: List[dict], recogniser: str, path: Path) -> Path:
     import matplotlib.pyplot as plt
     mine = [r for r in rows if r["recogniser"] == recogniser]
     sets = list(dict.fromkeys(r["set"] for r in mine))
+    if not sets:
+        raise ValueError(f"no rows of {recogniser} to plot")
     # Two panels a row: four sets side by side are too wide to read in a page.
     cols = min(2, len(sets))
     n_rows = -(-len(sets) // cols)
