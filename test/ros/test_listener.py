@@ -82,7 +82,9 @@ def test_a_minute_of_noise_is_heard_as_nothing_and_memory_stays_bounded(listenin
     time.sleep(3.0)
     assert listening["heard"].empty()
     after = _rss_mb(listening["node"].pid)
-    print(f"listener RSS {before:.0f} MB -> {after:.0f} MB over a minute of noise")
+    with open(f"/proc/{listening['node'].pid}/status") as f:
+        peak = next(int(line.split()[1]) for line in f if line.startswith("VmHWM")) / 1024
+    print(f"listener RSS {before:.0f} MB -> {after:.0f} MB over a minute of noise (peak {peak:.0f} MB)")
     assert after < 800 and after - before < 50
     assert listening["node"].poll() is None
 
