@@ -156,3 +156,17 @@ def test_pocketsphinx_is_the_light_option_with_an_nbest_list(tmp_path):
     assert asr.transcribe(np.zeros(16000, np.float32)).text == ""
     with pytest.raises(ValueError):
         asr.transcribe(tmp_path / "missing.wav")
+
+
+@pytest.mark.golden
+def test_bench_speech_times_the_end_of_an_utterance_to_its_commands(whisper, tmp_path):
+    # One spoken instruction of three commands: heard, parsed, and timed as the robot would be.
+    from robot_nlu.data.records import read_jsonl, write_jsonl
+    from robot_nlu.experiments.speech import bench_speech
+    from robot_nlu.paths import data_dir
+    three = [ins for ins in read_jsonl(data_dir() / "gpsr_dev.jsonl") if len(ins.commands) == 3][:1]
+    write_jsonl(tmp_path / "three.jsonl", three)
+    result = bench_speech([str(tmp_path / "three.jsonl")], {"gpsr": str(models_dir() / "gpsr")})["three"]
+    assert result["sentences"] == 1 and result["text"]["instruction_exact_match"] == 1.0
+    assert 0 < result["latency_p50_s"] == result["latency_p50_3_commands_s"] < 30
+    assert result["speech"]["action_accuracy"] > 0  # the words were heard, not only timed

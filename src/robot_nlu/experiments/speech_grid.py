@@ -152,7 +152,7 @@ def run_grid(gold_files: Sequence[str], models: Dict[str, str], settings: Sequen
                                "action_accuracy": summary.get("action_accuracy"),
                                "latency_p50_s": round(statistics.median(latency), 3),
                                "latency_p90_s": round(float(np.percentile(latency, 90)), 3),
-                               "latency_p50_3_commands_s": _median_of(
+                               "latency_p50_3_commands_s": median_seconds(
                                    [t for t, g in zip(latency, gold) if len(g.commands) >= 3])}
                         rows.append(row)
                         progress(" ".join(f"{k}={v}" for k, v in row.items()))
@@ -160,7 +160,8 @@ def run_grid(gold_files: Sequence[str], models: Dict[str, str], settings: Sequen
             "recognisers": [s.label for s in settings]}
 
 
-def _median_of(seconds: List[float]):
+def median_seconds(seconds: List[float]):
+    """The median of some timings, to the millisecond; None for none."""
     return round(statistics.median(seconds), 3) if seconds else None
 
 

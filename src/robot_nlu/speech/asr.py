@@ -366,10 +366,10 @@ ENGINES = {"whisper": WhisperASR, "pocketsphinx": PocketsphinxASR}
 
 
 def make_asr(engine: str = "whisper", prompt: str = "", max_seconds: float = MAX_SECONDS, model: str = "tiny.en",
-             second_pass: bool = False) -> ASR:
+             second_pass: bool = False, threads: int = 2) -> ASR:
     if engine not in ENGINES:
         raise ValueError(f"unknown speech engine {engine!r} (known: {', '.join(ENGINES)})")
     if not 0 < max_seconds <= 600:
         raise ValueError(f"max audio seconds must be above 0 and at most 600, got {max_seconds}")
-    return (WhisperASR(prompt=prompt, max_seconds=max_seconds, model=model, second_pass=second_pass)
+    return (WhisperASR(prompt=prompt, max_seconds=max_seconds, model=model, second_pass=second_pass, threads=threads)
             if engine == "whisper" else PocketsphinxASR(max_seconds=max_seconds))
