@@ -159,14 +159,26 @@ def test_pocketsphinx_is_the_light_option_with_an_nbest_list(tmp_path):
 
 
 @pytest.mark.golden
-def test_bench_speech_times_the_end_of_an_utterance_to_its_commands(whisper, tmp_path):
-    # One spoken instruction of three commands: heard, parsed, and timed as the robot would be.
+def test_bench_speech_times_the_end_of_an_utterance_to_its_commands(whisper, tmp_path, monkeypatch):
+    # A command alone and an instruction of three, heard on one thread, parsed, and timed as the
+    # robot would be: over both, and over the three-command one; a file without one has no
+    # three-command time.
+    import robot_nlu.speech.asr as asr_module
     from robot_nlu.data.records import read_jsonl, write_jsonl
     from robot_nlu.experiments.speech import bench_speech
     from robot_nlu.paths import data_dir
-    three = [ins for ins in read_jsonl(data_dir() / "gpsr_dev.jsonl") if len(ins.commands) == 3][:1]
-    write_jsonl(tmp_path / "three.jsonl", three)
-    result = bench_speech([str(tmp_path / "three.jsonl")], {"gpsr": str(models_dir() / "gpsr")})["three"]
-    assert result["sentences"] == 1 and result["text"]["instruction_exact_match"] == 1.0
-    assert 0 < result["latency_p50_s"] == result["latency_p50_3_commands_s"] < 30
-    assert result["speech"]["action_accuracy"] > 0  # the words were heard, not only timed
+    threads = []
+    real_make_asr = asr_module.make_asr
+    monkeypatch.setattr(asr_module, "make_asr", lambda *a, **k: threads.append(k.get("threads")) or real_make_asr(*a, **k))
+    gold = read_jsonl(data_dir() / "gpsr_dev.jsonl")
+    one, three = next(i for i in gold if len(i.commands) == 1), next(i for i in gold if len(i.commands) == 3)
+    write_jsonl(tmp_path / "two.jsonl", [one, three])
+    write_jsonl(tmp_path / "alone.jsonl", [one])
+    result = bench_speech([str(tmp_path / "two.jsonl"), str(tmp_path / "alone.jsonl")],
+                          {"gpsr": str(models_dir() / "gpsr")})
+    assert threads == [1]
+    two, alone = result["two"], result["alone"]
+    assert two["sentences"] == 2 and two["text"]["instruction_exact_match"] == 1.0
+    assert 0 < two["latency_p50_s"] < 30 and 0 < two["latency_p50_3_commands_s"] < 30
+    assert alone["latency_p50_3_commands_s"] is None and alone["latency_p50_s"] > 0
+    assert two["speech"]["action_accuracy"] > 0  # the words were heard, not only timed
