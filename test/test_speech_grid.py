@@ -62,6 +62,7 @@ def test_the_table_puts_conditions_side_by_side():
 
 @pytest.mark.parametrize("n_sets", [1, 3])
 def test_the_plot_has_a_panel_per_set_two_a_row(tmp_path, n_sets):
+    pytest.importorskip("matplotlib", reason="the plot needs matplotlib (not in requirements-noetic.txt)")
     rows = [{"set": f"set{i}", "voice": v, "condition": c, "recogniser": "tiny.en/commands", "exact": 0.5}
             for i in range(n_sets) for v in ("espeak-ng", "piper-joe") for c in ("clean", "noise")]
     path = plot(rows, "tiny.en/commands", tmp_path / "grid.png")
