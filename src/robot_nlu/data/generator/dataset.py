@@ -88,10 +88,10 @@ def heldout_templates_split(grammar: Grammar, arena: Arena, config: DatasetConfi
 def heldout_templates_traced(grammar: Grammar, arena: Arena, config: DatasetConfig
                              ) -> list[tuple[Instruction, list[str]]]:
     """``heldout_templates_split`` with the template id of every command."""
-    train_arena, _ = arena.split(config.heldout_vocab, config.seed)
     held = heldout_template_ids(grammar, config.heldout_templates, config.seed)
     if not held:
         return []
+    train_arena, _ = arena.split(config.heldout_vocab, config.seed)
     count = config.test - 2 * (config.test // 3)
     return generate_traced(grammar, train_arena, count, config.seed * 7 + 5, config.sampler,
                            f"{grammar.domain.name}/test/templates", lambda t: t.id in held)
