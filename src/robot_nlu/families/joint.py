@@ -7,8 +7,9 @@ from typing import Optional
 
 import numpy as np
 
-from robot_nlu.nlu.family import BuildParts, Family
-from robot_nlu.nlu.inference import InferenceJoint
+from robot_nlu.nlu.bundle import BundleError
+from robot_nlu.nlu.family import MAX_MEMBERS, BuildParts, Family
+from robot_nlu.nlu.inference import InferenceEnsemble, InferenceJoint
 from robot_nlu.nlu.networks import SPLIT_TAGS, JointNetworks
 
 
@@ -19,26 +20,37 @@ class Joint(Family):
     def named_by(self, settings: dict) -> bool:
         return settings.get("architecture") == "joint" and settings.get("encoder", "lstm") == "lstm"
 
+    members = True   # ``training.members``: it averages several of its networks
+
     def check(self, cfg) -> Optional[str]:
         if cfg.approach != 1 or cfg.crf:
             return "the joint heads have one slot head (approach 1) without a CRF"
-        return None
+        return super().check(cfg)
 
     def encoder(self, parts: BuildParts, state: dict):
         """The runtime encoder under the heads: the config's recurrent one."""
         return parts.encoder("encoder", state)
 
     def build(self, parts: BuildParts) -> JointNetworks:
-        state = parts.network("joint")
-        joint = InferenceJoint(self.encoder(parts, state), state, SPLIT_TAGS, parts.vocab["slot_tags"])
+        count = parts.config.get("members", 1)
+        if not isinstance(count, int) or isinstance(count, bool) or not 1 <= count <= MAX_MEMBERS:
+            raise BundleError(f"{parts.folder}/config.json: members {str(count)[:20]} is not a whole number "
+                              f"from 1 to {MAX_MEMBERS}")
+        members = [self.member(parts, key) for key in member_keys(count)]
+        joint = members[0] if count == 1 else InferenceEnsemble(members)
         _check_joint_shapes(parts.featurizer, joint, len(parts.domain.labels))
         return JointNetworks(parts.featurizer, joint, family=self.name)
 
+    def member(self, parts: BuildParts, key: str) -> InferenceJoint:
+        state = parts.network(key)
+        return InferenceJoint(self.encoder(parts, state), state, SPLIT_TAGS, parts.vocab["slot_tags"])
+
     def save(self, networks: JointNetworks, out: Path) -> tuple[dict, dict, list]:
         joint = networks.joint
+        members = joint.members if isinstance(joint, InferenceEnsemble) else [joint]
         config = {"architecture": "joint", "models": {"encoder": joint.encoder.cfg.to_dict()}, "crf": False,
-                  "approach": 1, "encoder": "lstm"}
-        return {"joint": joint.state}, config, []
+                  "approach": 1, "encoder": "lstm", "members": len(members)}
+        return {key: m.state for key, m in zip(member_keys(len(members)), members)}, config, []
 
     def export(self, model, trainer) -> InferenceJoint:
         """What parsing runs of a trained ``models.JointModel``."""
@@ -52,15 +64,29 @@ class Joint(Family):
 
     def train(self, trainer, cfg):
         from robot_nlu.nlu.rejection import OtherRejector
-        model, curve = trainer.train_joint()
+        count = cfg.training.members
+        trained = [trainer.train_joint(member=k) for k in range(count)]
         n_act = len(trainer.domain.actions)
         dev, test = trainer.joint_set("dev"), trainer.joint_set("test" if "test" in trainer.splits else "dev")
-        joint = self.export(model, trainer)
+        exported = [self.export(model, trainer) for model, _ in trained]
+        joint = exported[0] if count == 1 else InferenceEnsemble(exported)
+
+        def scores(examples):
+            # What the parser reads: the members' raw scores averaged (as InferenceEnsemble does).
+            return np.mean([self.calibration_scores(trainer, model, one, examples)
+                            for (model, _), one in zip(trained, exported)], axis=0)
         is_other = np.array([x == n_act for e in dev for x in e.labels])
-        rejector = OtherRejector(n_act, cfg.rejection).fit(self.calibration_scores(trainer, model, joint, dev),
-                                                           is_other, cfg.seed, trainer.said_by_people("dev"))
+        rejector = OtherRejector(n_act, cfg.rejection).fit(scores(dev), is_other, cfg.seed,
+                                                           trainer.said_by_people("dev"))
         networks = JointNetworks(trainer.feat, joint, family=self.name)
-        return networks, rejector, {"joint": curve}, self.calibration_scores(trainer, model, joint, test)
+        curves = {key: curve for key, (_, curve) in zip(member_keys(count), trained)}
+        return networks, rejector, curves, scores(test)
+
+
+def member_keys(count: int) -> list[str]:
+    """The weights' names of a bundle's joint networks: ``joint``, then ``joint.1``, ``joint.2``, ...
+    (one network is named as before ensembles were)."""
+    return ["joint"] + [f"joint.{k}" for k in range(1, count)]
 
 
 def _check_joint_shapes(featurizer, joint, n_labels: int) -> None:

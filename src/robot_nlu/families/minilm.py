@@ -22,6 +22,7 @@ class MiniLM(Joint):
     name = "minilm"
     summary = "all-MiniLM-L6-v2 fine-tuned under the joint heads, shipped as an int8 ONNX graph"
     files = FILES
+    members = False  # one transformer graph per bundle
 
     def named_by(self, settings: dict) -> bool:
         return settings.get("architecture") == "joint" and settings.get("encoder") == "minilm"

@@ -17,6 +17,9 @@ from pathlib import Path
 from typing import Callable, Optional
 
 PACKAGE = "robot_nlu.families"
+# The most networks one bundle may average (``training.members``): each is parsed on every
+# request, so a bundle of more would be slower than it is better.
+MAX_MEMBERS = 9
 
 
 @dataclass
@@ -49,8 +52,12 @@ class Family:
         config written before families had names) means this one."""
         return False
 
+    members = False         # whether it trains and parses with several networks averaged
+
     def check(self, cfg) -> Optional[str]:
         """What is wrong with a training config for this family, or None."""
+        if cfg.training.members > 1 and not self.members:
+            return f"training.members {cfg.training.members}: this family trains one set of networks"
         return None
 
     def build(self, parts: BuildParts):

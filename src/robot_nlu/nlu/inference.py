@@ -302,11 +302,14 @@ class InferenceJoint:
         """Per-word states (B, T, out) of the instructions in ``f``."""
         return self.encoder.outputs(f)
 
+    def boundary_logprobs(self, out: np.ndarray, length: int) -> np.ndarray:
+        """(1, length, tags): the boundary tags' log-probabilities of one instruction's words."""
+        w, b = self.boundary
+        return log_softmax(out[None, :length] @ w + b)
+
     def boundaries(self, out: np.ndarray, length: int) -> list[int]:
         """Boundary tag ids of one instruction's words (``out``: T x out)."""
-        w, b = self.boundary
-        em = log_softmax(out[None, :length] @ w + b)
-        return best_paths(em, [length], *self.split_path, self.split_tags)[0]
+        return best_paths(self.boundary_logprobs(out, length), [length], *self.split_path, self.split_tags)[0]
 
     def action_scores(self, out: np.ndarray, spans: Sequence[tuple[int, int]]) -> np.ndarray:
         """Raw action scores (spans, labels) of token spans of one instruction."""
@@ -315,10 +318,54 @@ class InferenceJoint:
         rows = [self.encoder.span_vector(out, a, e) if e > a else np.zeros(w.shape[0], np.float32) for a, e in spans]
         return np.stack(rows) @ w + b if rows else np.zeros((0, len(b)), np.float32)
 
+    def slot_logprobs(self, out: np.ndarray) -> np.ndarray:
+        """(T, tags): the slot tags' log-probabilities of one instruction's words."""
+        w, b = self.slots
+        return log_softmax(out @ w + b)
+
     def slot_tags_of(self, out: np.ndarray, spans: Sequence[tuple[int, int]]) -> list[list[int]]:
         """Slot tag ids of each span, decoded on its own: no slot name begins twice in one."""
-        w, b = self.slots
-        return span_paths(log_softmax(out @ w + b), spans, self.slot_path, self.slot_tags)
+        return span_paths(self.slot_logprobs(out), spans, self.slot_path, self.slot_tags)
+
+
+def mean_probabilities(logprobs: Sequence[np.ndarray]) -> np.ndarray:
+    """The log of the members' mean probability of each tag: a tag one member is sure of and
+    the others doubt keeps some weight, which a mean of log-probabilities would veto."""
+    stacked = np.stack(logprobs)
+    top = stacked.max(axis=0)
+    return top + np.log(np.exp(stacked - top).mean(axis=0))
+
+
+class InferenceEnsemble:
+    """Joint networks of one config trained from different seeds (``training.members``),
+    answering as one: each reads the instruction, their boundary and slot tag probabilities
+    are averaged before the one constrained decoding, and their raw action scores are
+    averaged, which the other-check was calibrated on."""
+
+    def __init__(self, members: Sequence[InferenceJoint]):
+        if len(members) < 2:
+            raise ValueError("an ensemble needs at least two networks")
+        first = members[0]
+        if any(m.split_tags != first.split_tags or m.slot_tags != first.slot_tags for m in members):
+            raise ValueError("the ensemble's networks do not share their tags")
+        self.members = list(members)
+        self.encoder, self.split_tags, self.slot_tags = first.encoder, first.split_tags, first.slot_tags
+        self.split_path, self.slot_path = first.split_path, first.slot_path
+
+    def encode(self, f: Features) -> np.ndarray:
+        """(B, members, T, out): every member's per-word states."""
+        return np.stack([m.encode(f) for m in self.members], axis=1)
+
+    def boundaries(self, out: np.ndarray, length: int) -> list[int]:
+        em = mean_probabilities([m.boundary_logprobs(o, length) for m, o in zip(self.members, out)])
+        return best_paths(em, [length], *self.split_path, self.split_tags)[0]
+
+    def action_scores(self, out: np.ndarray, spans: Sequence[tuple[int, int]]) -> np.ndarray:
+        return np.mean([m.action_scores(o, spans) for m, o in zip(self.members, out)], axis=0)
+
+    def slot_tags_of(self, out: np.ndarray, spans: Sequence[tuple[int, int]]) -> list[list[int]]:
+        em = mean_probabilities([m.slot_logprobs(o) for m, o in zip(self.members, out)])
+        return span_paths(em, spans, self.slot_path, self.slot_tags)
 
 
 def joint_from_module(joint, pretrained: Optional[np.ndarray], unknown_word: int, backend: str = "auto",

@@ -6,7 +6,7 @@ from dataclasses import asdict
 
 from robot_nlu.nlu.family import family_named
 from robot_nlu.nlu.rejection import ASK_SHARE, FEWEST_SAID
-from robot_nlu.training.config import TrainConfig
+from robot_nlu.training.config import TrainConfig, member_seed
 from robot_nlu.training.scores import TrainMetrics
 
 
@@ -68,13 +68,21 @@ def _band_lines(metrics: TrainMetrics) -> list[str]:
             f"{_fmt(b['errors_asked'])} of the other-check's wrong decisions."]
 
 
+def _members(cfg: TrainConfig) -> str:
+    count = cfg.training.members
+    if count == 1:
+        return ""
+    seeds = ", ".join(str(member_seed(cfg.seed, k)) for k in range(count))
+    return f", {count} networks trained from seeds {seeds} on the same data, their outputs averaged"
+
+
 def render_card(domain: str, cfg: TrainConfig, metrics: TrainMetrics, command: str) -> str:
     # Unset settings left out, as the config file wrote them.
     embeddings = {k: v for k, v in asdict(cfg.embeddings).items() if v is not None}
     lines = [f"# robot_nlu model card: {domain}", "",
              f"Trained by: `{command or '(library call)'}`", "",
              f"Training time: {metrics.train_seconds} s on this machine; seed {cfg.seed}; "
-             f"embeddings {embeddings}; family {cfg.family} ({family_named(cfg.family).summary}); "
+             f"embeddings {embeddings}; family {cfg.family} ({family_named(cfg.family).summary}){_members(cfg)}; "
              f"approach {cfg.approach}; CRF {cfg.crf}; "
              f"rejection {cfg.rejection} -> {metrics.rejection_method}.", "",
              "Data sizes: " + ", ".join(f"{k} {v}" for k, v in metrics.sizes.items()), "",

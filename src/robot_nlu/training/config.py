@@ -9,7 +9,7 @@ from typing import Optional
 from robot_nlu.data.generator.dataset import HELDOUT_TEMPLATES
 from robot_nlu.data.yamlfile import Checker, load_mapping
 from robot_nlu.nlu.encoder_config import CELL_NAMES, EncoderConfig, TransformerConfig
-from robot_nlu.nlu.family import families, family_named, family_of
+from robot_nlu.nlu.family import MAX_MEMBERS, families, family_named, family_of
 from robot_nlu.nlu.rejection import METHODS
 
 
@@ -66,6 +66,15 @@ class TrainingConfig:
     # Epochs of one network instead of ``epochs`` ("splitter", "detector", "tagger"): each
     # converges at its own pace, and a training budget is spent where it still helps.
     network_epochs: dict = field(default_factory=dict)
+    # Networks of the joint family trained alike but from their own seeds, whose outputs the
+    # parser averages: one training's start and order move the real sets by points, an
+    # average of a few moves them far less (families/joint.py).
+    members: int = 1
+
+
+def member_seed(seed: int, member: int) -> int:
+    """The seed of the ensemble's member ``member`` (``TrainingConfig.members``; 0: the training's own)."""
+    return seed + 1000 * member
 
 
 def _default_models() -> dict[str, EncoderConfig]:
@@ -161,6 +170,7 @@ SETTINGS = {
     "models": {name: _ENCODER for name in ("splitter", "detector", "tagger", "encoder")},
     "training": {"epochs": _whole(1), "batch_size": _whole(1), "lr": (float, lambda v: v > 0, "a number above 0"),
                  "patience": _whole(1), "word_dropout": _SHARE, "min_count": _whole(1), "threads": _whole(1),
+                 "members": (int, lambda v: 1 <= v <= MAX_MEMBERS, f"a whole number from 1 to {MAX_MEMBERS}"),
                  "network_epochs": {name: _whole(1) for name in ("splitter", "detector", "tagger", "joint")}},
 }
 

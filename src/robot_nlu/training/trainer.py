@@ -24,7 +24,7 @@ from robot_nlu.nlu.models import (ActionDetector, Batch, Encoder, EncoderConfig,
                                   param_group)
 from robot_nlu.nlu.family import family_named
 from robot_nlu.nlu.networks import REFERRED_LATER, SHARED, SPLIT_TAGS
-from robot_nlu.training.config import TrainConfig, TrainingConfig
+from robot_nlu.training.config import TrainConfig, TrainingConfig, member_seed
 from robot_nlu.training.examples import (JointExample, PhraseExample, joint_examples, make_splits, phrase_examples,
                                          said_by_people, split_examples)
 
@@ -85,8 +85,8 @@ def fit(name: str, model: torch.nn.Module, examples: list, loss_fn: Callable, sc
 
 
 def network_epochs(tcfg: TrainingConfig, name: str) -> int:
-    """Epochs for the network ``name`` ("splitter", "detector", "tagger[*]", ...)."""
-    return tcfg.network_epochs.get(name.split("[")[0], tcfg.epochs)
+    """Epochs for the network ``name`` ("splitter", "detector", "tagger[*]", "joint.2", ...)."""
+    return tcfg.network_epochs.get(name.split("[")[0].split(".")[0], tcfg.epochs)
 
 
 def _gold_tensor(seqs):
@@ -160,10 +160,10 @@ class Trainer:
         settings = {**asdict(self.cfg.models[name]), **(override or {})}
         return Encoder(EncoderConfig.from_dict(settings), len(self.words), len(self.feat.chars), self.table)
 
-    def _fit(self, name, model, train_ex, loss, score, scale: float = 1.0):
+    def _fit(self, name, model, train_ex, loss, score, scale: float = 1.0, seed: Optional[int] = None):
         tcfg = replace(self.tcfg, epochs=math.ceil(network_epochs(self.tcfg, name) * scale),
                        patience=math.ceil(self.tcfg.patience * scale))
-        return fit(name, model, train_ex, loss, score, tcfg, self.cfg.seed, self.progress)
+        return fit(name, model, train_ex, loss, score, tcfg, self.cfg.seed if seed is None else seed, self.progress)
 
     def _batch(self, seqs, training: bool):
         return Batch.of(self.feat, seqs, self.tcfg.word_dropout if training else 0.0, self.rng)
@@ -261,10 +261,17 @@ class Trainer:
         """The joint model's examples of the split ``name`` ("train", "dev", "test", ...)."""
         return joint_examples(self.splits[name], self.domain, self.tag_index)
 
-    def train_joint(self, override=None):
+    def train_joint(self, override=None, member: int = 0):
+        """The joint model; ``member`` k > 0 of an ensemble starts from its own seed (its
+        weights, its batches' order and its word dropout), on the same data."""
         tr, dv = self.joint_set("train"), self.joint_set("dev")
+        seed = member_seed(self.cfg.seed, member)
+        if member:
+            _seed(seed)
+            self.rng = np.random.default_rng(seed)
         model = JointModel(self.encoder("encoder", override), self.slot_tags, len(self.domain.labels), SPLIT_TAGS)
-        return model, self._fit("joint", model, tr, self._joint_loss, lambda m: self.joint_score(m, dv))
+        name = "joint" if not member else f"joint.{member}"
+        return model, self._fit(name, model, tr, self._joint_loss, lambda m: self.joint_score(m, dv), seed=seed)
 
     def slot_f1(self, taggers: dict, examples: Sequence[PhraseExample]) -> float:
         """seqeval F1 of the tagger(s) over phrases (approach 2 picks the tagger by gold action)."""
