@@ -177,6 +177,7 @@ BAD_TRAINING = {
                       "'training.batch_size' must be a whole number, at least 1, got 0"),
     "epochs: true": ("training: {epochs: true}\n", 1, "'training.epochs' must be a whole number, at least 1, got True"),
     "word_dropout: 1.5": ("training: {word_dropout: 1.5}\n", 1, "'training.word_dropout' must be a number from 0"),
+    "members: 10": ("training: {members: 10}\n", 1, "'training.members' must be a whole number from 1 to 9, got 10"),
     "unknown key": ("training: {epoch: 3}\n", 1, "unknown training setting 'training.epoch' (known: epochs,"),
     "rejection": ("rejection: svn\n", 1, "'rejection' must be one of svm, svm_scores, class, margin, auto, got 'svn'"),
 }

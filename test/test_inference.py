@@ -1,19 +1,31 @@
 """Parsing runs the trained networks in numpy or ONNX Runtime, not in torch: both give torch's
-outputs, for every encoder variant of the paper, on batches of phrases of unequal length."""
+outputs, for every encoder variant of the paper, on batches of phrases of unequal length; several
+joint networks of one bundle answer as one."""
+import json
+import shutil
+
 import numpy as np
 import pytest
 import torch
 
 import robot_nlu
+from robot_nlu.data.arena import load_arena
+from robot_nlu.data.domain import load_domain
+from robot_nlu.evaluation.harness import evaluate_parser
+from robot_nlu.nlu.bundle import MANIFEST, BundleError, sha256
 from robot_nlu.nlu import onnx_recurrent
 from robot_nlu.nlu.decoding import best_paths
 from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary
 from robot_nlu.nlu.features import Featurizer
-from robot_nlu.nlu.inference import (InferenceDetector, InferenceEncoder, InferenceTagger, joint_from_module,
-                                     network_state)
+from robot_nlu.nlu.inference import (InferenceDetector, InferenceEncoder, InferenceEnsemble, InferenceTagger,
+                                     joint_from_module, mean_probabilities, network_state)
 from robot_nlu.nlu.models import ActionDetector, Batch, Encoder, EncoderConfig, JointModel, Tagger, frozen_table
 from robot_nlu.nlu.networks import SPLIT_TAGS, JointNetworks
 from robot_nlu.nlu.stages import LocalStages, parse_through, phrases_request
+from robot_nlu.paths import config_dir
+from robot_nlu.training.config import TrainConfig
+from robot_nlu.training.examples import make_splits
+from robot_nlu.training.train import train
 
 WORDS = "go to the kitchen find a coke and bring it to mary <referred-later>".split()
 PHRASES = [["go", "to", "the", "kitchen"], ["find", "a", "zzyzx"], ["bring", "it", "to", "mary", "now", "please"], ["go"]]
@@ -157,3 +169,59 @@ def test_the_shipped_defaults_parse_without_torch_or_transformers(name):
     out = subprocess.run([sys.executable, "-c", code, str(models_dir() / name)], capture_output=True, text=True,
                          timeout=120, check=True).stdout.split()
     assert out == ["onnx", "2", "[]"]
+
+
+def test_an_ensemble_of_one_network_twice_answers_as_that_network(tiny_joint):
+    _, _, parser = tiny_joint
+    one = parser.networks.joint
+    twice = InferenceEnsemble([one, one])
+    words = "go to the kitchen and find the milk then bring it to me".split()
+    f = parser.featurizer.features([words])
+    states, both = one.encode(f)[0], twice.encode(f)[0]
+    spans = [(0, 4), (5, 8), (9, 13)]
+    assert both.shape == (2,) + states.shape
+    assert twice.boundaries(both, len(words)) == one.boundaries(states, len(words))
+    np.testing.assert_allclose(twice.action_scores(both, spans), one.action_scores(states, spans), rtol=1e-6)
+    assert twice.slot_tags_of(both, spans) == one.slot_tags_of(states, spans)
+
+
+def test_the_ensemble_averages_probabilities_so_one_sure_member_is_not_vetoed():
+    # Two members: one sure of tag 0, the other leaning to tag 1 but not ruling 0 out.
+    sure, leaning = np.log([[0.98, 0.01, 0.01]]), np.log([[0.30, 0.60, 0.10]])
+    mean = np.exp(mean_probabilities([sure, leaning]))
+    np.testing.assert_allclose(mean, [[0.64, 0.305, 0.055]], rtol=1e-6)
+    assert mean.argmax() == 0
+    with pytest.raises(ValueError, match="at least two"):
+        InferenceEnsemble([None])
+
+
+def test_a_bundle_of_three_networks_saves_loads_and_parses_as_trained(tmp_path):
+    cfg = TrainConfig.load(config_dir() / "train" / "tiny-joint.yaml", domain="gpsr")
+    cfg.data.train, cfg.training.threads, cfg.training.epochs, cfg.training.members = 300, 1, 2, 3
+    metrics = train(cfg, tmp_path / "b", progress=False, command="test")
+    again = robot_nlu.open(tmp_path / "b")
+    assert isinstance(again.networks.joint, InferenceEnsemble) and len(again.networks.joint.members) == 3
+    assert json.loads((tmp_path / "b" / "config.json").read_text())["members"] == 3
+    assert sorted(json.loads((tmp_path / "b" / "curves.json").read_text())) == ["joint", "joint.1", "joint.2"]
+    # The members differ (their own seeds), and the bundle read back scores as the one trained.
+    first, second = again.networks.joint.members[:2]
+    assert not np.array_equal(first.state["action.weight"], second.state["action.weight"])
+    splits = make_splits(cfg, load_domain("gpsr"), load_arena("default"))
+    for name in ("test_real", "test_iid"):
+        assert evaluate_parser(again, splits[name]).to_json() == metrics.sets[name].to_json()
+    assert "3 networks trained from seeds 3, 1003, 2003" in (tmp_path / "b" / "METRICS.md").read_text()
+
+
+@pytest.mark.parametrize("members, says", [(5, "the weights hold no joint.1 network"),
+                                           (0, "members 0 is not a whole number from 1 to 9"),
+                                           ("3", "members 3 is not a whole number")])
+def test_a_bundle_whose_config_claims_other_members_is_refused(tiny_joint, tmp_path, members, says):
+    folder = tmp_path / "b"
+    shutil.copytree(tiny_joint[0], folder)
+    config = json.loads((folder / "config.json").read_text())
+    (folder / "config.json").write_text(json.dumps({**config, "members": members}))
+    manifest = json.loads((folder / MANIFEST).read_text())
+    manifest["files"]["config.json"] = sha256(folder / "config.json")
+    (folder / MANIFEST).write_text(json.dumps(manifest))
+    with pytest.raises(BundleError, match=says):
+        robot_nlu.open(folder)

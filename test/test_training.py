@@ -188,6 +188,16 @@ def test_a_card_says_where_the_templates_never_seen_are_measured():
     assert "bench draws --config" in card
 
 
+def test_a_card_says_how_many_networks_are_averaged():
+    cfg = TrainConfig.load(config_dir() / "train" / "fbm3.yaml")
+    metrics = TrainMetrics(train_seconds=1.0, embeddings_load_seconds=0.0, sizes={}, rejection={}, sets={},
+                           rejection_method="margin")
+    assert "networks trained from seeds" not in render_card("fbm3", replace(cfg, training=replace(
+        cfg.training, members=1)), metrics, "")
+    card = render_card("fbm3", replace(cfg, training=replace(cfg.training, members=3)), metrics, "")
+    assert "3 networks trained from seeds 1, 1001, 2001 on the same data, their outputs averaged" in card
+
+
 def test_a_config_stored_before_the_joint_heads_reads_as_the_separate_family():
     # What a bundle's config held then: no family, no encoder, no transformer.
     config = json.loads((models_dir() / "gpsr-separate" / "config.json").read_text())
@@ -206,7 +216,10 @@ def test_a_config_names_its_family_or_the_older_settings_that_meant_it(tmp_path)
         assert TrainConfig.load(path).family == family
     for text, says in (("family: bert\n", "'family' must be an encoder family"),
                        ("architecture: separate\nencoder: minilm\n", "names no encoder family"),
-                       ("family: joint\ncrf: true\n", "family joint: the joint heads have one slot head")):
+                       ("family: joint\ncrf: true\n", "family joint: the joint heads have one slot head"),
+                       ("family: separate\ntraining: {members: 3}\n",
+                        "family separate: training.members 3: this family trains one set of networks"),
+                       ("family: minilm\ntraining: {members: 2}\n", "family minilm: training.members 2")):
         path.write_text(text)
         with pytest.raises(ConfigError, match=says):
             TrainConfig.load(path)
