@@ -11,10 +11,11 @@ import torch
 import robot_nlu
 from robot_nlu.data.arena import load_arena
 from robot_nlu.data.domain import load_domain
+from robot_nlu.data.records import read_jsonl
 from robot_nlu.evaluation.harness import evaluate_parser
 from robot_nlu.nlu.bundle import MANIFEST, BundleError, sha256
 from robot_nlu.nlu import onnx_recurrent
-from robot_nlu.nlu.decoding import best_paths
+from robot_nlu.nlu.decoding import best_paths, span_paths
 from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary
 from robot_nlu.nlu.features import Featurizer
 from robot_nlu.nlu.inference import (InferenceDetector, InferenceEncoder, InferenceEnsemble, InferenceTagger,
@@ -22,7 +23,7 @@ from robot_nlu.nlu.inference import (InferenceDetector, InferenceEncoder, Infere
 from robot_nlu.nlu.models import ActionDetector, Batch, Encoder, EncoderConfig, JointModel, Tagger, frozen_table
 from robot_nlu.nlu.networks import SPLIT_TAGS, JointNetworks
 from robot_nlu.nlu.stages import LocalStages, parse_through, phrases_request
-from robot_nlu.paths import config_dir
+from robot_nlu.paths import config_dir, data_dir
 from robot_nlu.training.config import TrainConfig
 from robot_nlu.training.examples import make_splits
 from robot_nlu.training.train import train
@@ -195,29 +196,66 @@ def test_the_ensemble_averages_probabilities_so_one_sure_member_is_not_vetoed():
         InferenceEnsemble([None])
 
 
-def test_a_bundle_of_three_networks_saves_loads_and_parses_as_trained(tmp_path):
+@pytest.fixture(scope="module")
+def three(tmp_path_factory):
+    """A tiny joint bundle of three networks: its folder, config, metrics and parser."""
     cfg = TrainConfig.load(config_dir() / "train" / "tiny-joint.yaml", domain="gpsr")
     cfg.data.train, cfg.training.threads, cfg.training.epochs, cfg.training.members = 300, 1, 2, 3
-    metrics = train(cfg, tmp_path / "b", progress=False, command="test")
-    again = robot_nlu.open(tmp_path / "b")
+    folder = tmp_path_factory.mktemp("three") / "gpsr"
+    metrics = train(cfg, folder, progress=False, command="test")
+    return folder, cfg, metrics, robot_nlu.open(folder)
+
+
+def test_a_bundle_of_three_networks_saves_loads_and_scores_as_trained(three):
+    folder, cfg, metrics, again = three
     assert isinstance(again.networks.joint, InferenceEnsemble) and len(again.networks.joint.members) == 3
-    assert json.loads((tmp_path / "b" / "config.json").read_text())["members"] == 3
-    assert sorted(json.loads((tmp_path / "b" / "curves.json").read_text())) == ["joint", "joint.1", "joint.2"]
-    # The members differ (their own seeds), and the bundle read back scores as the one trained.
-    first, second = again.networks.joint.members[:2]
-    assert not np.array_equal(first.state["action.weight"], second.state["action.weight"])
+    assert json.loads((folder / "config.json").read_text())["members"] == 3
+    assert sorted(json.loads((folder / "curves.json").read_text())) == ["joint", "joint.1", "joint.2"]
+    assert "3 networks trained from seeds 3, 1003, 2003" in (folder / "METRICS.md").read_text()
+    # Read back (float16 weights), it scores as the networks did when trained.
     splits = make_splits(cfg, load_domain("gpsr"), load_arena("default"))
     for name in ("test_real", "test_iid"):
-        assert evaluate_parser(again, splits[name]).to_json() == metrics.sets[name].to_json()
-    assert "3 networks trained from seeds 3, 1003, 2003" in (tmp_path / "b" / "METRICS.md").read_text()
+        trained, read = metrics.sets[name], evaluate_parser(again, splits[name])
+        assert abs(read.instruction_exact_match - trained.instruction_exact_match) <= 0.02
+        assert abs(read.action_accuracy - trained.action_accuracy) <= 0.02
+
+
+def test_the_three_networks_differ_and_the_parser_reads_their_average(three):
+    _, _, _, parser = three
+    ensemble = parser.networks.joint
+    first, second, _ = ensemble.members
+    assert not np.array_equal(first.state["action.weight"], second.state["action.weight"])
+    differs = 0
+    for ins in read_jsonl(data_dir() / "gpsr_dev.jsonl") + read_jsonl(data_dir() / "fbm3_huric_rockin1.jsonl"):
+        words = parser.tokens(ins.text)
+        out = ensemble.encode(parser.featurizer.features([words]))[0]
+        spans = [(0, len(words))]
+        np.testing.assert_allclose(ensemble.action_scores(out, spans),
+                                   np.mean([m.action_scores(o, spans) for m, o in zip(ensemble.members, out)], 0),
+                                   rtol=1e-6)
+        average = mean_probabilities([m.slot_logprobs(o) for m, o in zip(ensemble.members, out)])
+        assert ensemble.slot_tags_of(out, spans) == span_paths(average, spans, ensemble.slot_path, ensemble.slot_tags)
+        differs += ensemble.slot_tags_of(out, spans) != first.slot_tags_of(out[0], spans)
+        differs += ensemble.boundaries(out, len(words)) != first.boundaries(out[0], len(words))
+    # Not the first member's answer under another name.
+    assert differs
 
 
 @pytest.mark.parametrize("members, says", [(5, "the weights hold no joint.1 network"),
                                            (0, "members 0 is not a whole number from 1 to 9"),
-                                           ("3", "members 3 is not a whole number")])
+                                           ("3", "members '3' is not a whole number")])
 def test_a_bundle_whose_config_claims_other_members_is_refused(tiny_joint, tmp_path, members, says):
+    _claim(tiny_joint[0], tmp_path, members, says)
+
+
+def test_a_bundle_of_three_whose_config_claims_one_is_refused(three, tmp_path):
+    # Two networks' weights would go unused under a rejector calibrated on all three.
+    _claim(three[0], tmp_path, 1, "members 1, but the weights hold 3 joint networks")
+
+
+def _claim(bundle, tmp_path, members, says):
     folder = tmp_path / "b"
-    shutil.copytree(tiny_joint[0], folder)
+    shutil.copytree(bundle, folder)
     config = json.loads((folder / "config.json").read_text())
     (folder / "config.json").write_text(json.dumps({**config, "members": members}))
     manifest = json.loads((folder / MANIFEST).read_text())
@@ -225,3 +263,11 @@ def test_a_bundle_whose_config_claims_other_members_is_refused(tiny_joint, tmp_p
     (folder / MANIFEST).write_text(json.dumps(manifest))
     with pytest.raises(BundleError, match=says):
         robot_nlu.open(folder)
+
+
+def test_a_family_of_one_set_of_networks_is_not_trained_as_several(tmp_path):
+    cfg = TrainConfig.load(config_dir() / "train" / "tiny.yaml", domain="gpsr")
+    cfg.training.members = 2
+    with pytest.raises(ValueError, match="family separate: training.members 2: this family trains one set"):
+        train(cfg, tmp_path / "b", progress=False, command="test")
+    assert not (tmp_path / "b").exists()

@@ -33,12 +33,20 @@ class Joint(Family):
 
     def build(self, parts: BuildParts) -> JointNetworks:
         count = parts.config.get("members", 1)
+        where = f"{parts.folder}/config.json: members {count!r:.20}"
         if not isinstance(count, int) or isinstance(count, bool) or not 1 <= count <= MAX_MEMBERS:
-            raise BundleError(f"{parts.folder}/config.json: members {str(count)[:20]} is not a whole number "
-                              f"from 1 to {MAX_MEMBERS}")
+            raise BundleError(f"{where} is not a whole number from 1 to {MAX_MEMBERS}")
+        if count > 1 and not self.members:
+            raise BundleError(f"{where}, but a {self.name} bundle holds one set of networks")
+        # Weights of members the config does not count would go unused, and the other-check
+        # was calibrated on all of them: the bundle is not what was trained.
+        held = {key for key in parts.weights if key == "joint" or key.startswith("joint.")}
+        if held - set(member_keys(count)):
+            raise BundleError(f"{where}, but the weights hold {len(held)} joint networks")
         members = [self.member(parts, key) for key in member_keys(count)]
+        for one in members:
+            _check_joint_shapes(parts.featurizer, one, len(parts.domain.labels))
         joint = members[0] if count == 1 else InferenceEnsemble(members)
-        _check_joint_shapes(parts.featurizer, joint, len(parts.domain.labels))
         return JointNetworks(parts.featurizer, joint, family=self.name)
 
     def member(self, parts: BuildParts, key: str) -> InferenceJoint:

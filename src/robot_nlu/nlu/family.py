@@ -17,8 +17,8 @@ from pathlib import Path
 from typing import Callable, Optional
 
 PACKAGE = "robot_nlu.families"
-# The most networks one bundle may average (``training.members``): each is parsed on every
-# request, so a bundle of more would be slower than it is better.
+# The most networks one bundle may average (``training.members``): every one of them reads
+# every request, so the parse time grows with their number.
 MAX_MEMBERS = 9
 
 
@@ -56,8 +56,11 @@ class Family:
 
     def check(self, cfg) -> Optional[str]:
         """What is wrong with a training config for this family, or None."""
-        if cfg.training.members > 1 and not self.members:
-            return f"training.members {cfg.training.members}: this family trains one set of networks"
+        count = cfg.training.members
+        if not isinstance(count, int) or isinstance(count, bool) or not 1 <= count <= MAX_MEMBERS:
+            return f"training.members {count!r:.20} is not a whole number from 1 to {MAX_MEMBERS}"
+        if count > 1 and not self.members:
+            return f"training.members {count}: this family trains one set of networks"
         return None
 
     def build(self, parts: BuildParts):

@@ -67,13 +67,14 @@ class TrainingConfig:
     # converges at its own pace, and a training budget is spent where it still helps.
     network_epochs: dict = field(default_factory=dict)
     # Networks of the joint family trained alike but from their own seeds, whose outputs the
-    # parser averages: one training's start and order move the real sets by points, an
-    # average of a few moves them far less (families/joint.py).
+    # parser averages (families/joint.py): one training's start and batch order move the real
+    # sets by points, which an average is meant to even out (docs/evaluation.md measures it).
     members: int = 1
 
 
 def member_seed(seed: int, member: int) -> int:
-    """The seed of the ensemble's member ``member`` (``TrainingConfig.members``; 0: the training's own)."""
+    """The seed of the ensemble's member ``member`` (``TrainingConfig.members``; 0: the training's own).
+    Trainings of seeds 1000 apart share members' seeds; repeated trainings use seeds 1, 2, 3, ..."""
     return seed + 1000 * member
 
 

@@ -25,6 +25,11 @@ STORED_FAILURES = 20
 
 def train(cfg: TrainConfig, out_dir: str | Path, splits: Optional[dict] = None, progress: bool = True,
           command: str = "", evaluate_on: Optional[dict] = None) -> TrainMetrics:
+    # A config changed after it was loaded is checked again: a family that cannot average
+    # networks would train one set and be described as several.
+    problem = family_named(cfg.family).check(cfg)
+    if problem:
+        raise ValueError(f"family {cfg.family}: {problem}")
     check_output_folder(out_dir)
     t_start = time.perf_counter()
     tr = Trainer(cfg, splits, progress)

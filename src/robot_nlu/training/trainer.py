@@ -266,12 +266,26 @@ class Trainer:
         weights, its batches' order and its word dropout), on the same data."""
         tr, dv = self.joint_set("train"), self.joint_set("dev")
         seed = member_seed(self.cfg.seed, member)
-        if member:
-            _seed(seed)
-            self.rng = np.random.default_rng(seed)
-        model = JointModel(self.encoder("encoder", override), self.slot_tags, len(self.domain.labels), SPLIT_TAGS)
-        name = "joint" if not member else f"joint.{member}"
-        return model, self._fit(name, model, tr, self._joint_loss, lambda m: self.joint_score(m, dv), seed=seed)
+
+        def run():
+            model = JointModel(self.encoder("encoder", override), self.slot_tags, len(self.domain.labels),
+                               SPLIT_TAGS)
+            name = "joint" if not member else f"joint.{member}"
+            return model, self._fit(name, model, tr, self._joint_loss, lambda m: self.joint_score(m, dv), seed=seed)
+        if not member:
+            return run()
+        # A member's own seeds, and the trainer's afterwards as they were: what this trainer
+        # trains next (the report reuses trainers) is what a fresh one would.
+        kept = random.getstate(), np.random.get_state(), torch.get_rng_state(), self.rng
+        _seed(seed)
+        self.rng = np.random.default_rng(seed)
+        try:
+            return run()
+        finally:
+            random.setstate(kept[0])
+            np.random.set_state(kept[1])
+            torch.set_rng_state(kept[2])
+            self.rng = kept[3]
 
     def slot_f1(self, taggers: dict, examples: Sequence[PhraseExample]) -> float:
         """seqeval F1 of the tagger(s) over phrases (approach 2 picks the tagger by gold action)."""
