@@ -1,4 +1,4 @@
-# FBM3, the joint family (one recurrent encoder, three heads), the default, shipped as models/fbm3:
+# FBM3, the joint family (one recurrent encoder, three heads; three networks averaged), the default, shipped as models/fbm3:
 # `python -m robot_nlu train --config config/train/fbm3.yaml --out models/fbm3`
 domain: fbm3
 arena: default
@@ -15,4 +15,4 @@ family: joint
 models:
   encoder: {cell: lstm, layers: 2, hidden: 128, bidirectional: true}
 training: {epochs: 6, batch_size: 64, lr: 0.002, patience: 2, word_dropout: 0.15, min_count: 2, threads: 2,
-           network_epochs: {joint: 10}}
+           network_epochs: {joint: 10}, members: 3}
