@@ -8,7 +8,7 @@ from typing import Optional
 import numpy as np
 
 from robot_nlu.nlu.bundle import BundleError
-from robot_nlu.nlu.family import MAX_MEMBERS, BuildParts, Family
+from robot_nlu.nlu.family import BuildParts, Family, member_keys
 from robot_nlu.nlu.inference import InferenceEnsemble, InferenceJoint
 from robot_nlu.nlu.networks import SPLIT_TAGS, JointNetworks
 
@@ -33,16 +33,15 @@ class Joint(Family):
 
     def build(self, parts: BuildParts) -> JointNetworks:
         count = parts.config.get("members", 1)
-        where = f"{parts.folder}/config.json: members {count!r:.20}"
-        if not isinstance(count, int) or isinstance(count, bool) or not 1 <= count <= MAX_MEMBERS:
-            raise BundleError(f"{where} is not a whole number from 1 to {MAX_MEMBERS}")
-        if count > 1 and not self.members:
-            raise BundleError(f"{where}, but a {self.name} bundle holds one set of networks")
+        problem = self.members_problem(count)
+        if problem:
+            raise BundleError(f"{parts.folder}/config.json: members {problem}")
         # Weights of members the config does not count would go unused, and the other-check
         # was calibrated on all of them: the bundle is not what was trained.
         held = {key for key in parts.weights if key == "joint" or key.startswith("joint.")}
         if held - set(member_keys(count)):
-            raise BundleError(f"{where}, but the weights hold {len(held)} joint networks")
+            raise BundleError(f"{parts.folder}/config.json: members {count}, but the weights hold {len(held)} "
+                              "joint networks")
         members = [self.member(parts, key) for key in member_keys(count)]
         for one in members:
             _check_joint_shapes(parts.featurizer, one, len(parts.domain.labels))
@@ -89,12 +88,6 @@ class Joint(Family):
         networks = JointNetworks(trainer.feat, joint, family=self.name)
         curves = {key: curve for key, (_, curve) in zip(member_keys(count), trained)}
         return networks, rejector, curves, scores(test)
-
-
-def member_keys(count: int) -> list[str]:
-    """The weights' names of a bundle's joint networks: ``joint``, then ``joint.1``, ``joint.2``, ...
-    (one network is named as before ensembles were)."""
-    return ["joint"] + [f"joint.{k}" for k in range(1, count)]
 
 
 def _check_joint_shapes(featurizer, joint, n_labels: int) -> None:

@@ -22,6 +22,16 @@ PACKAGE = "robot_nlu.families"
 MAX_MEMBERS = 9
 
 
+def member_key(member: int) -> str:
+    """The name of an averaged network, in a bundle's weights and in training: ``joint``,
+    then ``joint.1``, ``joint.2``, ... (one network is named as before ensembles were)."""
+    return f"joint.{member}" if member else "joint"
+
+
+def member_keys(count: int) -> list[str]:
+    return [member_key(k) for k in range(count)]
+
+
 @dataclass
 class BuildParts:
     """What a family builds its networks from: the bundle's checked contents and the parts
@@ -56,11 +66,16 @@ class Family:
 
     def check(self, cfg) -> Optional[str]:
         """What is wrong with a training config for this family, or None."""
-        count = cfg.training.members
+        problem = self.members_problem(cfg.training.members)
+        return f"training.members {problem}" if problem else None
+
+    def members_problem(self, count) -> Optional[str]:
+        """What is wrong with ``count`` networks averaged in one bundle of this family (a
+        training config's or a bundle's), or None."""
         if not isinstance(count, int) or isinstance(count, bool) or not 1 <= count <= MAX_MEMBERS:
-            return f"training.members {count!r:.20} is not a whole number from 1 to {MAX_MEMBERS}"
+            return f"{count!r:.20} is not a whole number from 1 to {MAX_MEMBERS}"
         if count > 1 and not self.members:
-            return f"training.members {count}: this family trains one set of networks"
+            return f"{count}: this family trains one set of networks"
         return None
 
     def build(self, parts: BuildParts):

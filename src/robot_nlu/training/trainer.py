@@ -22,7 +22,7 @@ from robot_nlu.nlu.embeddings import Vocabulary, char_vocabulary, load_embedding
 from robot_nlu.nlu.features import Featurizer
 from robot_nlu.nlu.models import (ActionDetector, Batch, Encoder, EncoderConfig, JointModel, Tagger, frozen_table,
                                   param_group)
-from robot_nlu.nlu.family import family_named
+from robot_nlu.nlu.family import family_named, member_key
 from robot_nlu.nlu.networks import REFERRED_LATER, SHARED, SPLIT_TAGS
 from robot_nlu.training.config import TrainConfig, TrainingConfig, member_seed
 from robot_nlu.training.examples import (JointExample, PhraseExample, joint_examples, make_splits, phrase_examples,
@@ -270,8 +270,8 @@ class Trainer:
         def run():
             model = JointModel(self.encoder("encoder", override), self.slot_tags, len(self.domain.labels),
                                SPLIT_TAGS)
-            name = "joint" if not member else f"joint.{member}"
-            return model, self._fit(name, model, tr, self._joint_loss, lambda m: self.joint_score(m, dv), seed=seed)
+            return model, self._fit(member_key(member), model, tr, self._joint_loss, lambda m: self.joint_score(m, dv),
+                                    seed=seed)
         if not member:
             return run()
         # A member's own seeds, and the trainer's afterwards as they were: what this trainer
